@@ -32,7 +32,7 @@ enum Command {
     /// Rises, sets, transits, twilights, equinoxes, solstices and lunar standstills in a span.
     Events(cmd::events::EventsArgs),
     /// Render the scene headless to a PNG, lit by the body the sky gives at that instant.
-    Render(cmd::render::RenderArgs),
+    Render(Box<cmd::render::RenderArgs>),
 }
 
 fn main() -> ExitCode {
@@ -43,7 +43,7 @@ fn main() -> ExitCode {
         Command::List(a) => cmd::list::run(a),
         Command::Sky(a) => cmd::sky::run(a),
         Command::Events(a) => cmd::events::run(a),
-        Command::Render(a) => cmd::render::run(a),
+        Command::Render(a) => cmd::render::run(*a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -15,6 +15,7 @@ use render::camera::Camera;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameLight, FrameSettings, Renderer};
+use render::shadow::ShadowSettings;
 use scene::aabb::Aabb;
 use scene::material::Material;
 use scene::mesh::{Mesh, MeshGroup, MeshObject, Vertex};
@@ -90,7 +91,7 @@ fn main() {
     for m in [1usize, 4, 16].into_iter().filter(|m| *m <= max) {
         let sc = terrain(m * 1_000_000);
         let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
-        let r = Renderer::new(&gpu, &gs, 1);
+        let mut r = Renderer::new(&gpu, &gs, 1);
         for culling in [true, false] {
             let settings = FrameSettings {
                 camera: Camera {
@@ -103,24 +104,27 @@ fn main() {
                 },
                 width: 1280,
                 height: 720,
-                samples: 1,
                 light: FrameLight {
                     direction: [0.6, 0.0, 0.8],
                     directional: [0.7; 3],
                     ambient: [0.3; 3],
                     specular: 0.0,
                     emissive: 0.0,
+                    angular_radius: 0.0,
                 },
                 background: [0.3, 0.5, 0.85],
                 normal_maps: false,
                 culling,
+                shadows: ShadowSettings { enabled: false, ..Default::default() },
+                aovs: false,
             };
             let _ = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
             let mut times = Vec::new();
             let mut stats = Default::default();
             for _ in 0..frames {
                 let t = Instant::now();
-                let (_, s) = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+                let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+                let (_, s) = (f.image, f.stats);
                 times.push(t.elapsed().as_secs_f64() * 1000.0);
                 stats = s;
             }

@@ -27,8 +27,34 @@ pub struct GpuMaterial {
     pub blended: bool,
     /// Back faces drawn.
     pub two_sided: bool,
-    /// Never drawn (d = 0).
+    /// Never drawn (d = 0, or faded out).
     pub invisible: bool,
+    /// Casts shadows: opaque, or transparent with d · fade ≥ 0.2 (Stellarium's rule).
+    pub casts: bool,
+    /// Alpha-tested (cuts holes into its shadow too).
+    pub alpha_tested: bool,
+    uniform: wgpu::Buffer,
+}
+
+/// The uniform block and the flags of `m` at the fade `fade` (vis_fadeIn/vis_fadeOut).
+fn material_state(m: &Material, fade: f32) -> (MaterialUniform, bool, bool, bool) {
+    let blended = m.traits.has_transparency || fade < 1.0;
+    let u = MaterialUniform {
+        ka: [m.ka[0], m.ka[1], m.ka[2], 1.0],
+        kd: [m.kd[0], m.kd[1], m.kd[2], m.d * fade],
+        ks: [m.ks[0], m.ks[1], m.ks[2], m.ns],
+        ke: [m.ke[0], m.ke[1], m.ke[2], 1.0],
+        flags: [
+            m.map_kd.is_some() as u8 as f32,
+            m.map_bump.is_some() as u8 as f32,
+            m.alpha_test as u8 as f32,
+            m.alpha_threshold,
+        ],
+        flags2: [m.map_ke.is_some() as u8 as f32, m.traits.has_specularity as u8 as f32, blended as u8 as f32, 0.0],
+    };
+    let invisible = m.traits.fully_transparent || fade <= 0.0;
+    let casts = !invisible && (!blended || m.d * fade >= 0.2);
+    (u, blended, invisible, casts)
 }
 
 /// The uploaded scene.
@@ -234,30 +260,11 @@ impl GpuScene {
             .materials
             .iter()
             .map(|m: &Material| {
-                let fade = m.fade_at(jd_ut);
-                let blended = m.traits.has_transparency || fade < 1.0;
-                let u = MaterialUniform {
-                    ka: [m.ka[0], m.ka[1], m.ka[2], 1.0],
-                    kd: [m.kd[0], m.kd[1], m.kd[2], m.d * fade],
-                    ks: [m.ks[0], m.ks[1], m.ks[2], m.ns],
-                    ke: [m.ke[0], m.ke[1], m.ke[2], 1.0],
-                    flags: [
-                        m.map_kd.is_some() as u8 as f32,
-                        m.map_bump.is_some() as u8 as f32,
-                        m.alpha_test as u8 as f32,
-                        m.alpha_threshold,
-                    ],
-                    flags2: [
-                        m.map_ke.is_some() as u8 as f32,
-                        m.traits.has_specularity as u8 as f32,
-                        blended as u8 as f32,
-                        0.0,
-                    ],
-                };
+                let (u, blended, invisible, casts) = material_state(m, m.fade_at(jd_ut));
                 let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                     label: Some(&m.name),
                     contents: bytemuck::bytes_of(&u),
-                    usage: wgpu::BufferUsages::UNIFORM,
+                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 });
                 let (kd, bump, ke) = (view_of(m.map_kd, true), view_of(m.map_bump, false), view_of(m.map_ke, true));
                 let bind_group = d.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -275,10 +282,26 @@ impl GpuScene {
                     bind_group,
                     blended,
                     two_sided: m.backface,
-                    invisible: m.traits.fully_transparent || fade <= 0.0,
+                    invisible,
+                    casts,
+                    alpha_tested: m.alpha_test,
+                    uniform: ubuf,
                 }
             })
             .collect();
         GpuScene { vertices, tangents, indices, materials, material_layout, downscaled }
+    }
+
+    /// Sets the vis_fadeIn/vis_fadeOut fades of every material for the instant `jd_ut` (for
+    /// each frame of a series or of the viewer).
+    pub fn set_time(&mut self, gpu: &Gpu, scene: &Scene, jd_ut: f64) {
+        for (gm, m) in self.materials.iter_mut().zip(&scene.materials) {
+            if !m.traits.has_time_fade {
+                continue;
+            }
+            let (u, blended, invisible, casts) = material_state(m, m.fade_at(jd_ut));
+            gpu.queue.write_buffer(&gm.uniform, 0, bytemuck::bytes_of(&u));
+            (gm.blended, gm.invisible, gm.casts) = (blended, invisible, casts);
+        }
     }
 }

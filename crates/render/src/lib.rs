@@ -1,9 +1,16 @@
-//! The wgpu renderer of scenery3d.
+//! The wgpu renderer of scenery3d: a scene uploaded once ([`gpu_scene`]), drawn from a
+//! [`camera`] by the main pass ([`main_pass`]) with the shadows of the directional light
+//! ([`shadow`]) into offscreen images and AOVs ([`offscreen`], [`aov`]). It never reads files.
 
+pub mod aov;
 pub mod camera;
+pub mod culling;
 pub mod device;
 pub mod gpu_scene;
+pub mod main_pass;
 pub mod offscreen;
+pub mod readback;
+pub mod shadow;
 
 /// Errors of the renderer.
 #[derive(Debug, thiserror::Error)]
@@ -11,7 +18,7 @@ pub enum RenderError {
     /// No usable adapter.
     #[error("{0}")]
     NoAdapter(String),
-    /// The device could not be opened or was lost.
+    /// The device could not be opened, was lost, or ran out of memory.
     #[error("graphics device: {0}")]
     Device(String),
     /// An image size the device cannot render.

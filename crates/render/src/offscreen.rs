@@ -1,13 +1,21 @@
-//! Drawing a frame into an offscreen image: frustum culling per material group, opaque groups
-//! first (grouped by material), then blended groups back to front by the distance of their
-//! bounding-box centres, with a reversed-Z depth buffer and optional MSAA.
+//! Drawing a frame into an offscreen image: the shadow maps of the directional light, then the
+//! main pass with frustum culling per material group, opaque groups first (grouped by
+//! material), then blended groups back to front by the distance of their bounding-box centres,
+//! with a reversed-Z depth buffer and optional MSAA; optionally the AOVs of CONVENTIONS.md.
 
+use crate::aov::Aovs;
 use crate::camera::Camera;
+use crate::culling::{frustum_planes, outside};
 use crate::device::Gpu;
 use crate::gpu_scene::GpuScene;
+use crate::main_pass::{MainPipelines, AOV_FORMATS, COLOR, DEPTH};
+use crate::readback;
+use crate::shadow::pass::{ShadowMaps, ShadowPass, ShadowStats};
+use crate::shadow::{self, ShadowPlan, ShadowSettings};
 use crate::RenderError;
-use glam::{Mat4, Vec4};
+use glam::{DVec3, Mat4};
 use scene::Scene;
+use wgpu::util::DeviceExt;
 
 /// The light and the look of one frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,11 +30,15 @@ pub struct FrameLight {
     pub specular: f32,
     /// Emission factor.
     pub emissive: f32,
+    /// Angular radius of the light's disc, radians (0 for a point such as Venus): the size of
+    /// the PCSS penumbra.
+    pub angular_radius: f32,
 }
 
 impl FrameLight {
-    /// The renderer's light from the astronomy engine's light model.
-    pub fn from_astro(l: &astro::light::Light) -> FrameLight {
+    /// The renderer's light from the astronomy engine's light model and the apparent angular
+    /// diameter (radians) of the body that casts it.
+    pub fn from_astro(l: &astro::light::Light, angular_diameter: f64) -> FrameLight {
         let c = l.color.map(|x| x as f32);
         let d = l.directional as f32;
         let a = l.ambient as f32;
@@ -36,6 +48,7 @@ impl FrameLight {
             ambient: [a, a, a],
             specular: l.specular as f32,
             emissive: l.emissive as f32,
+            angular_radius: (angular_diameter / 2.0).max(0.0) as f32,
         }
     }
 }
@@ -49,16 +62,18 @@ pub struct FrameSettings {
     pub width: u32,
     /// Image height in pixels.
     pub height: u32,
-    /// MSAA samples: 1 or 4.
-    pub samples: u32,
     /// The light.
     pub light: FrameLight,
     /// Background colour (linear RGB) where no geometry is drawn.
     pub background: [f32; 3],
     /// Normal mapping on or off.
     pub normal_maps: bool,
-    /// Frustum culling of material groups on or off.
+    /// Frustum culling of material groups (and of shadow casters per split) on or off.
     pub culling: bool,
+    /// Shadows.
+    pub shadows: ShadowSettings,
+    /// Also render the AOVs (depth, position, normal, albedo, shadow).
+    pub aovs: bool,
 }
 
 /// What the frame drew.
@@ -70,6 +85,8 @@ pub struct FrameStats {
     pub groups_culled: usize,
     /// Triangles submitted.
     pub triangles: u64,
+    /// The shadow pass.
+    pub shadow: ShadowStats,
 }
 
 /// An 8-bit sRGB RGBA image, rows top to bottom.
@@ -83,6 +100,19 @@ pub struct Image {
     pub rgba: Vec<u8>,
 }
 
+/// A rendered frame.
+#[derive(Debug, Clone)]
+pub struct Frame {
+    /// The picture.
+    pub image: Image,
+    /// The AOVs, when asked for.
+    pub aovs: Option<Aovs>,
+    /// What was drawn.
+    pub stats: FrameStats,
+    /// The shadow maps used (`None` with shadows off).
+    pub shadow_plan: Option<ShadowPlan>,
+}
+
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 struct FrameUniform {
@@ -94,113 +124,127 @@ struct FrameUniform {
     factors: [f32; 4],
 }
 
-const COLOR: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-const DEPTH: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// Matches `Shadow` in shadow_sample.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct ShadowUniform {
+    light_vp: [[[f32; 4]; 4]; 4],
+    split_far: [f32; 4],
+    texel_m: [f32; 4],
+    depth_m: [f32; 4],
+    params: [f32; 4],
+    params2: [f32; 4],
+    view_dir: [f32; 4],
+    eye: [f32; 4],
+    to_light: [f32; 4],
+}
 
-/// The main-pass pipelines for one sample count.
+/// The renderer of offscreen frames for one uploaded scene and sample count.
 pub struct Renderer {
-    frame_layout: wgpu::BindGroupLayout,
-    pipelines: [wgpu::RenderPipeline; 4],
-    samples: u32,
+    main: MainPipelines,
+    shadow_pass: ShadowPass,
+    maps: Option<ShadowMaps>,
+    compare_sampler: wgpu::Sampler,
 }
 
 impl Renderer {
     /// Builds the pipelines for `samples` (1 or 4) and the material layout of `scene`.
     pub fn new(gpu: &Gpu, scene: &GpuScene, samples: u32) -> Renderer {
-        let d = &gpu.device;
-        let shader = d.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("main"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("shader.wgsl").into()),
+        let compare_sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("shadow compare"),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            compare: Some(wgpu::CompareFunction::LessEqual),
+            ..Default::default()
         });
-        let frame_layout = d.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("frame"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let layout = d.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("main"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&scene.material_layout)],
-            immediate_size: 0,
-        });
-        let vattrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
-        let tattrs = wgpu::vertex_attr_array![3 => Float32x4];
-        let make = |cull: bool, blend: bool| {
-            d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("main"),
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module: &shader,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers: &[
-                        Some(wgpu::VertexBufferLayout {
-                            array_stride: 32,
-                            step_mode: wgpu::VertexStepMode::Vertex,
-                            attributes: &vattrs,
-                        }),
-                        Some(wgpu::VertexBufferLayout {
-                            array_stride: 16,
-                            step_mode: wgpu::VertexStepMode::Vertex,
-                            attributes: &tattrs,
-                        }),
-                    ],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    front_face: wgpu::FrontFace::Ccw,
-                    cull_mode: if cull { Some(wgpu::Face::Back) } else { None },
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH,
-                    depth_write_enabled: Some(!blend),
-                    depth_compare: Some(wgpu::CompareFunction::Greater),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
-                fragment: Some(wgpu::FragmentState {
-                    module: &shader,
-                    entry_point: Some("fs_main"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOR,
-                        blend: if blend { Some(wgpu::BlendState::ALPHA_BLENDING) } else { None },
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
-        let pipelines = [make(true, false), make(false, false), make(true, true), make(false, true)];
-        Renderer { frame_layout, pipelines, samples }
+        Renderer {
+            main: MainPipelines::new(gpu, &scene.material_layout, samples),
+            shadow_pass: ShadowPass::new(gpu, &scene.material_layout),
+            maps: None,
+            compare_sampler,
+        }
     }
 
-    /// Draws `scene` (uploaded as `gs`) with `s` and reads the image back.
-    pub fn render(
-        &self,
-        gpu: &Gpu,
-        gs: &GpuScene,
-        scene: &Scene,
-        s: &FrameSettings,
-    ) -> Result<(Image, FrameStats), RenderError> {
+    /// The shadow map textures of the last frame (for debug views).
+    pub fn shadow_maps(&self) -> Option<&ShadowMaps> {
+        self.maps.as_ref()
+    }
+
+    /// The shadow maps of the last frame as grey images (white at the light's near plane, black
+    /// at its far plane), one per split: the debug view of the maps.
+    pub fn read_shadow_maps(&self, gpu: &Gpu) -> Result<Vec<Image>, RenderError> {
+        let Some(m) = &self.maps else { return Ok(Vec::new()) };
+        if !gpu
+            .adapter
+            .get_downlevel_capabilities()
+            .flags
+            .contains(wgpu::DownlevelFlags::DEPTH_TEXTURE_AND_BUFFER_COPIES)
+        {
+            return Err(RenderError::Device(format!(
+                "{} cannot copy depth textures, so the shadow maps cannot be shown; try WGPU_BACKEND=vulkan",
+                gpu.summary
+            )));
+        }
+        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        let copies: Vec<_> =
+            (0..m.layers).map(|l| readback::copy(gpu, &mut enc, &m.texture, l, (m.size, m.size), 4)).collect();
+        gpu.queue.submit([enc.finish()]);
+        copies
+            .into_iter()
+            .map(|c| {
+                let bytes = c.read(gpu)?;
+                let rgba = bytes
+                    .chunks_exact(4)
+                    .flat_map(|b| {
+                        let v = ((1.0 - f32::from_le_bytes([b[0], b[1], b[2], b[3]]).clamp(0.0, 1.0)) * 255.0) as u8;
+                        [v, v, v, 255]
+                    })
+                    .collect();
+                Ok(Image { width: m.size, height: m.size, rgba })
+            })
+            .collect()
+    }
+
+    /// Draws `scene` (uploaded as `gs`) with `s` and reads the image (and the AOVs) back.
+    pub fn render(&mut self, gpu: &Gpu, gs: &GpuScene, scene: &Scene, s: &FrameSettings) -> Result<Frame, RenderError> {
         let d = &gpu.device;
         let max = d.limits().max_texture_dimension_2d;
         if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
             return Err(RenderError::Size(format!("{}×{} (the device allows 1…{max} a side)", s.width, s.height)));
         }
+        let oom_scope = d.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation_scope = d.push_error_scope(wgpu::ErrorFilter::Validation);
+        let result = self.record(gpu, gs, scene, s);
+        let validation = pollster::block_on(validation_scope.pop());
+        let oom = pollster::block_on(oom_scope.pop());
+        if let Some(e) = oom {
+            return Err(RenderError::Device(format!("out of GPU memory: {e}")));
+        }
+        if let Some(e) = validation {
+            return Err(RenderError::Device(e.to_string()));
+        }
+        result
+    }
+
+    fn record(&mut self, gpu: &Gpu, gs: &GpuScene, scene: &Scene, s: &FrameSettings) -> Result<Frame, RenderError> {
+        let d = &gpu.device;
         let aspect = s.width as f64 / s.height as f64;
         let vp = s.camera.view_proj(aspect);
         let e = s.camera.eye.as_vec3();
+        let to_light = DVec3::from_array(s.light.direction.map(f64::from));
+        let mut shadows = s.shadows;
+        shadows.map_size = shadows.map_size.clamp(16, d.limits().max_texture_dimension_2d);
+        let lit = s.light.directional.iter().any(|c| *c > 0.0);
+        let plan = if lit { shadow::plan(&s.camera, aspect, &scene.mesh.bounds, to_light, &shadows) } else { None };
+        let layers = plan.as_ref().map_or(1, |p| p.splits.len().max(1) as u32);
+        let size = if plan.is_some() { shadows.map_size } else { 1 };
+        if self.maps.as_ref().is_none_or(|m| m.size != size || m.layers != layers) {
+            self.maps = Some(self.shadow_pass.maps(gpu, size, layers));
+        }
+        let Some(maps) = self.maps.as_ref() else { return Err(RenderError::Device("no shadow maps".into())) };
+
         let u = FrameUniform {
             view_proj: vp.to_cols_array_2d(),
             eye: [e.x, e.y, e.z, 1.0],
@@ -209,22 +253,31 @@ impl Renderer {
             ambient: [s.light.ambient[0], s.light.ambient[1], s.light.ambient[2], 0.0],
             factors: [s.light.specular, s.light.emissive, s.normal_maps as u8 as f32, 0.0],
         };
-        use wgpu::util::DeviceExt;
-        let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("frame"),
-            contents: bytemuck::bytes_of(&u),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
+        let su = shadow_uniform(&s.camera, plan.as_ref(), &shadows, &s.light, size);
+        let buffer = |label, contents: &[u8]| {
+            d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents,
+                usage: wgpu::BufferUsages::UNIFORM,
+            })
+        };
+        let (ubuf, sbuf) = (buffer("frame", bytemuck::bytes_of(&u)), buffer("shadow", bytemuck::bytes_of(&su)));
         let frame_bg = d.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame"),
-            layout: &self.frame_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() }],
+            layout: &self.main.frame_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: sbuf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&maps.array_view) },
+                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&self.compare_sampler) },
+                wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::TextureView(&maps.array_view) },
+            ],
         });
-        let size = wgpu::Extent3d { width: s.width, height: s.height, depth_or_array_layers: 1 };
+        let size2 = wgpu::Extent3d { width: s.width, height: s.height, depth_or_array_layers: 1 };
         let target = |samples: u32, format, usage| {
             d.create_texture(&wgpu::TextureDescriptor {
                 label: None,
-                size,
+                size: size2,
                 mip_level_count: 1,
                 sample_count: samples,
                 dimension: wgpu::TextureDimension::D2,
@@ -233,9 +286,10 @@ impl Renderer {
                 view_formats: &[],
             })
         };
+        let samples = self.main.samples;
         let resolved = target(1, COLOR, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
-        let msaa = (self.samples > 1).then(|| target(self.samples, COLOR, wgpu::TextureUsages::RENDER_ATTACHMENT));
-        let depth = target(self.samples, DEPTH, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let msaa = (samples > 1).then(|| target(samples, COLOR, wgpu::TextureUsages::RENDER_ATTACHMENT));
+        let depth = target(samples, DEPTH, wgpu::TextureUsages::RENDER_ATTACHMENT);
         let resolved_view = resolved.create_view(&Default::default());
         let msaa_view = msaa.as_ref().map(|t| t.create_view(&Default::default()));
         let depth_view = depth.create_view(&Default::default());
@@ -266,27 +320,24 @@ impl Renderer {
         blended.sort_by(|a, b| b.1.total_cmp(&a.1));
 
         let mut enc = d.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        if let Some(p) = &plan {
+            self.shadow_pass.prepare(gpu, maps, p);
+            stats.shadow = self.shadow_pass.draw(&mut enc, maps, gs, scene, p, s.culling);
+        }
         {
             let bg = s.background;
             let (view, resolve) = match &msaa_view {
                 Some(v) => (v, Some(&resolved_view)),
                 None => (&resolved_view, None),
             };
+            let clear = wgpu::Color { r: bg[0] as f64, g: bg[1] as f64, b: bg[2] as f64, a: 1.0 };
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("main"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                     view,
                     depth_slice: None,
                     resolve_target: resolve,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color {
-                            r: bg[0] as f64,
-                            g: bg[1] as f64,
-                            b: bg[2] as f64,
-                            a: 1.0,
-                        }),
-                        store: wgpu::StoreOp::Store,
-                    },
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &depth_view,
@@ -297,87 +348,131 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_bind_group(0, &frame_bg, &[]);
-            pass.set_vertex_buffer(0, gs.vertices.slice(..));
-            pass.set_vertex_buffer(1, gs.tangents.slice(..));
-            pass.set_index_buffer(gs.indices.slice(..), wgpu::IndexFormat::Uint32);
+            bind_scene(&mut pass, &frame_bg, gs);
             let mut draw = |gi: usize, blend: bool| {
                 let g = &scene.mesh.groups[gi];
                 let m = &gs.materials[g.material];
-                let p = &self.pipelines[(!m.two_sided) as usize ^ 1 | if blend { 2 } else { 0 }];
-                pass.set_pipeline(p);
+                pass.set_pipeline(&self.main.color[m.two_sided as usize | if blend { 2 } else { 0 }]);
                 pass.set_bind_group(1, &m.bind_group, &[]);
                 let r = g.index_range();
                 pass.draw_indexed(r.start as u32..r.end as u32, 0, 0..1);
                 stats.groups_drawn += 1;
                 stats.triangles += g.triangles as u64;
             };
-            for gi in opaque {
+            for &gi in &opaque {
                 draw(gi, false);
             }
-            for (gi, _) in blended {
+            for &(gi, _) in &blended {
                 draw(gi, true);
             }
         }
-        let row = (s.width * 4).div_ceil(256) * 256;
-        let out = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: row as u64 * s.height as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
+        let image_copy = readback::copy(gpu, &mut enc, &resolved, 0, (s.width, s.height), 4);
+        let aov_copies = s.aovs.then(|| {
+            let textures: Vec<wgpu::Texture> = AOV_FORMATS
+                .iter()
+                .map(|&f| target(1, f, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC))
+                .collect();
+            let views: Vec<wgpu::TextureView> = textures.iter().map(|t| t.create_view(&Default::default())).collect();
+            let aov_depth = target(1, DEPTH, wgpu::TextureUsages::RENDER_ATTACHMENT);
+            let aov_depth_view = aov_depth.create_view(&Default::default());
+            {
+                // Sky pixels keep the cleared zeros (no surface has a view depth of 0).
+                let sky = wgpu::Color::TRANSPARENT;
+                let attachments: Vec<Option<wgpu::RenderPassColorAttachment>> = views
+                    .iter()
+                    .map(|v| {
+                        Some(wgpu::RenderPassColorAttachment {
+                            view: v,
+                            depth_slice: None,
+                            resolve_target: None,
+                            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(sky), store: wgpu::StoreOp::Store },
+                        })
+                    })
+                    .collect();
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("aov"),
+                    color_attachments: &attachments,
+                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                        view: &aov_depth_view,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(0.0),
+                            store: wgpu::StoreOp::Discard,
+                        }),
+                        stencil_ops: None,
+                    }),
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                bind_scene(&mut pass, &frame_bg, gs);
+                // The first opaque surface; blended groups (glass, fading objects) are left out.
+                for &gi in &opaque {
+                    let g = &scene.mesh.groups[gi];
+                    let m = &gs.materials[g.material];
+                    pass.set_pipeline(&self.main.aov[m.two_sided as usize]);
+                    pass.set_bind_group(1, &m.bind_group, &[]);
+                    let r = g.index_range();
+                    pass.draw_indexed(r.start as u32..r.end as u32, 0, 0..1);
+                }
+            }
+            std::array::from_fn::<_, 2, _>(|k| readback::copy(gpu, &mut enc, &textures[k], 0, (s.width, s.height), 16))
         });
-        enc.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &resolved,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &out,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(row),
-                    rows_per_image: Some(s.height),
-                },
-            },
-            size,
-        );
         gpu.queue.submit([enc.finish()]);
-        let slice = out.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        d.poll(wgpu::PollType::Wait { submission_index: None, timeout: None })
-            .map_err(|e| RenderError::Device(e.to_string()))?;
-        rx.recv().map_err(|e| RenderError::Device(e.to_string()))?.map_err(|e| RenderError::Device(e.to_string()))?;
-        let data = slice.get_mapped_range().map_err(|e| RenderError::Device(e.to_string()))?;
-        let mut rgba = Vec::with_capacity((s.width * s.height * 4) as usize);
-        for y in 0..s.height as usize {
-            let start = y * row as usize;
-            rgba.extend_from_slice(&data[start..start + s.width as usize * 4]);
-        }
-        drop(data);
-        out.unmap();
-        Ok((Image { width: s.width, height: s.height, rgba }, stats))
+        let rgba = image_copy.read(gpu)?;
+        let aovs = match aov_copies {
+            Some(copies) => {
+                let [a, b] = copies;
+                Some(Aovs::from_targets(s.width, s.height, &a.read(gpu)?, &b.read(gpu)?))
+            }
+            None => None,
+        };
+        Ok(Frame { image: Image { width: s.width, height: s.height, rgba }, aovs, stats, shadow_plan: plan })
     }
 }
 
-/// The six planes (a, b, c, d with a·x + b·y + c·z + d ≥ 0 inside) of a [0, 1]-depth clip space
-/// (Gribb & Hartmann 2001).
-fn frustum_planes(m: &Mat4) -> [Vec4; 6] {
-    let r = [m.row(0), m.row(1), m.row(2), m.row(3)];
-    [r[3] + r[0], r[3] - r[0], r[3] + r[1], r[3] - r[1], r[2], r[3] - r[2]]
+fn bind_scene<'a>(pass: &mut wgpu::RenderPass<'a>, frame_bg: &'a wgpu::BindGroup, gs: &'a GpuScene) {
+    pass.set_bind_group(0, frame_bg, &[]);
+    pass.set_vertex_buffer(0, gs.vertices.slice(..));
+    pass.set_vertex_buffer(1, gs.tangents.slice(..));
+    pass.set_index_buffer(gs.indices.slice(..), wgpu::IndexFormat::Uint32);
 }
 
-/// True when the box lies entirely outside one of the planes.
-fn outside(planes: &[Vec4; 6], min: [f32; 3], max: [f32; 3]) -> bool {
-    planes.iter().any(|p| {
-        // The box corner farthest along the plane normal.
-        let x = if p.x >= 0.0 { max[0] } else { min[0] };
-        let y = if p.y >= 0.0 { max[1] } else { min[1] };
-        let z = if p.z >= 0.0 { max[2] } else { min[2] };
-        p.x * x + p.y * y + p.z * z + p.w < 0.0
-    })
+/// The shadow uniform of a frame (all zero splits when there are no shadows).
+fn shadow_uniform(
+    cam: &Camera,
+    plan: Option<&ShadowPlan>,
+    s: &ShadowSettings,
+    light: &FrameLight,
+    size: u32,
+) -> ShadowUniform {
+    let dir = cam.direction().as_vec3();
+    let e = cam.eye.as_vec3();
+    let mut u = ShadowUniform {
+        light_vp: [[[0.0; 4]; 4]; 4],
+        split_far: [0.0; 4],
+        texel_m: [1.0; 4],
+        depth_m: [1.0; 4],
+        params: [0.0, 0.0, 0.0, size as f32],
+        params2: [s.show_splits as u8 as f32, s.blend_band, 0.0, s.pcf_radius],
+        view_dir: [dir.x, dir.y, dir.z, 0.0],
+        eye: [e.x, e.y, e.z, 1.0],
+        to_light: [light.direction[0], light.direction[1], light.direction[2], 0.0],
+    };
+    let Some(p) = plan else { return u };
+    for (k, sp) in p.splits.iter().enumerate().take(4) {
+        u.split_far[k] = sp.far.min(f32::MAX as f64) as f32;
+        if let Some(c) = sp.crop {
+            u.light_vp[k] = c.matrix.as_mat4().to_cols_array_2d();
+            u.texel_m[k] = c.texel_m as f32;
+            u.depth_m[k] = c.depth_range_m as f32;
+        } else {
+            // No receiver in this split: a matrix that sends everything outside the map (lit).
+            u.light_vp[k] = Mat4::from_translation(glam::Vec3::new(10.0, 10.0, 0.0)).to_cols_array_2d();
+        }
+    }
+    u.params[0] = p.splits.len().min(4) as f32;
+    u.params[1] = s.filter.shader_id();
+    u.params[2] = light.angular_radius.tan();
+    u.params2[2] = p.fade_at_end as u8 as f32;
+    u
 }

@@ -7,6 +7,7 @@ use render::camera::Camera;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameLight, FrameSettings, Image, Renderer};
+use render::shadow::ShadowSettings;
 use scene::{load_scene, LoadOptions, Scene, SceneSource};
 use std::path::PathBuf;
 
@@ -83,7 +84,7 @@ fn goseck_overview_matches_the_reference() {
     let src = scene::discover::resolve_scene_arg(None).unwrap_or_else(|e| panic!("{e}"));
     let sc = load_scene(src, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
-    let r = Renderer::new(&gpu, &gs, 1);
+    let mut r = Renderer::new(&gpu, &gs, 1);
     // From 80 m south-south-west, 35 m up, looking at the circle; a low Sun in the south-east.
     let sun_dir = {
         let (az, alt) = (135f64.to_radians(), 20f64.to_radians());
@@ -100,19 +101,22 @@ fn goseck_overview_matches_the_reference() {
         },
         width: 192,
         height: 108,
-        samples: 1,
         light: FrameLight {
             direction: sun_dir,
             directional: [0.6, 0.55, 0.45],
             ambient: [0.3; 3],
             specular: 0.5,
             emissive: 0.0,
+            angular_radius: 0.2666f32.to_radians(),
         },
         background: [0.3, 0.5, 0.85],
         normal_maps: true,
         culling: true,
+        shadows: ShadowSettings::default(),
+        aovs: false,
     };
-    let (img, stats) = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+    let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+    let (img, stats) = (f.image, f.stats);
     assert_eq!(stats.groups_drawn, 4);
     check("goseck_overview", &img);
 }
@@ -139,25 +143,28 @@ fn lit_quad_has_the_colour_worked_out_by_hand() {
     let sc = load_model(d.path(), "q.obj");
     let gpu = gpu();
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
-    let r = Renderer::new(&gpu, &gs, 1);
+    let mut r = Renderer::new(&gpu, &gs, 1);
     let (s, c) = 60f32.to_radians().sin_cos();
     let settings = FrameSettings {
         camera: Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
         width: 32,
         height: 32,
-        samples: 1,
         light: FrameLight {
             direction: [s, -c, 0.0],
             directional: [1.0; 3],
             ambient: [0.1; 3],
             specular: 0.0,
             emissive: 0.0,
+            angular_radius: 0.0,
         },
         background: [0.0; 3],
         normal_maps: true,
         culling: true,
+        shadows: ShadowSettings::default(),
+        aovs: false,
     };
-    let (img, _) = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+    let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+    let (img, _) = (f.image, f.stats);
     let px = &img.rgba[(16 * 32 + 16) * 4..(16 * 32 + 16) * 4 + 4];
     let want = [0.8f32, 0.4, 0.2].map(|k| srgb(k * 0.1 + k * 0.5));
     for ch in 0..3 {
@@ -175,7 +182,8 @@ fn lit_quad_has_the_colour_worked_out_by_hand() {
         },
         ..settings
     };
-    let (img, _) = r.render(&gpu, &gs, &sc, &behind).unwrap_or_else(|e| panic!("{e}"));
+    let f = r.render(&gpu, &gs, &sc, &behind).unwrap_or_else(|e| panic!("{e}"));
+    let (img, _) = (f.image, f.stats);
     assert_eq!(&img.rgba[(16 * 32 + 16) * 4..(16 * 32 + 16) * 4 + 3], &[0, 0, 0], "the back face is culled");
 }
 
@@ -210,12 +218,11 @@ fn alpha_tested_fence_and_transparent_pane() {
     assert!(sc.warnings.is_empty(), "{:?}", sc.warnings.to_strings());
     let gpu = gpu();
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
-    let r = Renderer::new(&gpu, &gs, 1);
+    let mut r = Renderer::new(&gpu, &gs, 1);
     let settings = FrameSettings {
         camera: Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 90.0, near: 0.3, far: 100.0 },
         width: 128,
         height: 64,
-        samples: 1,
         // Ambient only: every surface shows exactly its Ka (no shading to reason about).
         light: FrameLight {
             direction: [0.0, 0.0, 1.0],
@@ -223,12 +230,16 @@ fn alpha_tested_fence_and_transparent_pane() {
             ambient: [1.0; 3],
             specular: 0.0,
             emissive: 0.0,
+            angular_radius: 0.0,
         },
         background: [0.0; 3],
         normal_maps: true,
         culling: true,
+        shadows: ShadowSettings::default(),
+        aovs: false,
     };
-    let (img, _) = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+    let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+    let (img, _) = (f.image, f.stats);
     let at = |x: u32, y: u32| {
         let i = ((y * img.width + x) * 4) as usize;
         [img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]]

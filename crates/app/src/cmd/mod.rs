@@ -3,6 +3,7 @@
 pub mod events;
 pub mod info;
 pub mod list;
+pub mod output;
 pub mod place;
 pub mod render;
 pub mod sky;

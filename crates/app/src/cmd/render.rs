@@ -1,8 +1,11 @@
 //! `scenery3d render`: the scene as the camera sees it at an instant, written as PNG (sRGB)
 //! with every parameter in the file's text chunks so a figure can be reproduced.
 
+use super::output::{write_exr, write_png};
 use super::place::{instant_at, InstantArgs, ModelArgs};
 use anyhow::{anyhow, bail, Context, Result};
+use astro::ephem::Body;
+use astro::light::LightSource;
 use astro::sky::{sky_at, SkyOptions};
 use astro::time::format_utc;
 use astro::topocentric::Observer;
@@ -10,7 +13,8 @@ use glam::DVec3;
 use render::camera::Camera;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
-use render::offscreen::{FrameLight, FrameSettings, Image, Renderer};
+use render::offscreen::{FrameLight, FrameSettings, FrameStats, Renderer};
+use render::shadow::{ShadowFilter, ShadowSettings};
 use scene::discover::resolve_scene_arg;
 use scene::{load_scene, LoadOptions, Scene};
 use std::path::{Path, PathBuf};
@@ -57,8 +61,77 @@ pub struct RenderArgs {
     /// Switch frustum culling off (for measurements).
     #[arg(long)]
     pub no_culling: bool,
+    /// AOVs to write beside the PNG as 32-bit float OpenEXR `OUT.<aov>.exr`: a comma list of
+    /// depth, position, normal, albedo, shadow.
+    #[arg(long, value_delimiter = ',')]
+    pub aov: Vec<String>,
+    #[command(flatten)]
+    pub shadows: ShadowArgs,
     #[command(flatten)]
     pub model: ModelArgs,
+}
+
+/// The shadow options of `render` (and the viewer).
+#[derive(Debug, Clone, clap::Args)]
+pub struct ShadowArgs {
+    /// Switch shadows off.
+    #[arg(long)]
+    pub no_shadows: bool,
+    /// Cascades of the shadow map, 1 to 4.
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=4))]
+    pub shadow_splits: u32,
+    /// Side of each shadow map in texels, 256 to 8192 (capped by the device).
+    #[arg(long, default_value_t = 2048, value_parser = clap::value_parser!(u32).range(256..=8192))]
+    pub shadow_size: u32,
+    /// Shadow filter: hard, pcf (hardware 2×2), poisson16, poisson64, or pcss (soft shadows from
+    /// the light's true angular size).
+    #[arg(long, default_value = "pcss", value_parser = ["hard", "pcf", "poisson16", "poisson64", "pcss"])]
+    pub shadow_filter: String,
+    /// One shadow map over the whole scene instead of maps focused on what the camera sees
+    /// (the unfocused baseline of the thesis; --shadow-splits is then ignored).
+    #[arg(long)]
+    pub no_shadow_focus: bool,
+    /// Shadows end at this distance from the eye, metres (default: the scene's shadowDistance).
+    #[arg(long)]
+    pub shadow_distance: Option<f64>,
+    /// Split weight λ of the practical split scheme, 0 (uniform) to 1 (logarithmic) (default:
+    /// the scene's shadowSplitWeight or Stellarium's heuristic).
+    #[arg(long)]
+    pub shadow_split_weight: Option<f64>,
+    /// Debug views: `splits` tints the picture by the cascade each pixel reads; `maps` also
+    /// writes each shadow map as `OUT.shadowmapN.png`.
+    #[arg(long, value_parser = ["splits", "maps"])]
+    pub shadow_debug: Option<String>,
+}
+
+impl ShadowArgs {
+    /// The renderer's settings for scene `sc`.
+    pub fn settings(&self, sc: &Scene) -> Result<ShadowSettings> {
+        let filter = ShadowFilter::ALL
+            .iter()
+            .find(|(n, _)| *n == self.shadow_filter)
+            .map(|(_, f)| *f)
+            .ok_or_else(|| anyhow!("--shadow-filter `{}`: unknown", self.shadow_filter))?;
+        if let Some(d) = self.shadow_distance.filter(|d| !(d.is_finite() && *d >= 0.0)) {
+            bail!("--shadow-distance {d}: expected a distance of 0 m or more");
+        }
+        if let Some(w) = self.shadow_split_weight.filter(|w| !(0.0..=1.0).contains(w)) {
+            bail!("--shadow-split-weight {w}: expected a number from 0 to 1");
+        }
+        let b = &sc.mesh.bounds;
+        let max_xy = if b.is_empty() { 0.0 } else { (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]) as f64 };
+        Ok(ShadowSettings {
+            enabled: !self.no_shadows,
+            splits: self.shadow_splits,
+            map_size: self.shadow_size,
+            filter,
+            focus: !self.no_shadow_focus,
+            distance: self.shadow_distance.unwrap_or(sc.info.shadow_distance),
+            split_weight: self.shadow_split_weight.unwrap_or_else(|| sc.info.split_weight_for_bounds(max_xy)),
+            show_splits: self.shadow_debug.is_some(),
+            ..ShadowSettings::default()
+        })
+    }
 }
 
 /// A duration like `30s`, `10m`, `1.5h`, `2d`, in days.
@@ -155,28 +228,6 @@ pub fn background(sun_alt_deg: f64) -> [f32; 3] {
     [0, 1, 2].map(|i| night[i] + (day[i] - night[i]) * t)
 }
 
-/// Writes `img` as PNG with `text` chunks, atomically (a temporary file, then a rename).
-pub fn write_png(path: &Path, img: &Image, text: &[(&str, String)]) -> Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(".{}.tmp", path.file_name().map(|n| n.to_string_lossy()).unwrap_or_default()));
-    {
-        let f = std::fs::File::create(&tmp).with_context(|| format!("{}", tmp.display()))?;
-        let mut enc = png::Encoder::new(std::io::BufWriter::new(f), img.width, img.height);
-        enc.set_color(png::ColorType::Rgba);
-        enc.set_depth(png::BitDepth::Eight);
-        enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-        for (k, v) in text {
-            enc.add_itxt_chunk(k.to_string(), v.clone())
-                .with_context(|| format!("{}: text chunk {k}", path.display()))?;
-        }
-        let mut w = enc.write_header().with_context(|| format!("{}", path.display()))?;
-        w.write_image_data(&img.rgba).with_context(|| format!("{}", path.display()))?;
-        w.finish().with_context(|| format!("{}", path.display()))?;
-    }
-    std::fs::rename(&tmp, path).with_context(|| format!("{}", path.display()))?;
-    Ok(())
-}
-
 pub fn run(a: RenderArgs) -> Result<()> {
     let t0 = std::time::Instant::now();
     let (w, h) = parse_size(&a.size)?;
@@ -213,18 +264,26 @@ pub fn run(a: RenderArgs) -> Result<()> {
     let (cam, cam_desc) = camera(&a, &sc)?;
     let gpu = Gpu::open(a.adapter.as_deref())?;
     eprintln!("adapter: {}", gpu.summary);
-    let gs = GpuScene::upload(&gpu, &sc, times[0]);
+    for name in &a.aov {
+        if !render::aov::NAMES.contains(&name.as_str()) {
+            bail!("--aov `{name}`: expected a comma list of {}", render::aov::NAMES.join(", "));
+        }
+    }
+    let shadows = a.shadows.settings(&sc)?;
+    let mut gs = GpuScene::upload(&gpu, &sc, times[0]);
     for t in &gs.downscaled {
         eprintln!("warning: {t}: larger than the device allows; scaled down");
     }
     let samples = a.samples.unwrap_or(if gpu.summary.device_type == "Cpu" { 1 } else { 4 });
-    let renderer = Renderer::new(&gpu, &gs, samples);
+    let mut renderer = Renderer::new(&gpu, &gs, samples);
     let series = times.len() > 1;
     let bar = series.then(|| indicatif::ProgressBar::new(times.len() as u64));
     let mut last = (a.out.clone(), Default::default());
     for (k, &jd_ut) in times.iter().enumerate() {
         let out = if series { numbered(&a.out, k) } else { a.out.clone() };
-        let stats = frame(&a, &sc, &gpu, &gs, &renderer, &obs, jd_ut, cam, &cam_desc, (w, h, samples), &out)?;
+        gs.set_time(&gpu, &sc, jd_ut);
+        let view = View { cam, cam_desc: &cam_desc, size: (w, h, samples), shadows };
+        let stats = frame(&a, &sc, &gpu, &gs, &mut renderer, &obs, jd_ut, &view, &out)?;
         last = (out, stats);
         if let Some(b) = &bar {
             b.inc(1);
@@ -233,9 +292,9 @@ pub fn run(a: RenderArgs) -> Result<()> {
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    let (out, stats): (PathBuf, render::offscreen::FrameStats) = last;
+    let (out, stats): (PathBuf, FrameStats) = last;
     eprintln!(
-        "wrote {}{} ({}×{}; {} groups drawn, {} culled, {} triangles) in {:.0} ms",
+        "wrote {}{} ({}×{}; {} groups drawn, {} culled, {} triangles; shadows: {} maps, {} casters drawn, {} culled) in {:.0} ms",
         if series { format!("{} frames, the last ", times.len()) } else { String::new() },
         out.display(),
         w,
@@ -243,6 +302,9 @@ pub fn run(a: RenderArgs) -> Result<()> {
         stats.groups_drawn,
         stats.groups_culled,
         stats.triangles,
+        stats.shadow.splits,
+        stats.shadow.casters_drawn,
+        stats.shadow.casters_culled,
         t0.elapsed().as_secs_f64() * 1000.0
     );
     Ok(())
@@ -262,27 +324,34 @@ fn frame(
     sc: &Scene,
     gpu: &Gpu,
     gs: &GpuScene,
-    renderer: &Renderer,
+    renderer: &mut Renderer,
     obs: &Observer,
     jd_ut: f64,
-    cam: Camera,
-    cam_desc: &str,
-    size: (u32, u32, u32),
+    view: &View,
     out: &Path,
-) -> Result<render::offscreen::FrameStats> {
+) -> Result<FrameStats> {
+    let (cam, cam_desc, size) = (view.cam, view.cam_desc, view.size);
     let sky = sky_at(obs, jd_ut, &SkyOptions { atmosphere: a.model.atmosphere(), delta_t: a.model.delta_t() })?;
     let sun_alt = sky.bodies[0].altitude.to_degrees();
+    let diameter = match sky.light.source {
+        LightSource::Sun => diameter_of(&sky, Body::Sun),
+        LightSource::Moon => diameter_of(&sky, Body::Moon),
+        // Venus is a point (under 1′): its shadows stay sharp.
+        LightSource::Venus | LightSource::None => 0.0,
+    };
     let settings = FrameSettings {
         camera: cam,
         width: size.0,
         height: size.1,
-        samples: size.2,
-        light: FrameLight::from_astro(&sky.light),
+        light: FrameLight::from_astro(&sky.light, diameter),
         background: background(sun_alt),
         normal_maps: !a.no_normal_maps,
         culling: !a.no_culling,
+        shadows: view.shadows,
+        aovs: !a.aov.is_empty(),
     };
-    let (img, stats) = renderer.render(gpu, gs, sc, &settings)?;
+    let f = renderer.render(gpu, gs, sc, &settings)?;
+    let (img, stats) = (&f.image, f.stats);
     let l = &sky.light;
     let text = [
         ("Software", format!("scenery3d {}", env!("CARGO_PKG_VERSION"))),
@@ -317,17 +386,65 @@ fn frame(
         (
             "scenery3d:options",
             format!(
-                "size {}x{}, samples {}, normal maps {}, culling {}, refraction {}",
+                "size {}x{}, samples {}, normal maps {}, culling {}, shadows {}, refraction {}",
                 size.0,
                 size.1,
                 size.2,
                 !a.no_normal_maps,
                 !a.no_culling,
+                shadow_description(&view.shadows, diameter),
                 if a.model.no_refraction { "off".to_string() } else { format!("{} hPa {} °C", a.model.pressure, a.model.temperature) }
             ),
         ),
         ("scenery3d:adapter", gpu.summary.to_string()),
     ];
-    write_png(out, &img, &text)?;
+    write_png(out, img, &text)?;
+    if let Some(aovs) = &f.aovs {
+        for name in &a.aov {
+            let Some((channels, values)) = aovs.channel(name) else { continue };
+            write_exr(&beside(out, &format!("{name}.exr")), img.width, img.height, channels, &values)?;
+        }
+    }
+    if view.shadows.enabled && a.shadows.shadow_debug.as_deref() == Some("maps") {
+        for (k, m) in renderer.read_shadow_maps(gpu)?.iter().enumerate() {
+            write_png(&beside(out, &format!("shadowmap{k}.png")), m, &text)?;
+        }
+    }
     Ok(stats)
+}
+
+/// The apparent angular diameter of `body`, radians.
+fn diameter_of(sky: &astro::sky::Sky, body: Body) -> f64 {
+    sky.bodies.iter().find(|b| b.apparent.body == body).map_or(0.0, |b| b.illumination.angular_diameter)
+}
+
+/// What one frame is drawn with, besides the time.
+struct View<'a> {
+    cam: Camera,
+    cam_desc: &'a str,
+    size: (u32, u32, u32),
+    shadows: ShadowSettings,
+}
+
+/// `out` with its extension replaced by `suffix` (`render.png` → `render.depth.exr`).
+fn beside(out: &Path, suffix: &str) -> PathBuf {
+    let stem = out.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "render".into());
+    out.with_file_name(format!("{stem}.{suffix}"))
+}
+
+/// The shadow options as written into the PNG.
+fn shadow_description(s: &ShadowSettings, diameter: f64) -> String {
+    if !s.enabled {
+        return "off".into();
+    }
+    format!(
+        "{} (focused {}, {} splits, {} texels, λ {:.2}, distance {} m, light diameter {:.4}°)",
+        s.filter.name(),
+        s.focus,
+        if s.focus { s.splits } else { 1 },
+        s.map_size,
+        s.split_weight,
+        s.distance,
+        diameter.to_degrees()
+    )
 }

@@ -1,0 +1,162 @@
+//! The pipelines of the main pass (colour, four variants: culled or two-sided × opaque or
+//! blended) and of the AOV pass (culled or two-sided), and the layout of their per-frame bind
+//! group: the frame uniform, the shadow uniform, the shadow maps and their comparison sampler.
+
+use crate::device::Gpu;
+
+/// Colour target of the main pass (linear values, stored as sRGB).
+pub const COLOR: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// Reversed-Z depth buffer.
+pub const DEPTH: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// AOV targets, as bits in unsigned integers (float targets are not renderable everywhere,
+/// e.g. on Mesa's llvmpipe through GL): the world position x, y, z and view depth as 32-bit
+/// floats; the normal + shadow and the albedo + opacity as pairs of 16-bit floats (32 bytes a
+/// sample, WebGPU's limit).
+pub const AOV_FORMATS: [wgpu::TextureFormat; 2] = [wgpu::TextureFormat::Rgba32Uint, wgpu::TextureFormat::Rgba32Uint];
+
+/// The compiled main and AOV pipelines.
+pub struct MainPipelines {
+    /// Layout of bind group 0.
+    pub frame_layout: wgpu::BindGroupLayout,
+    /// Index = two-sided (1) | blended (2).
+    pub color: [wgpu::RenderPipeline; 4],
+    /// Index = two-sided (1).
+    pub aov: [wgpu::RenderPipeline; 2],
+    /// MSAA samples of `color`.
+    pub samples: u32,
+}
+
+/// The WGSL source of the main pass.
+fn source() -> String {
+    [
+        include_str!("shaders/material.wgsl"),
+        include_str!("shaders/shadow_sample.wgsl"),
+        include_str!("shaders/main.wgsl"),
+    ]
+    .join("\n")
+}
+
+impl MainPipelines {
+    /// Builds the pipelines for `samples` (1 or 4) and the scene's `material_layout`.
+    pub fn new(gpu: &Gpu, material_layout: &wgpu::BindGroupLayout, samples: u32) -> MainPipelines {
+        let d = &gpu.device;
+        let shader = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("main"),
+            source: wgpu::ShaderSource::Wgsl(source().into()),
+        });
+        let uniform = |binding, visibility| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let frame_layout = d.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame"),
+            entries: &[
+                uniform(0, wgpu::ShaderStages::VERTEX_FRAGMENT),
+                uniform(1, wgpu::ShaderStages::FRAGMENT),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Depth,
+                        view_dimension: wgpu::TextureViewDimension::D2Array,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 3,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 4,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2Array,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let layout = d.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("main"),
+            bind_group_layouts: &[Some(&frame_layout), Some(material_layout)],
+            immediate_size: 0,
+        });
+        let vattrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
+        let tattrs = wgpu::vertex_attr_array![3 => Float32x4];
+        let buffers = [
+            Some(wgpu::VertexBufferLayout {
+                array_stride: 32,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &vattrs,
+            }),
+            Some(wgpu::VertexBufferLayout {
+                array_stride: 16,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &tattrs,
+            }),
+        ];
+        let make = |two_sided: bool, blend: bool, aov: bool| {
+            let color_targets: Vec<Option<wgpu::ColorTargetState>> = if aov {
+                AOV_FORMATS
+                    .iter()
+                    .map(|&format| {
+                        Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })
+                    })
+                    .collect()
+            } else {
+                vec![Some(wgpu::ColorTargetState {
+                    format: COLOR,
+                    blend: if blend { Some(wgpu::BlendState::ALPHA_BLENDING) } else { None },
+                    write_mask: wgpu::ColorWrites::ALL,
+                })]
+            };
+            d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(if aov { "aov" } else { "main" }),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    front_face: wgpu::FrontFace::Ccw,
+                    cull_mode: if two_sided { None } else { Some(wgpu::Face::Back) },
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH,
+                    depth_write_enabled: Some(!blend),
+                    depth_compare: Some(wgpu::CompareFunction::Greater),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState { count: if aov { 1 } else { samples }, ..Default::default() },
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(if aov { "fs_aov" } else { "fs_main" }),
+                    compilation_options: Default::default(),
+                    targets: &color_targets,
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let color =
+            [make(false, false, false), make(true, false, false), make(false, true, false), make(true, true, false)];
+        let aov = [make(false, false, true), make(true, false, true)];
+        MainPipelines { frame_layout, color, aov, samples }
+    }
+}

@@ -1,0 +1,129 @@
+// The main pass: Stellarium Scenery3d's per-pixel lighting (ambient + one directional light,
+// Blinn–Phong highlight, emission), diffuse and emissive textures, tangent-space normal maps,
+// alpha testing, and the directional light's shadow. Inputs are linear; the target is sRGB, so
+// the output is linear too. `fs_aov` writes the arbitrary output variables of CONVENTIONS.md
+// from the same inputs.
+//
+// Prefixed at build time with material.wgsl and shadow_sample.wgsl.
+
+struct Frame {
+    view_proj: mat4x4<f32>,
+    eye: vec4<f32>,          // world position of the eye
+    light_dir: vec4<f32>,    // unit vector toward the light (world)
+    light: vec4<f32>,        // light colour × directional intensity
+    ambient: vec4<f32>,      // ambient intensity (rgb)
+    factors: vec4<f32>,      // x: specular factor, y: emissive factor, z: normal maps on (1/0)
+};
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+
+struct VsIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) uv: vec2<f32>,
+    @location(3) tangent: vec4<f32>,
+};
+
+struct VsOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) uv: vec2<f32>,
+    @location(3) tangent: vec4<f32>,
+};
+
+@vertex
+fn vs_main(v: VsIn) -> VsOut {
+    var o: VsOut;
+    o.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+    o.world = v.position;
+    o.normal = v.normal;
+    o.uv = image_uv(v.uv);
+    o.tangent = v.tangent;
+    return o;
+}
+
+// What the lighting of one fragment needs.
+struct Surface {
+    albedo: vec4<f32>,       // diffuse colour × map (linear) and opacity
+    geometric: vec3<f32>,    // interpolated normal, turned toward the viewer's side
+    shading: vec3<f32>,      // after the normal map
+};
+
+fn surface(i: VsOut, front: bool) -> Surface {
+    var s: Surface;
+    // As in Stellarium, the diffuse texture modulates the ambient and the diffuse terms.
+    s.albedo = material_diffuse(i.uv);
+    var n = normalize(i.normal);
+    if (!front) {
+        n = -n; // back faces of two-sided materials are lit from their own side
+    }
+    s.geometric = n;
+    if (mat.flags.y > 0.5 && frame.factors.z > 0.5) {
+        let t = normalize(i.tangent.xyz - n * dot(n, i.tangent.xyz));
+        let b = cross(n, t) * i.tangent.w;
+        let m = textureSample(tex_bump, samp, i.uv).xyz * 2.0 - 1.0;
+        n = normalize(t * m.x + b * m.y + n * m.z);
+    }
+    s.shading = n;
+    return s;
+}
+
+@fragment
+fn fs_main(i: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    let s = surface(i, front);
+    if (mat.flags.z > 0.5 && s.albedo.a < mat.flags.w) {
+        discard;
+    }
+    let n = s.shading;
+    let l = frame.light_dir.xyz;
+    let v = normalize(frame.eye.xyz - i.world);
+    let visible = shadow_visibility(i.world, s.geometric, i.clip.xy);
+    let diffuse = max(dot(n, l), 0.0) * visible;
+    var spec = 0.0;
+    if (mat.flags2.y > 0.5 && diffuse > 0.0) {
+        let h = normalize(l + v);
+        spec = pow(max(dot(n, h), 0.0), max(mat.ks.w, 1.0)) * visible;
+    }
+    var emit = mat.ke.rgb;
+    if (mat.flags2.x > 0.5) {
+        emit = emit * textureSample(tex_ke, samp, i.uv).rgb;
+    }
+    let tex = s.albedo.rgb;
+    var c = mat.ka.rgb * tex * frame.ambient.rgb
+        + mat.kd.rgb * tex * frame.light.rgb * diffuse
+        + mat.ks.rgb * frame.light.rgb * spec * frame.factors.x
+        + emit * frame.factors.y;
+    if (shadow.params2.x > 0.5) {
+        c = c * split_tint(i.world);
+    }
+    let out_alpha = select(1.0, s.albedo.a, mat.flags2.z > 0.5);
+    return vec4<f32>(c, out_alpha);
+}
+
+// The AOVs as bits: (x, y, z, view depth) as f32; (normal.xy, normal.z + shadow, albedo.rg,
+// albedo.b + opacity) as pairs of f16. A view depth of 0 (the cleared value) marks the sky.
+struct AovOut {
+    @location(0) position_depth: vec4<u32>,
+    @location(1) normal_albedo: vec4<u32>,
+};
+
+@fragment
+fn fs_aov(i: VsOut, @builtin(front_facing) front: bool) -> AovOut {
+    let s = surface(i, front);
+    if (mat.flags.z > 0.5 && s.albedo.a < mat.flags.w) {
+        discard;
+    }
+    var o: AovOut;
+    let depth = dot(i.world - frame.eye.xyz, shadow.view_dir.xyz);
+    o.position_depth = bitcast<vec4<u32>>(vec4<f32>(i.world, max(depth, 1e-30)));
+    let visible = shadow_visibility(i.world, s.geometric, i.clip.xy);
+    let albedo = mat.kd.rgb * s.albedo.rgb;
+    o.normal_albedo = vec4<u32>(
+        pack2x16float(s.shading.xy),
+        pack2x16float(vec2<f32>(s.shading.z, visible)),
+        pack2x16float(albedo.rg),
+        pack2x16float(vec2<f32>(albedo.b, s.albedo.a)),
+    );
+    return o;
+}
