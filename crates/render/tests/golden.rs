@@ -11,18 +11,8 @@ use render::shadow::ShadowSettings;
 use scene::{load_scene, LoadOptions, Scene, SceneSource};
 use std::path::PathBuf;
 
-fn gpu() -> Gpu {
-    match Gpu::open(None) {
-        Ok(g) => g,
-        Err(e) => panic!("no graphics adapter for the render tests ({e}); install Mesa (llvmpipe/lavapipe)"),
-    }
-}
-
-/// Loads a bare OBJ that a test wrote into `dir`.
-fn load_model(dir: &std::path::Path, name: &str) -> Scene {
-    let root = scene::source::SceneRoot::Dir(dir.to_path_buf());
-    load_scene(SceneSource::ModelFile(root, name.into()), &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"))
-}
+mod common;
+use common::{gpu, load_model};
 
 fn decode(path: &std::path::Path) -> Image {
     let f = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));

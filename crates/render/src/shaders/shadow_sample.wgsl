@@ -153,8 +153,9 @@ fn pcss(uv: vec2<f32>, layer: i32, z: f32, rot: mat2x2<f32>) -> f32 {
     let tan_r = shadow.params.z;
     let texel = shadow.texel_m[layer];
     let depth_m = shadow.depth_m[layer];
-    // Search disc: the penumbra a blocker at the light's near plane would make, at most 48 texels.
-    let search_m = min(z * depth_m * tan_r, 48.0 * texel);
+    // Search disc: the penumbra a blocker at the light's near plane would make (the near plane
+    // is the scene box's side toward the light, so this is bounded by the scene's height).
+    let search_m = z * depth_m * tan_r;
     let search = max(search_m / texel, 1.0) / size;
     var blockers = 0.0;
     var depth_sum = 0.0;
@@ -171,7 +172,7 @@ fn pcss(uv: vec2<f32>, layer: i32, z: f32, rot: mat2x2<f32>) -> f32 {
         return 1.0;
     }
     let delta_m = (z - depth_sum / blockers) * depth_m;
-    let radius_texels = clamp(delta_m * tan_r / texel, shadow.params2.w, 48.0);
+    let radius_texels = clamp(delta_m * tan_r / texel, shadow.params2.w, 1024.0);
     return poisson_pcf(uv, layer, z, radius_texels / size, 64, rot);
 }
 

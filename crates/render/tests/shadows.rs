@@ -1,0 +1,214 @@
+//! Shadows on the machine's adapter (llvmpipe or lavapipe in CI), measured through the
+//! `shadow` and `position` AOVs against answers worked out by hand from the geometry. Without
+//! an adapter these tests fail.
+
+use glam::DVec3;
+use render::camera::Camera;
+use render::gpu_scene::GpuScene;
+use render::offscreen::{Frame, FrameLight, FrameSettings, Renderer};
+use render::shadow::{ShadowFilter, ShadowSettings};
+use scene::Scene;
+
+mod common;
+use common::{gpu, load_model};
+
+/// The Sun's mean angular radius, radians (959.6″; Meeus, Astronomical Algorithms, ch. 55).
+const SUN_RADIUS: f32 = 959.63 / 3600.0 * std::f32::consts::PI / 180.0;
+
+fn light(direction: [f32; 3], angular_radius: f32) -> FrameLight {
+    FrameLight { direction, directional: [0.7; 3], ambient: [0.2; 3], specular: 0.0, emissive: 0.0, angular_radius }
+}
+
+fn render(sc: &Scene, camera: Camera, size: (u32, u32), light: FrameLight, shadows: ShadowSettings) -> Frame {
+    let gpu = gpu();
+    let gs = GpuScene::upload(&gpu, sc, 2_451_545.0);
+    let mut r = Renderer::new(&gpu, &gs, 1);
+    let s = FrameSettings {
+        camera,
+        width: size.0,
+        height: size.1,
+        light,
+        background: [0.3, 0.5, 0.85],
+        normal_maps: true,
+        culling: true,
+        shadows,
+        aovs: true,
+    };
+    r.render(&gpu, &gs, sc, &s).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Writes an OBJ into a temporary folder and loads it.
+fn scene_of(obj: &str) -> Scene {
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("s.mtl"), "newmtl m\nKd 0.8 0.8 0.8\nKa 0.8 0.8 0.8\nbBackface 1\n")
+        .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("s.obj"), format!("mtllib s.mtl\nusemtl m\n{obj}")).unwrap_or_else(|e| panic!("{e}"));
+    load_model(d.path(), "s.obj")
+}
+
+/// The visible share of a uniform disc cut by a straight edge at signed distance `c` from its
+/// centre (in units of its radius, the hidden side beyond `c`... here: the part with t > c
+/// visible): the circular-segment area (acos c − c·√(1 − c²)) / π.
+fn segment_fraction(c: f64) -> f64 {
+    let c = c.clamp(-1.0, 1.0);
+    (c.acos() - c * (1.0 - c * c).sqrt()) / std::f64::consts::PI
+}
+
+/// The cut `c` at which the visible share is `f`, by bisection.
+fn cut_for(f: f64) -> f64 {
+    let (mut lo, mut hi) = (-1.0, 1.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if segment_fraction(mid) > f {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// (world x, shadow) along the middle row of a frame, sorted by x.
+fn profile(f: &Frame) -> Vec<(f32, f32)> {
+    let a = f.aovs.as_ref().unwrap_or_else(|| panic!("no AOVs"));
+    let y = a.height / 2;
+    let mut v: Vec<(f32, f32)> = (0..a.width)
+        .filter_map(|x| {
+            let i = (y * a.width + x) as usize;
+            a.surface[i].map(|p| (p[0], a.normal_shadow[i][3]))
+        })
+        .collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+/// The first x (metres) where the profile reaches `level`.
+fn crossing(p: &[(f32, f32)], level: f32) -> f32 {
+    p.windows(2)
+        .find(|w| w[0].1 < level && w[1].1 >= level)
+        .map(|w| w[0].0 + (w[1].0 - w[0].0) * (level - w[0].1) / (w[1].1 - w[0].1).max(1e-6))
+        .unwrap_or_else(|| panic!("the profile never reaches {level}: {p:?}"))
+}
+
+#[test]
+fn penumbra_widens_by_the_suns_diameter_per_metre() {
+    // A roof at height h covers x < 0 over open ground; the Sun is at the zenith. Under the
+    // edge the ground sees a disc of angular radius r cut by a straight line, so the lit share
+    // at x is the segment fraction with c = −x / (h·tan r): 10 % → 90 % over 2·c₁₀·h·tan r, and
+    // 0 → 100 % over 2·h·tan r = 9.3 mm per metre of h. A camera 0.5 m above the ground looks
+    // straight down at the edge.
+    let c10 = cut_for(0.1);
+    let mut widths = Vec::new();
+    for h in [1.5f64, 6.0] {
+        let sc = scene_of(&format!(
+            "v -10 -10 0\nv 10 -10 0\nv 10 10 0\nv -10 10 0\nf 1 2 3 4\n\
+             v -10 -10 {h}\nv 0 -10 {h}\nv 0 10 {h}\nv -10 10 {h}\nf 5 8 7 6\n"
+        ));
+        let cam = Camera {
+            eye: DVec3::new(0.0, 0.0, 0.5),
+            azimuth_deg: 0.0,
+            altitude_deg: -89.999,
+            fov_deg: 22.6,
+            near: 0.05,
+            far: 100.0,
+        };
+        let settings = ShadowSettings { filter: ShadowFilter::Pcss, ..Default::default() };
+        let f = render(&sc, cam, (256, 64), light([0.0, 0.0, 1.0], SUN_RADIUS), settings);
+        let p = profile(&f);
+        assert!(p.first().is_some_and(|q| q.1 < 0.02), "deep under the roof is dark: {:?}", p.first());
+        assert!(p.last().is_some_and(|q| q.1 > 0.98), "beyond the edge is lit: {:?}", p.last());
+        let measured = (crossing(&p, 0.9) - crossing(&p, 0.1)) as f64;
+        let expected = 2.0 * c10 * h * (SUN_RADIUS as f64).tan();
+        assert!(
+            (measured / expected - 1.0).abs() < 0.15,
+            "h = {h} m: 10–90 % penumbra {:.1} mm, expected {:.1} mm",
+            measured * 1e3,
+            expected * 1e3
+        );
+        // The middle of the penumbra lies under the edge.
+        assert!(crossing(&p, 0.5).abs() < 0.15 * expected as f32, "50 % at x = {}", crossing(&p, 0.5));
+        eprintln!("h = {h} m: 10–90 % penumbra {:.2} mm (expected {:.2} mm)", measured * 1e3, expected * 1e3);
+        widths.push((h, measured / c10));
+    }
+    // Per metre of distance from the edge: the Sun's angular diameter, 9.3 mm.
+    let per_metre = (widths[1].1 - widths[0].1) / (widths[1].0 - widths[0].0);
+    assert!((per_metre * 1e3 - 9.305).abs() < 1.2, "{:.2} mm per metre", per_metre * 1e3);
+}
+
+#[test]
+fn venus_and_hard_filters_keep_shadows_sharp() {
+    // The same roof at 6 m lit by a point (Venus) through PCSS, and by the Sun through the
+    // nearest-texel filter: the 10–90 % edge stays within a few texels (≪ the Sun's 38 mm).
+    let sc = scene_of("v -10 -10 0\nv 10 -10 0\nv 10 10 0\nv -10 10 0\nf 1 2 3 4\nv -10 -10 6\nv 0 -10 6\nv 0 10 6\nv -10 10 6\nf 5 8 7 6\n");
+    let cam = Camera {
+        eye: DVec3::new(0.0, 0.0, 0.5),
+        azimuth_deg: 0.0,
+        altitude_deg: -89.999,
+        fov_deg: 22.6,
+        near: 0.05,
+        far: 100.0,
+    };
+    for (radius, filter) in [(0.0, ShadowFilter::Pcss), (SUN_RADIUS, ShadowFilter::Hard)] {
+        let f = render(
+            &sc,
+            cam,
+            (256, 64),
+            light([0.0, 0.0, 1.0], radius),
+            ShadowSettings { filter, ..Default::default() },
+        );
+        let p = profile(&f);
+        let w = crossing(&p, 0.9) - crossing(&p, 0.1);
+        eprintln!("{filter:?} radius {radius}: edge {:.2} mm", w * 1e3);
+        assert!(w < 0.004, "{filter:?}: edge {:.1} mm wide", w * 1e3);
+    }
+}
+
+/// Checks that a frame has finite AOVs with shadow in [0, 1] and is not black.
+fn sane(what: &str, f: &Frame) {
+    let a = f.aovs.as_ref().unwrap_or_else(|| panic!("no AOVs"));
+    for (s, ns) in a.surface.iter().zip(&a.normal_shadow) {
+        if let Some(p) = s {
+            assert!(p.iter().all(|x| x.is_finite()), "{what}: position {p:?}");
+            assert!((0.0..=1.0).contains(&ns[3]), "{what}: shadow {}", ns[3]);
+        }
+    }
+    let brightest = f.image.rgba.chunks(4).map(|p| p[0].max(p[1]).max(p[2])).max().unwrap_or(0);
+    assert!(brightest > 20, "{what}: a black frame");
+}
+
+#[test]
+fn awkward_lights_scenes_and_cameras_render_cleanly() {
+    let ground_and_post = "v -20 -20 0\nv 20 -20 0\nv 20 20 0\nv -20 20 0\nf 1 2 3 4\n\
+        v -0.5 -0.5 0\nv 0.5 -0.5 0\nv 0.5 0.5 0\nv -0.5 0.5 0\nv -0.5 -0.5 3\nv 0.5 -0.5 3\nv 0.5 0.5 3\nv -0.5 0.5 3\n\
+        f 5 6 10 9\nf 6 7 11 10\nf 7 8 12 11\nf 8 5 9 12\nf 9 10 11 12\n";
+    let cam = Camera {
+        eye: DVec3::new(-8.0, -8.0, 4.0),
+        azimuth_deg: 45.0,
+        altitude_deg: -20.0,
+        fov_deg: 60.0,
+        near: 0.3,
+        far: 500.0,
+    };
+    let sc = scene_of(ground_and_post);
+    let s = ShadowSettings::default();
+    for (what, dir) in [("horizon", [0.0, 1.0, 0.0]), ("zenith", [0.0, 0.0, 1.0]), ("below", [0.3, 0.0, -0.95])] {
+        sane(what, &render(&sc, cam, (64, 48), light(dir, SUN_RADIUS), s));
+    }
+    let l = light([0.5, -0.5, 0.707], SUN_RADIUS);
+    sane("zero shadow distance", &render(&sc, cam, (64, 48), l, ShadowSettings { distance: 0.0, ..s }));
+    let outside = Camera { eye: DVec3::new(-300.0, -300.0, 50.0), ..cam };
+    sane("camera outside the box", &render(&sc, outside, (64, 48), l, s));
+    let away = Camera { eye: DVec3::new(-300.0, -300.0, 50.0), azimuth_deg: 225.0, altitude_deg: 0.0, ..cam };
+    let f = render(&sc, away, (64, 48), l, s);
+    assert!(f.aovs.as_ref().is_some_and(|a| a.surface.iter().all(|p| p.is_none())), "looking away sees only sky");
+    let plane = scene_of("v -20 -20 0\nv 20 -20 0\nv 20 20 0\nv -20 20 0\nf 1 2 3 4\n");
+    sane("a single plane", &render(&plane, cam, (64, 48), l, s));
+    let degenerate = scene_of(&format!("{ground_and_post}v 1 1 1\nv 1 1 1\nv 2 2 2\nf 13 14 15\nf 13 13 13\n"));
+    sane("degenerate triangles", &render(&degenerate, cam, (64, 48), l, s));
+    // With shadows, the post's shadow darkens the ground behind it (away from the light).
+    let f = render(&sc, cam, (64, 48), l, s);
+    let a = f.aovs.as_ref().unwrap_or_else(|| panic!());
+    let dark =
+        a.surface.iter().zip(&a.normal_shadow).filter(|(p, ns)| p.is_some_and(|p| p[2] < 0.01) && ns[3] < 0.5).count();
+    assert!(dark > 10, "the post casts a shadow ({dark} pixels)");
+}
