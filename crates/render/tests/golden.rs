@@ -4,11 +4,10 @@
 
 use glam::DVec3;
 use render::camera::Camera;
-use render::device::Gpu;
 use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameLight, FrameSettings, Image, Renderer};
 use render::shadow::ShadowSettings;
-use scene::{load_scene, LoadOptions, Scene, SceneSource};
+use scene::{load_scene, LoadOptions};
 use std::path::PathBuf;
 
 mod common;
