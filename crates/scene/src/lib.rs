@@ -6,15 +6,22 @@
 //! ([`heightmap`]) and stored views ([`viewpoints`]). [`scene::load_scene`] turns one into a
 //! [`scene::Scene`] in the world frame of CONVENTIONS.md ([`coords`]). Nothing here touches a
 //! GPU; nothing here writes into a scene folder.
+//!
+//! For exact shadows on the CPU, [`bvh`] is a binned-SAH bounding volume hierarchy over the
+//! triangles (closest-hit and shadow rays, watertight), and [`light_visibility`] builds one
+//! over a scene's shadow-casting materials at a date and answers how much of the Sun's or the
+//! Moon's disc a point sees (with alpha-tested holes): the reference for the GPU shadow maps.
 
 pub mod aabb;
 pub mod angle;
 pub mod builtin;
+pub mod bvh;
 pub mod coords;
 pub mod diag;
 pub mod discover;
 pub mod heightmap;
 pub mod ini;
+pub mod light_visibility;
 pub mod material;
 pub mod mesh;
 pub mod mtl;
