@@ -90,7 +90,8 @@ impl RayPre {
             near = if lo > near { lo } else { near };
             far = if hi < far { hi } else { far };
         }
-        if near <= far * FAR_WIDEN {
+        // Widened away from the origin whatever the sign of `far` (t_min may be negative).
+        if near <= far + far.abs() * (FAR_WIDEN - 1.0) {
             near
         } else {
             f32::INFINITY
