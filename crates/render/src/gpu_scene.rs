@@ -2,6 +2,7 @@
 //! chains) and one bind group per material.
 
 use crate::device::Gpu;
+use scene::light_visibility::{casting, Casting};
 use scene::material::Material;
 use scene::texture::TextureImage;
 use scene::Scene;
@@ -36,8 +37,11 @@ pub struct GpuMaterial {
     uniform: wgpu::Buffer,
 }
 
-/// The uniform block and the flags of `m` at the fade `fade` (vis_fadeIn/vis_fadeOut).
-fn material_state(m: &Material, fade: f32) -> (MaterialUniform, bool, bool, bool) {
+/// The uniform block and the flags (blended, invisible, casts) of `m` at `jd_ut`
+/// (vis_fadeIn/vis_fadeOut); which materials cast is the ray caster's rule
+/// ([`scene::light_visibility::casting`]).
+fn material_state(m: &Material, textures: &[TextureImage], jd_ut: f64) -> (MaterialUniform, bool, bool, bool) {
+    let fade = m.fade_at(jd_ut);
     let blended = m.traits.has_transparency || fade < 1.0;
     let u = MaterialUniform {
         ka: [m.ka[0], m.ka[1], m.ka[2], 1.0],
@@ -53,7 +57,7 @@ fn material_state(m: &Material, fade: f32) -> (MaterialUniform, bool, bool, bool
         flags2: [m.map_ke.is_some() as u8 as f32, m.traits.has_specularity as u8 as f32, blended as u8 as f32, 0.0],
     };
     let invisible = m.traits.fully_transparent || fade <= 0.0;
-    let casts = !invisible && (!blended || m.d * fade >= 0.2);
+    let casts = casting(m, textures, jd_ut) != Casting::None;
     (u, blended, invisible, casts)
 }
 
@@ -260,7 +264,7 @@ impl GpuScene {
             .materials
             .iter()
             .map(|m: &Material| {
-                let (u, blended, invisible, casts) = material_state(m, m.fade_at(jd_ut));
+                let (u, blended, invisible, casts) = material_state(m, &scene.textures, jd_ut);
                 let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                     label: Some(&m.name),
                     contents: bytemuck::bytes_of(&u),
@@ -299,7 +303,7 @@ impl GpuScene {
             if !m.traits.has_time_fade {
                 continue;
             }
-            let (u, blended, invisible, casts) = material_state(m, m.fade_at(jd_ut));
+            let (u, blended, invisible, casts) = material_state(m, &scene.textures, jd_ut);
             gpu.queue.write_buffer(&gm.uniform, 0, bytemuck::bytes_of(&u));
             (gm.blended, gm.invisible, gm.casts) = (blended, invisible, casts);
         }

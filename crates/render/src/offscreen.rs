@@ -137,6 +137,7 @@ struct ShadowUniform {
     view_dir: [f32; 4],
     eye: [f32; 4],
     to_light: [f32; 4],
+    bias: [f32; 4],
 }
 
 /// The renderer of offscreen frames for one uploaded scene and sample count.
@@ -238,7 +239,7 @@ impl Renderer {
         shadows.map_size = shadows.map_size.clamp(16, d.limits().max_texture_dimension_2d);
         let lit = s.light.directional.iter().any(|c| *c > 0.0);
         let plan = if lit { shadow::plan(&s.camera, aspect, &scene.mesh.bounds, to_light, &shadows) } else { None };
-        let layers = plan.as_ref().map_or(1, |p| p.splits.len().max(1) as u32);
+        let layers = plan.as_ref().map_or(2, |p| p.splits.len().max(2) as u32);
         let size = if plan.is_some() { shadows.map_size } else { 1 };
         if self.maps.as_ref().is_none_or(|m| m.size != size || m.layers != layers) {
             self.maps = Some(self.shadow_pass.maps(gpu, size, layers));
@@ -457,6 +458,7 @@ fn shadow_uniform(
         view_dir: [dir.x, dir.y, dir.z, 0.0],
         eye: [e.x, e.y, e.z, 1.0],
         to_light: [light.direction[0], light.direction[1], light.direction[2], 0.0],
+        bias: [s.normal_offset, s.depth_bias, 0.0, 0.0],
     };
     let Some(p) = plan else { return u };
     for (k, sp) in p.splits.iter().enumerate().take(4) {

@@ -11,7 +11,7 @@ use scene::{load_scene, LoadOptions};
 use std::path::PathBuf;
 
 mod common;
-use common::{gpu, load_model};
+use common::{encode, gpu, load_model};
 
 fn decode(path: &std::path::Path) -> Image {
     let f = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -21,15 +21,6 @@ fn decode(path: &std::path::Path) -> Image {
     assert_eq!(info.color_type, png::ColorType::Rgba);
     buf.truncate(info.buffer_size());
     Image { width: info.width, height: info.height, rgba: buf }
-}
-
-fn encode(path: &std::path::Path, img: &Image) {
-    let f = std::fs::File::create(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut e = png::Encoder::new(std::io::BufWriter::new(f), img.width, img.height);
-    e.set_color(png::ColorType::Rgba);
-    e.set_depth(png::BitDepth::Eight);
-    let mut w = e.write_header().unwrap_or_else(|e| panic!("{e}"));
-    w.write_image_data(&img.rgba).unwrap_or_else(|e| panic!("{e}"));
 }
 
 /// Compares with the reference; on failure writes the image and a difference image under

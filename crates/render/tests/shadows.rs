@@ -212,3 +212,122 @@ fn awkward_lights_scenes_and_cameras_render_cleanly() {
         a.surface.iter().zip(&a.normal_shadow).filter(|(p, ns)| p.is_some_and(|p| p[2] < 0.01) && ns[3] < 0.5).count();
     assert!(dark > 10, "the post casts a shadow ({dark} pixels)");
 }
+
+/// The shadow-map configurations of the thesis' steps, each with hardware PCF and Poisson 16.
+fn configurations() -> Vec<(&'static str, ShadowSettings)> {
+    let base = ShadowSettings { map_size: 2048, ..Default::default() };
+    let mut v = Vec::new();
+    for (fname, filter) in [("pcf", ShadowFilter::Pcf), ("poisson16", ShadowFilter::Poisson16)] {
+        v.push((fname, ShadowSettings { focus: false, splits: 1, filter, ..base }));
+        v.push((fname, ShadowSettings { focus: true, splits: 1, filter, ..base }));
+        v.push((fname, ShadowSettings { focus: true, splits: 4, filter, ..base }));
+    }
+    v
+}
+
+fn direction(az_deg: f64, alt_deg: f64) -> [f32; 3] {
+    let (a, h) = (az_deg.to_radians(), alt_deg.to_radians());
+    [(h.cos() * a.sin()) as f32, (h.cos() * a.cos()) as f32, h.sin() as f32]
+}
+
+#[test]
+fn shadow_maps_agree_with_ray_casting() {
+    use render::shadow::accuracy::compare;
+    use scene::light_visibility::SceneOccluder;
+    let pole = common::load_data_scene("pole_fence");
+    let src = scene::discover::resolve_scene_arg(None).unwrap_or_else(|e| panic!("{e}"));
+    let goseck = scene::load_scene(src, &scene::LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    let views = [
+        // Near sunrise (Sun at azimuth 61°, altitude 7.4°), from the south-west, 12 m up.
+        (
+            "pole_fence",
+            &pole,
+            Camera {
+                eye: DVec3::new(-25.0, -12.0, 12.0),
+                azimuth_deg: 60.0,
+                altitude_deg: -25.0,
+                fov_deg: 70.0,
+                near: 0.3,
+                far: 2000.0,
+            },
+            direction(61.3, 7.4),
+        ),
+        // The overview viewpoint, the Sun low in the south-east.
+        (
+            "goseck",
+            &goseck,
+            Camera {
+                eye: DVec3::new(-26.0, -76.0, 35.0),
+                azimuth_deg: 20.0,
+                altitude_deg: -23.6,
+                fov_deg: 70.0,
+                near: 0.3,
+                far: 3000.0,
+            },
+            direction(135.0, 12.0),
+        ),
+    ];
+    for (name, sc, cam, dir) in views {
+        let occ = SceneOccluder::from_scene(sc, 2_451_545.0);
+        let to_light = glam::Vec3::from_array(dir);
+        let mut table = Vec::new();
+        for (fname, s) in configurations() {
+            let gpu = gpu();
+            let gs = GpuScene::upload(&gpu, sc, 2_451_545.0);
+            let mut r = Renderer::new(&gpu, &gs, 1);
+            let settings = FrameSettings {
+                camera: cam,
+                width: 256,
+                height: 192,
+                light: light(dir, 0.0),
+                background: [0.3, 0.5, 0.85],
+                normal_maps: false,
+                culling: true,
+                shadows: ShadowSettings { distance: sc.info.shadow_distance, ..s },
+                aovs: true,
+            };
+            let f = r.render(&gpu, &gs, sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+            let aovs = f.aovs.as_ref().unwrap_or_else(|| panic!());
+            let a = compare(aovs, &occ, to_light);
+            if std::env::var_os("SCENERY3D_SHADOW_DEBUG").is_some() {
+                let v = render::shadow::accuracy::verdicts(aovs, &occ, to_light);
+                let img = render::offscreen::Image {
+                    width: 256,
+                    height: 192,
+                    rgba: render::shadow::accuracy::verdict_image(&v),
+                };
+                let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/shadow-debug");
+                let _ = std::fs::create_dir_all(&out);
+                common::encode(&out.join(format!("{name}_{}_{}_{fname}.png", s.focus, s.splits)), &img);
+            }
+            let label = format!(
+                "{} {}",
+                if !s.focus {
+                    "unfocused"
+                } else if s.splits == 1 {
+                    "focused"
+                } else {
+                    "4 cascades"
+                },
+                fname
+            );
+            eprintln!(
+                "{name:>10} {label:<22} {:>6.3} % wrong of {} ({} false shadow, {} false light)",
+                a.percent_wrong(),
+                a.compared,
+                a.false_shadow,
+                a.false_light
+            );
+            assert!(a.compared > 10_000, "{name}: only {} pixels compared", a.compared);
+            table.push(a.percent_wrong());
+        }
+        for k in [0, 3] {
+            let (unfocused, focused, cascades) = (table[k], table[k + 1], table[k + 2]);
+            assert!(cascades < 0.5, "{name}: 4 cascades at 2048²: {cascades:.3} % misclassified (target < 0.5 %)");
+            assert!(
+                focused < unfocused && cascades <= focused,
+                "{name}: each step must improve: {unfocused:.3} → {focused:.3} → {cascades:.3} %"
+            );
+        }
+    }
+}

@@ -13,6 +13,7 @@ struct Shadow {
     view_dir: vec4<f32>,             // camera axis (world); w unused
     eye: vec4<f32>,                  // camera position (world)
     to_light: vec4<f32>,             // unit vector toward the light (world)
+    bias: vec4<f32>,                 // x: normal offset, y: depth bias (both in texels of the split)
 };
 
 @group(0) @binding(1) var<uniform> shadow: Shadow;
@@ -183,12 +184,12 @@ fn split_visibility(layer: i32, world: vec3<f32>, n: vec3<f32>, frag: vec2<f32>)
     let texel = shadow.texel_m[layer];
     let ndl = clamp(dot(n, l), 0.0, 1.0);
     let sin_t = sqrt(1.0 - ndl * ndl);
-    // Normal offset grows toward grazing light (Holbert 2011), plus a constant depth bias of
-    // one texel; both in world metres so they follow the split's texel size.
-    let p = world + n * (1.5 * texel * sin_t);
+    // Normal offset grows toward grazing light (Holbert 2011), plus a constant depth bias; both
+    // in texels of the split, so they follow its resolution.
+    let p = world + n * (shadow.bias.x * texel * sin_t);
     let c = shadow.light_vp[layer] * vec4<f32>(p, 1.0);
     let uv = vec2<f32>(0.5 + 0.5 * c.x, 0.5 - 0.5 * c.y);
-    let z = c.z - texel / shadow.depth_m[layer];
+    let z = c.z - shadow.bias.y * texel / shadow.depth_m[layer];
     if (any(uv < vec2<f32>(0.0)) || any(uv > vec2<f32>(1.0)) || z > 1.0) {
         return 1.0;
     }

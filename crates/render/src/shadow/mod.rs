@@ -2,6 +2,7 @@
 //! ([`plan`]), how they are focused ([`focus`]) and split ([`cascades`]), and the pass that draws
 //! them ([`pass`]).
 
+pub mod accuracy;
 pub mod cascades;
 pub mod focus;
 pub mod pass;
@@ -80,7 +81,15 @@ pub struct ShadowSettings {
     pub pcf_radius: f32,
     /// Tint the fragments by the split they read (debug view).
     pub show_splits: bool,
+    /// Receiver offset along its normal, texels of its split (× the sine of the light's angle
+    /// of incidence), against acne (§3.2.2.1).
+    pub normal_offset: f32,
+    /// Constant depth bias, texels of the split.
+    pub depth_bias: f32,
 }
+
+const NORMAL_OFFSET: f32 = 0.0;
+const DEPTH_BIAS: f32 = 0.25;
 
 impl Default for ShadowSettings {
     fn default() -> Self {
@@ -96,6 +105,8 @@ impl Default for ShadowSettings {
             blend_band: 0.1,
             pcf_radius: 1.5,
             show_splits: false,
+            normal_offset: NORMAL_OFFSET,
+            depth_bias: DEPTH_BIAS,
         }
     }
 }

@@ -118,10 +118,11 @@ impl ShadowPass {
         ShadowPass { opaque: make(false), alpha: make(true), caster_layout }
     }
 
-    /// Textures for `layers` maps of `size`² texels (at least one of each).
+    /// Textures for `layers` maps of `size`² texels (at least two layers: GL makes a texture of
+    /// one layer a plain 2D texture, which cannot be sampled as an array).
     pub fn maps(&self, gpu: &Gpu, size: u32, layers: u32) -> ShadowMaps {
         let d = &gpu.device;
-        let (size, layers) = (size.max(1), layers.max(1));
+        let (size, layers) = (size.max(1), layers.max(2));
         let texture = d.create_texture(&wgpu::TextureDescriptor {
             label: Some("shadow maps"),
             size: wgpu::Extent3d { width: size, height: size, depth_or_array_layers: layers },

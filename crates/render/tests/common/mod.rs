@@ -1,6 +1,7 @@
 //! Helpers shared by the render tests.
 
 use render::device::Gpu;
+use render::offscreen::Image;
 use scene::{load_scene, LoadOptions, Scene, SceneSource};
 
 /// The machine's adapter; without one the test fails (it never passes silently).
@@ -23,4 +24,15 @@ pub fn load_data_scene(name: &str) -> Scene {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name);
     let root = scene::source::SceneRoot::Dir(dir);
     load_scene(SceneSource::Folder(root), &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Writes an RGBA image as PNG.
+#[allow(dead_code)]
+pub fn encode(path: &std::path::Path, img: &Image) {
+    let f = std::fs::File::create(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut e = png::Encoder::new(std::io::BufWriter::new(f), img.width, img.height);
+    e.set_color(png::ColorType::Rgba);
+    e.set_depth(png::BitDepth::Eight);
+    let mut w = e.write_header().unwrap_or_else(|e| panic!("{e}"));
+    w.write_image_data(&img.rgba).unwrap_or_else(|e| panic!("{e}"));
 }
