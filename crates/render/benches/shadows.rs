@@ -48,13 +48,27 @@ fn main() {
         (
             "pole_fence, sunrise",
             &pole,
-            Camera { eye: DVec3::new(-25.0, -12.0, 12.0), azimuth_deg: 60.0, altitude_deg: -25.0, fov_deg: 70.0, near: 0.3, far: 2000.0 },
+            Camera {
+                eye: DVec3::new(-25.0, -12.0, 12.0),
+                azimuth_deg: 60.0,
+                altitude_deg: -25.0,
+                fov_deg: 70.0,
+                near: 0.3,
+                far: 2000.0,
+            },
             direction(61.3, 7.4),
         ),
         (
             "goseck, overview",
             &goseck,
-            Camera { eye: DVec3::new(-26.0, -76.0, 35.0), azimuth_deg: 20.0, altitude_deg: -23.6, fov_deg: 70.0, near: 0.3, far: 3000.0 },
+            Camera {
+                eye: DVec3::new(-26.0, -76.0, 35.0),
+                azimuth_deg: 20.0,
+                altitude_deg: -23.6,
+                fov_deg: 70.0,
+                near: 0.3,
+                far: 3000.0,
+            },
             direction(135.0, 12.0),
         ),
         (
@@ -88,7 +102,10 @@ fn main() {
         let gs = GpuScene::upload(&gpu, sc, 2_451_545.0);
         let mut r = Renderer::new(&gpu, &gs, 1);
         println!("{name} ({} triangles)", sc.mesh.triangle_count());
-        println!("{:<28} {:>10} {:>12} {:>10} {:>12} {:>12}", "configuration", "ms/frame", "shadow ms", "% wrong", "false shadow", "false light");
+        println!(
+            "{:<28} {:>10} {:>12} {:>10} {:>12} {:>12}",
+            "configuration", "ms/frame", "shadow ms", "% wrong", "false shadow", "false light"
+        );
         let mut no_shadow_ms = 0.0;
         for (label, s) in &configs {
             let mut settings = FrameSettings {

@@ -331,3 +331,79 @@ fn shadow_maps_agree_with_ray_casting() {
         }
     }
 }
+
+#[test]
+fn alpha_tested_fences_cast_shadows_with_their_holes() {
+    // A 2 m fence of vertical bars (an alpha-tested texture: opaque bars, transparent gaps of the
+    // same width) along the x axis; the Sun in the south at 30°. Its shadow on the ground to the
+    // north must be striped like the texture, and agree with the ray caster, which reads the
+    // same texture's alpha.
+    use render::shadow::accuracy::compare;
+    use scene::light_visibility::SceneOccluder;
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let mut bars = Vec::new();
+    for _y in 0..8 {
+        for x in 0..8 {
+            bars.extend_from_slice(if x % 4 < 2 { &[255, 255, 255, 255] } else { &[0, 0, 0, 0] });
+        }
+    }
+    common::encode(&d.path().join("bars.png"), &render::offscreen::Image { width: 8, height: 8, rgba: bars });
+    std::fs::write(
+        d.path().join("f.mtl"),
+        "newmtl ground\nKd 0.8 0.8 0.8\nKa 0.8 0.8 0.8\nnewmtl fence\nKd 1 1 1\nKa 1 1 1\nmap_Kd bars.png\nbAlphatest 1\nbBackface 1\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    // The texture repeats 4 times along the 8 m fence: bars 0.5 m wide, gaps 0.5 m.
+    std::fs::write(
+        d.path().join("f.obj"),
+        "mtllib f.mtl\nv -10 -10 0\nv 10 -10 0\nv 10 10 0\nv -10 10 0\nusemtl ground\nf 1 2 3 4\n\
+         vt 0 0\nvt 4 0\nvt 4 1\nvt 0 1\nv -4 0 0\nv 4 0 0\nv 4 0 2\nv -4 0 2\nusemtl fence\nf 5/1 6/2 7/3 8/4\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let sc = load_model(d.path(), "f.obj");
+    let cam = Camera {
+        eye: DVec3::new(0.0, 2.0, 12.0),
+        azimuth_deg: 0.0,
+        altitude_deg: -89.999,
+        fov_deg: 60.0,
+        near: 0.3,
+        far: 100.0,
+    };
+    let dir = direction(180.0, 30.0);
+    let settings = ShadowSettings { filter: ShadowFilter::Pcf, ..Default::default() };
+    let f = render(&sc, cam, (256, 256), light(dir, 0.0), settings);
+    let aovs = f.aovs.as_ref().unwrap_or_else(|| panic!());
+    let occ = SceneOccluder::from_scene(&sc, 2_451_545.0);
+    let a = compare(aovs, &occ, glam::Vec3::from_array(dir));
+    assert!(a.percent_wrong() < 1.0, "{:.3} % wrong ({a:?})", a.percent_wrong());
+    // Along y = 2 m (inside the shadow, which reaches 2/tan 30° = 3.46 m north), x from −4 to
+    // 4 m: half the ground in shadow, in stripes.
+    let mut lit = 0;
+    let mut dark = 0;
+    let mut changes = 0;
+    let mut last = None;
+    let row: Vec<(f32, f32)> = (0..aovs.width)
+        .filter_map(|x| {
+            let y = (0..aovs.height).min_by_key(|&y| {
+                let i = (y * aovs.width + x) as usize;
+                aovs.surface[i].map_or(u32::MAX, |p| ((p[1] - 2.0).abs() * 1e4) as u32)
+            })?;
+            let i = (y * aovs.width + x) as usize;
+            aovs.surface[i].filter(|p| p[0].abs() < 3.9).map(|p| (p[0], aovs.normal_shadow[i][3]))
+        })
+        .collect();
+    for (_, s) in &row {
+        let l = *s >= 0.5;
+        if l {
+            lit += 1;
+        } else {
+            dark += 1;
+        }
+        if last.is_some_and(|p| p != l) {
+            changes += 1;
+        }
+        last = Some(l);
+    }
+    assert!(lit > row.len() / 3 && dark > row.len() / 3, "stripes: {lit} lit, {dark} dark of {}", row.len());
+    assert!((12..=18).contains(&changes), "8 bars and 8 gaps make about 15 edges, found {changes}");
+}
