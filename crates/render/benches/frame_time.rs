@@ -117,6 +117,8 @@ fn main() {
                 culling,
                 shadows: ShadowSettings { enabled: false, ..Default::default() },
                 aovs: false,
+                torch: None,
+                parallax_scale: render::offscreen::PARALLAX_SCALE,
             };
             let _ = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
             let mut times = Vec::new();

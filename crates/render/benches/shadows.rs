@@ -125,6 +125,8 @@ fn main() {
                 culling: true,
                 shadows: ShadowSettings { distance: sc.info.shadow_distance, ..*s },
                 aovs: false,
+                torch: None,
+                parallax_scale: render::offscreen::PARALLAX_SCALE,
             };
             let _ = r.render(&gpu, &gs, sc, &settings).unwrap_or_else(|e| panic!("{e}"));
             let mut times: Vec<f64> = (0..frames)

@@ -54,7 +54,12 @@ fn material_state(m: &Material, textures: &[TextureImage], jd_ut: f64) -> (Mater
             m.alpha_test as u8 as f32,
             m.alpha_threshold,
         ],
-        flags2: [m.map_ke.is_some() as u8 as f32, m.traits.has_specularity as u8 as f32, blended as u8 as f32, 0.0],
+        flags2: [
+            m.map_ke.is_some() as u8 as f32,
+            m.traits.has_specularity as u8 as f32,
+            blended as u8 as f32,
+            m.map_height.is_some() as u8 as f32,
+        ],
     };
     let invisible = m.traits.fully_transparent || fade <= 0.0;
     let casts = casting(m, textures, jd_ut) != Casting::None;
@@ -172,6 +177,17 @@ fn white(gpu: &Gpu) -> wgpu::TextureView {
     upload_texture(gpu, &img, false, &mut Vec::new())
 }
 
+/// The anisotropic filtering of textures: 16× on a GPU, none on a software rasteriser. Mesa
+/// 22.3's llvmpipe hangs in its anisotropic sampling code for some views (found with the
+/// built-in scene's start view at 320×180: any anisotropy above 1 never finishes the frame).
+fn anisotropy(gpu: &Gpu) -> u16 {
+    if gpu.summary.device_type == "Cpu" {
+        1
+    } else {
+        16
+    }
+}
+
 impl GpuScene {
     /// Uploads `scene`: mesh, tangents (default +x where the scene has none), textures and
     /// materials. `jd_ut` sets the vis_fadeIn/vis_fadeOut fades.
@@ -236,6 +252,7 @@ impl GpuScene {
                     ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
                     count: None,
                 },
+                tex_entry(5),
             ],
         });
         let sampler = d.create_sampler(&wgpu::SamplerDescriptor {
@@ -245,7 +262,7 @@ impl GpuScene {
             mag_filter: wgpu::FilterMode::Linear,
             min_filter: wgpu::FilterMode::Linear,
             mipmap_filter: wgpu::MipmapFilterMode::Linear,
-            anisotropy_clamp: 16,
+            anisotropy_clamp: anisotropy(gpu),
             ..Default::default()
         });
         let mut downscaled = Vec::new();
@@ -271,6 +288,7 @@ impl GpuScene {
                     usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 });
                 let (kd, bump, ke) = (view_of(m.map_kd, true), view_of(m.map_bump, false), view_of(m.map_ke, true));
+                let height = view_of(m.map_height, false);
                 let bind_group = d.create_bind_group(&wgpu::BindGroupDescriptor {
                     label: Some(&m.name),
                     layout: &material_layout,
@@ -280,6 +298,7 @@ impl GpuScene {
                         wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&bump) },
                         wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(&ke) },
                         wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::Sampler(&sampler) },
+                        wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::TextureView(&height) },
                     ],
                 });
                 GpuMaterial {

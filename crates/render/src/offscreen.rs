@@ -74,6 +74,30 @@ pub struct FrameSettings {
     pub shadows: ShadowSettings,
     /// Also render the AOVs (depth, position, normal, albedo, shadow).
     pub aovs: bool,
+    /// The torch, a point light at the eye (`None` = off).
+    pub torch: Option<Torch>,
+    /// Parallax occlusion mapping of materials with map_height: the depth of the height field in
+    /// texture units (Stellarium's parallaxScale, [`PARALLAX_SCALE`]); 0 = off.
+    pub parallax_scale: f32,
+}
+
+/// Stellarium's default parallax scale (texture units per unit of height).
+pub const PARALLAX_SCALE: f32 = 0.015;
+
+/// The torch of Stellarium's Scenery3d: a point light at the eye whose diffuse light falls off
+/// as (1 − d²/range²)² with the distance d, metres.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Torch {
+    /// Diffuse intensity at the eye (Stellarium's default 0.5).
+    pub brightness: f32,
+    /// Distance where the light ends, metres (default 5).
+    pub range: f32,
+}
+
+impl Default for Torch {
+    fn default() -> Self {
+        Torch { brightness: 0.5, range: 5.0 }
+    }
 }
 
 /// What the frame drew.
@@ -122,6 +146,7 @@ struct FrameUniform {
     light: [f32; 4],
     ambient: [f32; 4],
     factors: [f32; 4],
+    torch: [f32; 4],
 }
 
 /// Matches `Shadow` in shadow_sample.wgsl.
@@ -352,7 +377,11 @@ impl Renderer {
             light_dir: [s.light.direction[0], s.light.direction[1], s.light.direction[2], 0.0],
             light: [s.light.directional[0], s.light.directional[1], s.light.directional[2], 0.0],
             ambient: [s.light.ambient[0], s.light.ambient[1], s.light.ambient[2], 0.0],
-            factors: [s.light.specular, s.light.emissive, s.normal_maps as u8 as f32, 0.0],
+            factors: [s.light.specular, s.light.emissive, s.normal_maps as u8 as f32, s.parallax_scale.max(0.0)],
+            torch: match s.torch {
+                Some(t) if t.range > 0.0 => [t.brightness.max(0.0), 1.0 / (t.range * t.range), 0.0, 0.0],
+                _ => [0.0; 4],
+            },
         };
         let su = shadow_uniform(&s.camera, plan.as_ref(), &shadows, &s.light, size);
         let buffer = |label, contents: &[u8]| {

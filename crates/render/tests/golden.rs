@@ -94,6 +94,8 @@ fn goseck_overview_matches_the_reference() {
         culling: true,
         shadows: ShadowSettings::default(),
         aovs: false,
+        torch: None,
+        parallax_scale: render::offscreen::PARALLAX_SCALE,
     };
     let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
     let (img, stats) = (f.image, f.stats);
@@ -142,6 +144,8 @@ fn lit_quad_has_the_colour_worked_out_by_hand() {
         culling: true,
         shadows: ShadowSettings::default(),
         aovs: false,
+        torch: None,
+        parallax_scale: render::offscreen::PARALLAX_SCALE,
     };
     let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
     let (img, _) = (f.image, f.stats);
@@ -217,6 +221,8 @@ fn alpha_tested_fence_and_transparent_pane() {
         culling: true,
         shadows: ShadowSettings::default(),
         aovs: false,
+        torch: None,
+        parallax_scale: render::offscreen::PARALLAX_SCALE,
     };
     let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
     let (img, _) = (f.image, f.stats);
@@ -238,4 +244,128 @@ fn alpha_tested_fence_and_transparent_pane() {
     assert_eq!(at(64, 5), [255, 0, 0], "the wall above the fence and the pane");
     assert_eq!(at(2, 32), [0, 0, 0], "the background beside the wall");
     check("fence_and_pane", &img);
+}
+
+#[test]
+fn torch_lights_by_stellarium_attenuation() {
+    // The quad of the lit-quad test 2 m in front of the eye, no Sun and no ambient, the torch at
+    // Stellarium's defaults (brightness 0.5, range 5 m): at the centre d = 2 m, facing the eye, so
+    // colour = Kd · 0.5 · (1 − 4/25)² = Kd · 0.3528 in linear light.
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("q.mtl"), "newmtl m\nKd 0.8 0.4 0.2\nKa 0.8 0.4 0.2\n")
+        .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        d.path().join("q.obj"),
+        "mtllib q.mtl\nv -5 2 -5\nv 5 2 -5\nv 5 2 5\nv -5 2 5\nvn 0 -1 0\nusemtl m\nf 1//1 2//1 3//1 4//1\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let sc = load_model(d.path(), "q.obj");
+    let gpu = gpu();
+    let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
+    let mut r = Renderer::new(&gpu, &gs, 1);
+    let settings = FrameSettings {
+        camera: Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
+        width: 32,
+        height: 32,
+        light: FrameLight {
+            direction: [0.0, 0.0, 1.0],
+            directional: [0.0; 3],
+            ambient: [0.0; 3],
+            specular: 0.0,
+            emissive: 0.0,
+            angular_radius: 0.0,
+        },
+        background: [0.0; 3],
+        normal_maps: true,
+        culling: true,
+        shadows: ShadowSettings::default(),
+        aovs: false,
+        torch: Some(render::offscreen::Torch::default()),
+        parallax_scale: 0.0,
+    };
+    let img = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}")).image;
+    let px = &img.rgba[(16 * 32 + 16) * 4..(16 * 32 + 16) * 4 + 3];
+    let want = [0.8f32, 0.4, 0.2].map(|k| srgb(k * 0.5 * 0.84 * 0.84));
+    for ch in 0..3 {
+        assert!(px[ch].abs_diff(want[ch]) <= 2, "pixel {px:?}, expected {want:?}");
+    }
+    // Out of range (the quad at 6 m): black.
+    let far = FrameSettings { camera: Camera { eye: DVec3::new(0.0, -4.0, 0.0), ..settings.camera }, ..settings };
+    let img = r.render(&gpu, &gs, &sc, &far).unwrap_or_else(|e| panic!("{e}")).image;
+    assert_eq!(&img.rgba[(16 * 32 + 16) * 4..(16 * 32 + 16) * 4 + 3], &[0, 0, 0]);
+}
+
+#[test]
+fn parallax_mapping_shifts_a_sunken_texture_along_the_view() {
+    // A 4 m floor with one texture over it: red for u < 0.5, blue beyond, and a height map that
+    // is black everywhere (the whole surface sunk by the parallax scale s, in texture units).
+    // Seen from the west at 45°, the view ray enters the sunken surface s·(v.x/v.z) = s further
+    // east in u, so the red–blue boundary appears s·4 m = 0.2 m west of x = 0 (s = 0.05).
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let mut tex = Vec::new();
+    for _y in 0..64 {
+        for x in 0..64 {
+            tex.extend_from_slice(if x < 32 { &[255, 0, 0, 255] } else { &[0, 0, 255, 255] });
+        }
+    }
+    encode(&d.path().join("rb.png"), &Image { width: 64, height: 64, rgba: tex });
+    encode(&d.path().join("low.png"), &Image { width: 4, height: 4, rgba: [0, 0, 0, 255].repeat(16) });
+    std::fs::write(d.path().join("p.mtl"), "newmtl m\nKd 1 1 1\nKa 1 1 1\nmap_Kd rb.png\nmap_height low.png\n")
+        .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        d.path().join("p.obj"),
+        "mtllib p.mtl\nv -2 -2 0\nv 2 -2 0\nv 2 2 0\nv -2 2 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\nf 1/1/1 2/2/1 3/3/1 4/4/1\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let sc = load_model(d.path(), "p.obj");
+    assert!(sc.warnings.is_empty(), "{:?}", sc.warnings.to_strings());
+    let gpu = gpu();
+    let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
+    let mut r = Renderer::new(&gpu, &gs, 1);
+    let boundary = |scale: f32, r: &mut Renderer| {
+        let settings = FrameSettings {
+            camera: Camera {
+                eye: DVec3::new(-20.0 * 0.5f64.sqrt(), 0.0, 20.0 * 0.5f64.sqrt()),
+                azimuth_deg: 90.0,
+                altitude_deg: -45.0,
+                fov_deg: 10.0,
+                near: 0.3,
+                far: 100.0,
+            },
+            width: 64,
+            height: 256,
+            light: FrameLight {
+                direction: [0.0, 0.0, 1.0],
+                directional: [0.0; 3],
+                ambient: [1.0; 3],
+                specular: 0.0,
+                emissive: 0.0,
+                angular_radius: 0.0,
+            },
+            background: [0.0; 3],
+            normal_maps: true,
+            culling: true,
+            shadows: ShadowSettings { enabled: false, ..Default::default() },
+            aovs: true,
+            torch: None,
+            parallax_scale: scale,
+        };
+        let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+        let a = f.aovs.unwrap_or_else(|| panic!("no AOVs"));
+        // Looking east, the image's columns run west–east: the world x where the albedo turns
+        // from red to blue along the middle column.
+        let x = a.width / 2;
+        let mut row: Vec<(f32, bool)> = (0..a.height)
+            .filter_map(|y| {
+                let i = (y * a.width + x) as usize;
+                a.surface[i].map(|p| (p[0], a.albedo[i][0] > a.albedo[i][2]))
+            })
+            .collect();
+        row.sort_by(|a, b| a.0.total_cmp(&b.0));
+        row.windows(2).find(|w| w[0].1 && !w[1].1).map(|w| 0.5 * (w[0].0 + w[1].0)).unwrap_or(f32::NAN)
+    };
+    let flat = boundary(0.0, &mut r);
+    let sunk = boundary(0.05, &mut r);
+    assert!(flat.abs() < 0.03, "without parallax the boundary is at x = 0: {flat}");
+    assert!((sunk - flat + 0.2).abs() < 0.04, "with parallax it moves 0.2 m west: {flat} → {sunk}");
 }

@@ -33,6 +33,8 @@ fn render(sc: &Scene, camera: Camera, size: (u32, u32), light: FrameLight, shado
         culling: true,
         shadows,
         aovs: true,
+        torch: None,
+        parallax_scale: render::offscreen::PARALLAX_SCALE,
     };
     r.render(&gpu, &gs, sc, &s).unwrap_or_else(|e| panic!("{e}"))
 }
@@ -285,6 +287,8 @@ fn shadow_maps_agree_with_ray_casting() {
                 culling: true,
                 shadows: ShadowSettings { distance: sc.info.shadow_distance, ..s },
                 aovs: true,
+                torch: None,
+                parallax_scale: render::offscreen::PARALLAX_SCALE,
             };
             let f = r.render(&gpu, &gs, sc, &settings).unwrap_or_else(|e| panic!("{e}"));
             let aovs = f.aovs.as_ref().unwrap_or_else(|| panic!());

@@ -13,7 +13,7 @@ use glam::DVec3;
 use render::camera::Camera;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
-use render::offscreen::{FrameLight, FrameSettings, FrameStats, Renderer};
+use render::offscreen::{FrameLight, FrameSettings, FrameStats, Renderer, Torch, PARALLAX_SCALE};
 use render::shadow::{ShadowFilter, ShadowSettings};
 use scene::discover::resolve_scene_arg;
 use scene::{load_scene, LoadOptions, Scene};
@@ -58,6 +58,18 @@ pub struct RenderArgs {
     /// Switch normal mapping off.
     #[arg(long)]
     pub no_normal_maps: bool,
+    /// Switch parallax occlusion mapping (materials with map_height) off.
+    #[arg(long)]
+    pub no_parallax: bool,
+    /// Light the scene with the torch, a point light at the eye (Stellarium's Scenery3d torch).
+    #[arg(long)]
+    pub torch: bool,
+    /// The torch's brightness (Stellarium's default 0.5).
+    #[arg(long, default_value_t = 0.5)]
+    pub torch_brightness: f32,
+    /// The torch's range, metres: its light falls off as (1 − d²/range²)².
+    #[arg(long, default_value_t = 5.0)]
+    pub torch_range: f32,
     /// Switch frustum culling off (for measurements).
     #[arg(long)]
     pub no_culling: bool,
@@ -270,6 +282,13 @@ pub fn run(a: RenderArgs) -> Result<()> {
         }
     }
     let shadows = a.shadows.settings(&sc)?;
+    if !(a.torch_brightness.is_finite()
+        && a.torch_brightness >= 0.0
+        && a.torch_range.is_finite()
+        && a.torch_range > 0.0)
+    {
+        bail!("--torch-brightness must be 0 or more and --torch-range more than 0 m");
+    }
     let mut gs = GpuScene::upload(&gpu, &sc, times[0]);
     for t in &gs.downscaled {
         eprintln!("warning: {t}: larger than the device allows; scaled down");
@@ -349,6 +368,8 @@ fn frame(
         culling: !a.no_culling,
         shadows: view.shadows,
         aovs: !a.aov.is_empty(),
+        torch: a.torch.then_some(Torch { brightness: a.torch_brightness, range: a.torch_range }),
+        parallax_scale: if a.no_parallax { 0.0 } else { PARALLAX_SCALE },
     };
     let f = renderer.render(gpu, gs, sc, &settings)?;
     let (img, stats) = (&f.image, f.stats);
@@ -386,11 +407,13 @@ fn frame(
         (
             "scenery3d:options",
             format!(
-                "size {}x{}, samples {}, normal maps {}, culling {}, shadows {}, refraction {}",
+                "size {}x{}, samples {}, normal maps {}, parallax {}, torch {}, culling {}, shadows {}, refraction {}",
                 size.0,
                 size.1,
                 size.2,
                 !a.no_normal_maps,
+                !a.no_parallax,
+                if a.torch { format!("{} within {} m", a.torch_brightness, a.torch_range) } else { "off".into() },
                 !a.no_culling,
                 shadow_description(&view.shadows, diameter),
                 if a.model.no_refraction { "off".to_string() } else { format!("{} hPa {} °C", a.model.pressure, a.model.temperature) }

@@ -12,7 +12,9 @@ struct Frame {
     light_dir: vec4<f32>,    // unit vector toward the light (world)
     light: vec4<f32>,        // light colour × directional intensity
     ambient: vec4<f32>,      // ambient intensity (rgb)
-    factors: vec4<f32>,      // x: specular factor, y: emissive factor, z: normal maps on (1/0)
+    factors: vec4<f32>,      // x: specular factor, y: emissive factor, z: normal maps on (1/0),
+                             // w: parallax scale (texture units per unit of height; 0 = off)
+    torch: vec4<f32>,        // x: brightness (0 = off), y: 1 / range²
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -48,24 +50,70 @@ struct Surface {
     albedo: vec4<f32>,       // diffuse colour × map (linear) and opacity
     geometric: vec3<f32>,    // interpolated normal, turned toward the viewer's side
     shading: vec3<f32>,      // after the normal map
+    uv: vec2<f32>,           // texture coordinate after parallax mapping
+    ddx: vec2<f32>,          // its screen derivatives (before parallax mapping)
+    ddy: vec2<f32>,
 };
+
+// Parallax occlusion mapping (Tatarchuk 2006, "Dynamic parallax occlusion mapping with
+// approximate soft shadows"; the thesis' future work): the view ray is marched through the height
+// field of map_height (white = high) in tangent space in 8 to 32 layers, and the texture
+// coordinate where it enters the surface is interpolated between the last two layers. `scale` is
+// the depth of the field in texture units (Stellarium's parallaxScale, 0.015).
+fn parallax_uv(uv: vec2<f32>, n: vec3<f32>, tangent: vec4<f32>, view: vec3<f32>, scale: f32, ddx: vec2<f32>, ddy: vec2<f32>) -> vec2<f32> {
+    let t = normalize(tangent.xyz - n * dot(n, tangent.xyz));
+    let b = cross(n, t) * tangent.w;
+    let v = vec3<f32>(dot(view, t), dot(view, b), dot(view, n));
+    if (v.z <= 0.0) {
+        return uv;
+    }
+    let layers = mix(32.0, 8.0, v.z);
+    let step = 1.0 / layers;
+    // Image v runs against the bitangent (OBJ v = 0 at the bottom of the image).
+    let delta = vec2<f32>(v.x, -v.y) / max(v.z, 0.1) * scale * step;
+    var cur = uv;
+    var depth = 0.0;
+    var field = 1.0 - textureSampleGrad(tex_height, samp, cur, ddx, ddy).r;
+    for (var k = 0; k < 32; k++) {
+        if (depth >= field) {
+            break;
+        }
+        cur -= delta;
+        depth += step;
+        field = 1.0 - textureSampleGrad(tex_height, samp, cur, ddx, ddy).r;
+    }
+    let prev = cur + delta;
+    let after = field - depth;
+    let before = (1.0 - textureSampleGrad(tex_height, samp, prev, ddx, ddy).r) - (depth - step);
+    let w = after / min(after - before, -1e-6);
+    return mix(cur, prev, clamp(w, 0.0, 1.0));
+}
 
 fn surface(i: VsOut, front: bool) -> Surface {
     var s: Surface;
-    // As in Stellarium, the diffuse texture modulates the ambient and the diffuse terms.
-    s.albedo = material_diffuse(i.uv);
+    let ddx = dpdx(i.uv);
+    let ddy = dpdy(i.uv);
     var n = normalize(i.normal);
     if (!front) {
         n = -n; // back faces of two-sided materials are lit from their own side
     }
     s.geometric = n;
+    var uv = i.uv;
+    if (mat.flags2.w > 0.5 && frame.factors.w > 0.0) {
+        uv = parallax_uv(i.uv, n, i.tangent, normalize(frame.eye.xyz - i.world), frame.factors.w, ddx, ddy);
+    }
+    s.uv = uv;
+    // As in Stellarium, the diffuse texture modulates the ambient and the diffuse terms.
+    s.albedo = material_diffuse(uv, ddx, ddy);
     if (mat.flags.y > 0.5 && frame.factors.z > 0.5) {
         let t = normalize(i.tangent.xyz - n * dot(n, i.tangent.xyz));
         let b = cross(n, t) * i.tangent.w;
-        let m = textureSample(tex_bump, samp, i.uv).xyz * 2.0 - 1.0;
+        let m = textureSampleGrad(tex_bump, samp, uv, ddx, ddy).xyz * 2.0 - 1.0;
         n = normalize(t * m.x + b * m.y + n * m.z);
     }
     s.shading = n;
+    s.ddx = ddx;
+    s.ddy = ddy;
     return s;
 }
 
@@ -87,11 +135,18 @@ fn fs_main(i: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f3
     }
     var emit = mat.ke.rgb;
     if (mat.flags2.x > 0.5) {
-        emit = emit * textureSample(tex_ke, samp, i.uv).rgb;
+        emit = emit * textureSampleGrad(tex_ke, samp, s.uv, s.ddx, s.ddy).rgb;
+    }
+    // The torch: a point light at the eye, Stellarium's attenuation (1 − d²/range²)².
+    var torch = 0.0;
+    if (frame.torch.x > 0.0) {
+        let to_eye = frame.eye.xyz - i.world;
+        let att = max(0.0, 1.0 - dot(to_eye, to_eye) * frame.torch.y);
+        torch = frame.torch.x * att * att * max(0.0, dot(n, normalize(to_eye)));
     }
     let tex = s.albedo.rgb;
     var c = mat.ka.rgb * tex * frame.ambient.rgb
-        + mat.kd.rgb * tex * frame.light.rgb * diffuse
+        + mat.kd.rgb * tex * (frame.light.rgb * diffuse + vec3<f32>(torch))
         + mat.ks.rgb * frame.light.rgb * spec * frame.factors.x
         + emit * frame.factors.y;
     if (shadow.params2.x > 0.5) {
