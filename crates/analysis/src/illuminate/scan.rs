@@ -1,0 +1,158 @@
+//! The scan of one chunk of the span (at most a day): coarse samples, bisection of every
+//! transition, the highest altitude of every lit run.
+
+use super::{IlluminateOptions, Piece};
+use crate::geometry::Geometry;
+use crate::track::{Place, Track};
+use glam::{DVec3, Vec3};
+
+/// Seconds per day.
+const DAY_S: f64 = 86_400.0;
+
+/// What a chunk scan needs besides the track.
+pub(super) struct Probe<'a> {
+    pub(super) geometry: &'a Geometry,
+    /// Ray origin: the target point (world metres, f32 for the BVH).
+    pub(super) point: Vec3,
+    /// Unit surface normal, world frame, if one was given.
+    pub(super) normal: Option<DVec3>,
+    /// Offset of shadow rays off the surface, metres.
+    pub(super) offset: f32,
+    /// Lowest apparent altitude of the upper limb, radians.
+    pub(super) threshold: f64,
+}
+
+impl Probe<'_> {
+    /// Is the target lit by the body at `p`? Cheap tests first: the limb above the
+    /// threshold, the surface facing the body, then one shadow ray toward the apparent centre.
+    pub(super) fn lit(&self, p: &Place) -> bool {
+        if p.limb_altitude < self.threshold {
+            return false;
+        }
+        let l = DVec3::from_array(p.direction);
+        let origin = match self.normal {
+            Some(n) if n.dot(l) <= 0.0 => return false,
+            Some(n) => self.point + n.as_vec3() * self.offset,
+            None => self.point + l.as_vec3() * self.offset,
+        };
+        !self.geometry.blocked(origin, l.as_vec3())
+    }
+
+    /// The fraction of the disc (angular radius `p.semidiameter`, radians) that reaches the
+    /// target: `samples` directions spread area-uniformly over the disc (a Vogel spiral, as
+    /// [`scene::light_visibility::SceneOccluder::lit_fraction`]), each counted when it is above
+    /// the apparent altitude threshold, on the front of the surface and not blocked. A point
+    /// body (radius 0 or `samples ≤ 1`) gives 0 or 1.
+    pub(super) fn fraction(&self, p: &Place, samples: u32) -> f64 {
+        let l = DVec3::from_array(p.direction);
+        if samples <= 1 || p.semidiameter <= 0.0 {
+            return if self.lit(p) { 1.0 } else { 0.0 };
+        }
+        let (e1, e2) = l.any_orthonormal_pair();
+        let sin_half = (0.5 * p.semidiameter).sin();
+        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        let mut lit = 0u32;
+        for i in 0..samples {
+            let s = (i as f64 + 0.5) / samples as f64;
+            let rho = 2.0 * (s.sqrt() * sin_half).asin();
+            let phi = i as f64 * golden;
+            let d = l * rho.cos() + (e1 * phi.cos() + e2 * phi.sin()) * rho.sin();
+            // Apparent altitude of this part of the disc against the threshold.
+            if d.z.clamp(-1.0, 1.0).asin() < self.threshold {
+                continue;
+            }
+            let origin = match self.normal {
+                Some(n) if n.dot(d) <= 0.0 => continue,
+                Some(n) => self.point + n.as_vec3() * self.offset,
+                None => self.point + d.as_vec3() * self.offset,
+            };
+            if !self.geometry.blocked(origin, d.as_vec3()) {
+                lit += 1;
+            }
+        }
+        lit as f64 / samples as f64
+    }
+}
+
+/// Scans [a, b] (UT) with the fitted `track` and returns the lit runs in it.
+pub(super) fn scan_chunk(track: &Track, probe: &Probe, a: f64, b: f64, opts: &IlluminateOptions) -> (Vec<Piece>, u64) {
+    let step = opts.step_s / DAY_S;
+    let tol = opts.tolerance_s / DAY_S;
+    let n = ((b - a) / step).ceil().max(1.0) as usize;
+    let mut samples = 0u64;
+    let mut eval = |t: f64| {
+        samples += 1;
+        let p = track.at(t);
+        (probe.lit(&p), p)
+    };
+    let mut pieces: Vec<Piece> = Vec::new();
+    let (mut lit0, p0) = eval(a);
+    let mut t0 = a;
+    // The open run: (start, start is the chunk start, best sample (t, altitude)).
+    let mut run: Option<(f64, bool, (f64, f64))> = lit0.then_some((a, true, (a, p0.altitude)));
+    for i in 1..=n {
+        let t1 = if i == n { b } else { a + i as f64 * step };
+        let (lit1, p1) = eval(t1);
+        if lit1 != lit0 {
+            // Bisect the transition to the tolerance.
+            let (mut lo, mut hi) = (t0, t1);
+            while hi - lo > tol {
+                let mid = 0.5 * (lo + hi);
+                if eval(mid).0 == lit0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            let tc = 0.5 * (lo + hi);
+            if lit1 {
+                run = Some((tc, false, (t1, p1.altitude)));
+            } else if let Some((s, open, best)) = run.take() {
+                pieces.push(finish(track, s, open, tc, false, best, step));
+            }
+        } else if let Some(r) = run.as_mut() {
+            if lit1 && p1.altitude > r.2 .1 {
+                r.2 = (t1, p1.altitude);
+            }
+        }
+        (lit0, t0) = (lit1, t1);
+    }
+    if let Some((s, open, best)) = run {
+        pieces.push(finish(track, s, open, b, true, best, step));
+    }
+    (pieces, samples)
+}
+
+/// A lit run [s, e] with its highest altitude refined by golden-section search around the
+/// best coarse sample (the apparent altitude is smooth; its maximum over the run is at an end
+/// or at a local maximum within a step of the best sample).
+fn finish(track: &Track, s: f64, start_open: bool, e: f64, end_open: bool, best: (f64, f64), step: f64) -> Piece {
+    let alt = |t: f64| track.at(t).altitude;
+    let (mut lo, mut hi) = ((best.0 - step).max(s), (best.0 + step).min(e));
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut c, mut d) = (hi - g * (hi - lo), lo + g * (hi - lo));
+    let (mut fc, mut fd) = (alt(c), alt(d));
+    while hi - lo > 0.1 / DAY_S {
+        if fc > fd {
+            hi = d;
+            d = c;
+            fd = fc;
+            c = hi - g * (hi - lo);
+            fc = alt(c);
+        } else {
+            lo = c;
+            c = d;
+            fc = fd;
+            d = lo + g * (hi - lo);
+            fd = alt(d);
+        }
+    }
+    let mut best_t = 0.5 * (lo + hi);
+    for t in [s, e, best.0] {
+        if alt(t) > alt(best_t) {
+            best_t = t;
+        }
+    }
+    let p = track.at(best_t);
+    Piece { start: s, end: e, start_open, end_open, max_t: best_t, max_alt: p.altitude, max_az: p.azimuth }
+}

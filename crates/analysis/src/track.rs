@@ -1,0 +1,184 @@
+//! A body's topocentric place, fast, for millions of instants: the geocentric apparent
+//! position (true equator and equinox of date, km) is fitted by a Chebyshev series over a
+//! short span of UT ([`astro::chebyshev::Segment`]), the equation of the origins is
+//! interpolated linearly, and each instant then costs the Earth rotation angle, one rotation
+//! and the observer's east/north/up basis.
+//!
+//! The chain is that of [`astro::sky::topocentric`]: TT = UT1 + ΔT(UT1), the apparent place of
+//! [`astro::ephem::apparent`] at TT, GAST = ERA(UT1) − EO(TT) (IERS 2003), the observer's
+//! WGS 84 position subtracted in the Earth-fixed frame (polar motion neglected). The fit is
+//! made in UT, so ΔT's slow change is inside it. Errors against the direct computation are
+//! below 0.1″ (tested in `tests/track.rs` style checks of this module).
+
+use astro::chebyshev::Segment;
+use astro::delta_t::DeltaTModel;
+use astro::ephem::{apparent, Body, Epoch};
+use astro::topocentric::{Atmosphere, Observer};
+
+/// Chebyshev nodes per segment (one segment spans at most [`MAX_SEGMENT_DAYS`]).
+const NODES: usize = 16;
+
+/// Longest span of one fit, days.
+pub(crate) const MAX_SEGMENT_DAYS: f64 = 1.0;
+
+/// The Earth rotation angle (radians, [0, 2π)) at UT1 Julian date `jd_ut` (IERS Conventions
+/// 2003, SOFA `iauEra00`): 2π (0.7790572732640 + 1.00273781191135448 Tu), Tu = JD − 2451545.0.
+pub fn earth_rotation_angle(jd_ut: f64) -> f64 {
+    let t = jd_ut - 2_451_545.0;
+    let f = jd_ut.rem_euclid(1.0);
+    (std::f64::consts::TAU * (f + 0.779_057_273_264_0 + 0.002_737_811_911_354_48 * t)).rem_euclid(std::f64::consts::TAU)
+}
+
+/// Where a body stands for the observer at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Place {
+    /// Azimuth, radians from north through east, [0, 2π).
+    pub azimuth: f64,
+    /// Topocentric airless altitude of the centre, radians.
+    pub altitude_airless: f64,
+    /// Apparent (refracted) altitude of the centre, radians.
+    pub altitude: f64,
+    /// Apparent (refracted) altitude of the upper limb (the centre for a planet), radians:
+    /// (h + s) + R(h + s) as in [`astro::events`].
+    pub limb_altitude: f64,
+    /// Topocentric angular radius, radians (0 for a planet).
+    pub semidiameter: f64,
+    /// Unit vector toward the apparent centre, world frame (x = East, y = North, z = Up).
+    pub direction: [f64; 3],
+}
+
+/// The observer's fixed quantities.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Station {
+    itrs: [f64; 3],
+    /// East, north and up unit vectors in the Earth-fixed frame.
+    e: [f64; 3],
+    n: [f64; 3],
+    u: [f64; 3],
+    atmosphere: Atmosphere,
+}
+
+impl Station {
+    pub(crate) fn new(obs: &Observer, atmosphere: Atmosphere) -> Station {
+        let (sp, cp) = obs.lat.sin_cos();
+        let (sl, cl) = obs.lon.sin_cos();
+        Station {
+            itrs: obs.itrs_km(),
+            e: [-sl, cl, 0.0],
+            n: [-sp * cl, -sp * sl, cp],
+            u: [cp * cl, cp * sl, sp],
+            atmosphere,
+        }
+    }
+
+    /// The place of a body whose geocentric position (true of date, km) is `r`, at GAST
+    /// `gast` (radians), with limb = whether the disc's upper limb counts (Sun, Moon).
+    pub(crate) fn place(&self, r: [f64; 3], gast: f64, radius_km: f64, limb: bool) -> Place {
+        let (s, c) = gast.sin_cos();
+        // True of date → Earth-fixed: Rz(GAST) (SOFA frame rotation), then less the observer.
+        let v = [c * r[0] + s * r[1] - self.itrs[0], -s * r[0] + c * r[1] - self.itrs[1], r[2] - self.itrs[2]];
+        let dot = |a: &[f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
+        let (e, n, u) = (dot(&self.e), dot(&self.n), dot(&self.u));
+        let horiz = (e * e + n * n).sqrt();
+        let dist = (horiz * horiz + u * u).sqrt();
+        let alt0 = u.atan2(horiz);
+        let azimuth = e.atan2(n).rem_euclid(std::f64::consts::TAU);
+        let semidiameter = if limb && dist > radius_km { (radius_km / dist).asin() } else { 0.0 };
+        let altitude = alt0 + self.atmosphere.refraction_from_true(alt0);
+        let h_limb = alt0 + semidiameter;
+        let limb_altitude = h_limb + self.atmosphere.refraction_from_true(h_limb);
+        Place {
+            azimuth,
+            altitude_airless: alt0,
+            altitude,
+            limb_altitude,
+            semidiameter,
+            direction: Observer::enu(azimuth, altitude),
+        }
+    }
+}
+
+/// Geocentric apparent position of `body` (true of date, km) and the equation of the origins
+/// (radians) at UT1 `jd_ut`, computed directly.
+pub(crate) fn geocentric(body: Body, jd_ut: f64, delta_t: DeltaTModel) -> ([f64; 3], f64) {
+    let tt = jd_ut + delta_t.at_ut(jd_ut).seconds / 86_400.0;
+    let ep = Epoch::at(tt);
+    let a = apparent(body, &ep);
+    (a.direction_tod.map(|x| x * a.distance_km), ep.orientation.eo)
+}
+
+/// A body's track over one span of UT (at most [`MAX_SEGMENT_DAYS`]).
+#[derive(Debug, Clone)]
+pub(crate) struct Track {
+    seg: Segment<NODES>,
+    a: f64,
+    b: f64,
+    eo: (f64, f64),
+    radius_km: f64,
+    limb: bool,
+    station: Station,
+}
+
+impl Track {
+    /// Fits `body` over [a, b] (UT Julian dates).
+    pub(crate) fn new(body: Body, a: f64, b: f64, station: Station, delta_t: DeltaTModel) -> Track {
+        let seg = Segment::<NODES>::fit(a, b, |t| geocentric(body, t, delta_t).0);
+        let eo = (geocentric(body, a, delta_t).1, geocentric(body, b, delta_t).1);
+        Track { seg, a, b, eo, radius_km: body.radius_km(), limb: matches!(body, Body::Sun | Body::Moon), station }
+    }
+
+    /// The place at UT `t` (clamped into the fitted span).
+    #[inline]
+    pub(crate) fn at(&self, t: f64) -> Place {
+        let t = t.clamp(self.a, self.b);
+        let (r, _) = self.seg.eval(t);
+        let f = if self.b > self.a { (t - self.a) / (self.b - self.a) } else { 0.0 };
+        let eo = self.eo.0 + (self.eo.1 - self.eo.0) * f;
+        let gast = earth_rotation_angle(t) - eo;
+        self.station.place(r, gast, self.radius_km, self.limb)
+    }
+}
+
+/// The place of `body` at UT `jd_ut` computed directly (no fit): for the few instants whose
+/// values are reported.
+pub(crate) fn place_exact(body: Body, station: &Station, jd_ut: f64, delta_t: DeltaTModel) -> Place {
+    let (r, eo) = geocentric(body, jd_ut, delta_t);
+    let gast = earth_rotation_angle(jd_ut) - eo;
+    station.place(r, gast, body.radius_km(), matches!(body, Body::Sun | Body::Moon))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use astro::sky::topocentric;
+
+    #[test]
+    fn fast_track_matches_the_direct_computation() {
+        let obs = Observer::from_degrees(51.198, 11.865, 160.0).expect("site");
+        let st = Station::new(&obs, Atmosphere::NONE);
+        let dt = DeltaTModel::Smh2016;
+        let mut worst: f64 = 0.0;
+        for body in [Body::Sun, Body::Moon, Body::Venus] {
+            for day in [2_451_545.0 - 365.25 * 6899.0 + 0.3, 2_460_000.2, 2_451_545.0 + 365.25 * 2900.0] {
+                let tr = Track::new(body, day, day + 1.0, st, dt);
+                for k in 0..=40 {
+                    let t = day + k as f64 / 40.0;
+                    let p = tr.at(t);
+                    let e = Epoch::at(t + dt.at_ut(t).seconds / 86_400.0);
+                    let (_, az, alt, _) = topocentric(body, &e, &obs, t);
+                    let d = ((p.azimuth - az) * alt.cos()).abs().max((p.altitude_airless - alt).abs());
+                    worst = worst.max(d);
+                }
+            }
+        }
+        let arcsec = worst.to_degrees() * 3600.0;
+        assert!(arcsec < 0.1, "{arcsec}″");
+    }
+
+    #[test]
+    fn era_matches_sofa() {
+        // SOFA t_sofa_c.c: iauEra00(2400000.5, 54388.0) = 0.4022837240028158102.
+        let era = earth_rotation_angle(2_400_000.5 + 54_388.0);
+        assert!((era - 0.402_283_724_002_815_8).abs() < 1e-9, "{era}");
+    }
+}
