@@ -164,7 +164,9 @@ pub fn plot_horizon(profile: &HorizonProfile, points: &RiseSetPoints, width: u32
     let mut a = (lo / alt_step).ceil() * alt_step;
     while a <= hi {
         let y = c.y(a) as i64 - 6 * scale;
-        c.text(2, y, &format!("{}", a as i64), scale, [20, 20, 40, 255]);
+        if y < h as i64 - 14 * scale {
+            c.text(2, y, &format!("{}", a as i64), scale, [20, 20, 40, 255]);
+        }
         a += alt_step;
     }
     c.img

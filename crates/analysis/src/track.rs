@@ -8,7 +8,7 @@
 //! [`astro::ephem::apparent`] at TT, GAST = ERA(UT1) − EO(TT) (IERS 2003), the observer's
 //! WGS 84 position subtracted in the Earth-fixed frame (polar motion neglected). The fit is
 //! made in UT, so ΔT's slow change is inside it. Errors against the direct computation are
-//! below 0.1″ (tested in `tests/track.rs` style checks of this module).
+//! below 0.1″ (the test of this module compares both at three epochs, −4899 to +4900).
 
 use astro::chebyshev::Segment;
 use astro::delta_t::DeltaTModel;
