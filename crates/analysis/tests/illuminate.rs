@@ -92,13 +92,16 @@ fn a_wall_to_the_east_delays_sunrise_until_the_sun_clears_it() {
         let r = lit_intervals(&g, &o, &target, from, from + 1.0, &IlluminateOptions::default(), None).expect("ok");
         assert_eq!(r.intervals.len(), 1, "{:?}", r.intervals);
         let iv = r.intervals[0];
-        // The reference: the ray at the Sun's apparent altitude h and azimuth A meets the
-        // plane x = D at height D·tan h / sin A; the wall stops it while that is below H.
-        // Bisect sky_at's altitude curve (the engine's direct computation) in the morning.
+        // The reference: light begins with the first sliver of the disc, its top (altitude
+        // h + s for the centre's apparent altitude h and the semidiameter s, azimuth A). The ray
+        // there meets the plane x = D at height D·tan(h + s) / sin A; the wall stops it while
+        // that is below H. Bisect sky_at's curve (the engine's direct computation) in the
+        // morning.
         let f = |t: f64| {
             let sky = sky_at(&o, t, &SkyOptions::default()).expect("in range");
             let sun = sky.bodies[0];
-            sun.altitude.tan() - hgt * sun.azimuth.sin() / dist
+            let s = 0.5 * sun.illumination.angular_diameter;
+            (sun.altitude + s).tan() - hgt * sun.azimuth.sin() / dist
         };
         let (mut lo, mut hi) = (from + 0.1, from + 0.5);
         assert!(f(lo) < 0.0 && f(hi) > 0.0);
@@ -113,8 +116,8 @@ fn a_wall_to_the_east_delays_sunrise_until_the_sun_clears_it() {
         let e = (iv.start_jd_ut - lo) * 86_400.0;
         worst = worst.max(e.abs());
         assert!(e.abs() < 1.0, "{m}-{d}: start {e:+.2} s from the wall's edge");
-        // The disc is half over the wall's top edge at the start.
-        assert!((iv.start_lit_fraction - 0.5).abs() < 0.1, "{}", iv.start_lit_fraction);
+        // Only a sliver of the disc is over the wall's top edge at the start.
+        assert!(iv.start_lit_fraction < 0.05, "{}", iv.start_lit_fraction);
         // Nothing in the west: the end is the sunset.
         let set = events(&o, from, from + 1.0, EventKind::Set)[0];
         assert!((iv.end_jd_ut - set).abs() * 86_400.0 < 1.0);
@@ -123,7 +126,7 @@ fn a_wall_to_the_east_delays_sunrise_until_the_sun_clears_it() {
 }
 
 #[test]
-fn a_west_facing_surface_is_lit_from_the_transit_on() {
+fn a_west_facing_surface_is_lit_from_just_before_the_transit_on() {
     let mut s = Soup::default();
     s.plane(10.0, 0.0);
     let g = s.build();
@@ -134,10 +137,30 @@ fn a_west_facing_surface_is_lit_from_the_transit_on() {
     let transits = events(&o, from, from + 2.0, EventKind::Transit);
     assert_eq!(r.intervals.len(), 2);
     for (iv, tr) in r.intervals.iter().zip(&transits) {
-        let e = (iv.start_jd_ut - tr) * 86_400.0;
-        assert!(e.abs() < 1.0, "start {e:+.2} s from the transit");
-        assert!((iv.start_azimuth_deg - 180.0).abs() < 0.01);
-        assert!(iv.max_altitude_deg > 50.0 && (iv.max_altitude_jd_ut - tr).abs() * 86_400.0 < 5.0, "{iv:?}");
+        // The disc's western limb crosses the meridian plane first: when the centre's east
+        // component (enu x) has fallen to sin s (s the semidiameter, the limb's direction being
+        // perpendicular to the line of sight there). Bisect sky_at before the transit.
+        let f = |t: f64| {
+            let sky = sky_at(&o, t, &SkyOptions::default()).expect("in range");
+            let sun = sky.bodies[0];
+            sun.direction_enu()[0] - (0.5 * sun.illumination.angular_diameter).sin()
+        };
+        let (mut lo, mut hi) = (tr - 0.01, *tr);
+        assert!(f(lo) > 0.0 && f(hi) < 0.0);
+        while hi - lo > 0.01 / 86_400.0 {
+            let mid = 0.5 * (lo + hi);
+            if f(mid) > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        let e = (iv.start_jd_ut - lo) * 86_400.0;
+        assert!(e.abs() < 1.5, "start {e:+.2} s from the western limb's meridian crossing");
+        // The centre is then s / cos h (about 0.5° at h ≈ 60°) east of south.
+        assert!((iv.start_azimuth_deg - 180.0).abs() < 1.0, "{}", iv.start_azimuth_deg);
+        // The highest coarse sample of the run (the step is 60 s).
+        assert!(iv.max_altitude_deg > 50.0 && (iv.max_altitude_jd_ut - tr).abs() * 86_400.0 < 61.0, "{iv:?}");
     }
 }
 

@@ -31,6 +31,12 @@ enum Command {
     Sky(cmd::sky::SkyArgs),
     /// Rises, sets, transits, twilights, equinoxes, solstices and lunar standstills in a span.
     Events(cmd::events::EventsArgs),
+    /// When the Sun, the Moon or Venus lights a point of the scene: every lit interval in a span
+    /// (exact ray casting against the model), or the first and last light of each day.
+    Illuminate(Box<cmd::illuminate::IlluminateArgs>),
+    /// The horizon the model makes around an observer, with the rise and set points of the Sun
+    /// and the Moon over it at the solstices, equinoxes and lunar standstills of a year.
+    Horizon(Box<cmd::horizon::HorizonArgs>),
     /// Render the scene headless to a PNG, lit by the body the sky gives at that instant.
     Render(Box<cmd::render::RenderArgs>),
 }
@@ -44,6 +50,8 @@ fn main() -> ExitCode {
         Command::Sky(a) => cmd::sky::run(a),
         Command::Events(a) => cmd::events::run(a),
         Command::Render(a) => cmd::render::run(*a),
+        Command::Illuminate(a) => cmd::illuminate::run(*a),
+        Command::Horizon(a) => cmd::horizon::run(*a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -6,6 +6,9 @@ use crate::geometry::Geometry;
 use crate::track::{Place, Track};
 use glam::{DVec3, Vec3};
 
+/// Points on each ring of the disc tested when its centre is hidden.
+const RIM: usize = 12;
+
 /// Seconds per day.
 const DAY_S: f64 = 86_400.0;
 
@@ -23,19 +26,51 @@ pub(super) struct Probe<'a> {
 }
 
 impl Probe<'_> {
-    /// Is the target lit by the body at `p`? Cheap tests first: the limb above the
-    /// threshold, the surface facing the body, then one shadow ray toward the apparent centre.
+    /// Is any part of the body's disc at `p` seen from the target? Cheap tests first: the
+    /// upper limb above the threshold, then one shadow ray toward the apparent centre; when that
+    /// ray is hidden (below the threshold, behind the surface or blocked), the upper limb and
+    /// [`RIM`] points around the rim and halfway in, so a sunrise over open ground or a beam
+    /// that only grazes an edge counts from its first sliver, as sunrise does in `astro`'s
+    /// events (upper limb).
     pub(super) fn lit(&self, p: &Place) -> bool {
         if p.limb_altitude < self.threshold {
             return false;
         }
         let l = DVec3::from_array(p.direction);
+        if self.visible(l) {
+            return true;
+        }
+        if p.semidiameter <= 0.0 {
+            return false;
+        }
+        // The rim and a ring halfway in, starting at the top of the disc (toward the zenith).
+        let up = (DVec3::Z - l * l.z).normalize_or(l.any_orthonormal_vector());
+        let side = l.cross(up);
+        for ring in [0.999, 0.5] {
+            let r = p.semidiameter * ring;
+            for k in 0..RIM {
+                let a = k as f64 * std::f64::consts::TAU / RIM as f64;
+                let d = (l * r.cos() + (up * a.cos() + side * a.sin()) * r.sin()).normalize();
+                if self.visible(d) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// Is the direction `d` (unit, world) of the body's disc above the threshold, in front of
+    /// the surface and not blocked?
+    fn visible(&self, d: DVec3) -> bool {
+        if d.z.clamp(-1.0, 1.0).asin() < self.threshold {
+            return false;
+        }
         let origin = match self.normal {
-            Some(n) if n.dot(l) <= 0.0 => return false,
+            Some(n) if n.dot(d) <= 0.0 => return false,
             Some(n) => self.point + n.as_vec3() * self.offset,
-            None => self.point + l.as_vec3() * self.offset,
+            None => self.point + d.as_vec3() * self.offset,
         };
-        !self.geometry.blocked(origin, l.as_vec3())
+        !self.geometry.blocked(origin, d.as_vec3())
     }
 
     /// The fraction of the disc (angular radius `p.semidiameter`, radians) that reaches the
@@ -46,7 +81,7 @@ impl Probe<'_> {
     pub(super) fn fraction(&self, p: &Place, samples: u32) -> f64 {
         let l = DVec3::from_array(p.direction);
         if samples <= 1 || p.semidiameter <= 0.0 {
-            return if self.lit(p) { 1.0 } else { 0.0 };
+            return if self.visible(l) { 1.0 } else { 0.0 };
         }
         let (e1, e2) = l.any_orthonormal_pair();
         let sin_half = (0.5 * p.semidiameter).sin();
@@ -57,16 +92,7 @@ impl Probe<'_> {
             let rho = 2.0 * (s.sqrt() * sin_half).asin();
             let phi = i as f64 * golden;
             let d = l * rho.cos() + (e1 * phi.cos() + e2 * phi.sin()) * rho.sin();
-            // Apparent altitude of this part of the disc against the threshold.
-            if d.z.clamp(-1.0, 1.0).asin() < self.threshold {
-                continue;
-            }
-            let origin = match self.normal {
-                Some(n) if n.dot(d) <= 0.0 => continue,
-                Some(n) => self.point + n.as_vec3() * self.offset,
-                None => self.point + d.as_vec3() * self.offset,
-            };
-            if !self.geometry.blocked(origin, d.as_vec3()) {
+            if self.visible(d) {
                 lit += 1;
             }
         }

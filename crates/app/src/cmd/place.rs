@@ -132,3 +132,47 @@ pub fn instant_at(s: &str, obs: &Observer, m: &ModelArgs) -> Result<f64> {
     check_range(jd_ut, "UT").context("time")?;
     Ok(jd_ut)
 }
+
+/// The observer at a scene's location (its `[location]` and model altitude); a scene without a
+/// location gets 0° N 0° E with a warning on stderr.
+pub fn scene_observer(sc: &scene::Scene) -> Result<Observer> {
+    let loc = sc.info.location.as_ref();
+    if loc.is_none() {
+        eprintln!("warning: {}: the scene has no [location]; the sky of 0° N 0° E is used", sc.info.ini_file);
+    }
+    Ok(Observer::from_degrees(
+        loc.map_or(0.0, |l| l.lat_deg),
+        loc.map_or(0.0, |l| l.lon_deg),
+        sc.altitude_m.unwrap_or(sc.info.coord.origin[2]),
+    )?)
+}
+
+/// A viewpoint of the scene's viewpoints.ini by label (any case) or 1-based number; the error
+/// lists the ones there are.
+pub fn find_viewpoint<'a>(sc: &'a scene::Scene, name: &str) -> Result<&'a scene::viewpoints::Viewpoint> {
+    match name.parse::<usize>() {
+        Ok(i) if i >= 1 => sc.viewpoints.get(i - 1),
+        _ => sc.viewpoints.iter().find(|v| v.label.eq_ignore_ascii_case(name)),
+    }
+    .ok_or_else(|| {
+        let labels: Vec<String> =
+            sc.viewpoints.iter().enumerate().map(|(i, v)| format!("{} {}", i + 1, v.label)).collect();
+        anyhow::anyhow!(
+            "no viewpoint `{name}` in this scene (it has: {})",
+            if labels.is_empty() { "none".into() } else { labels.join("; ") }
+        )
+    })
+}
+
+/// Three comma-separated finite numbers (`E,N,H`, `X,Y,Z`) of the option `flag`.
+pub fn parse_triple(s: &str, flag: &str, what: &str) -> Result<[f64; 3]> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| anyhow::anyhow!("{flag} `{s}`: expected three numbers {what}"))?;
+    match v.as_slice() {
+        [a, b, c] if v.iter().all(|x| x.is_finite()) => Ok([*a, *b, *c]),
+        _ => anyhow::bail!("{flag} `{s}`: expected three numbers {what}"),
+    }
+}

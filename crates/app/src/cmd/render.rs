@@ -2,7 +2,7 @@
 //! with every parameter in the file's text chunks so a figure can be reproduced.
 
 use super::output::{write_exr, write_png};
-use super::place::{instant_at, InstantArgs, ModelArgs};
+use super::place::{find_viewpoint, instant_at, scene_observer, InstantArgs, ModelArgs};
 use anyhow::{anyhow, bail, Context, Result};
 use astro::ephem::Body;
 use astro::light::LightSource;
@@ -194,18 +194,7 @@ fn camera(a: &RenderArgs, sc: &Scene) -> Result<(Camera, String)> {
         ));
     }
     if let Some(name) = &a.viewpoint {
-        let vp = match name.parse::<usize>() {
-            Ok(i) if i >= 1 => sc.viewpoints.get(i - 1),
-            _ => sc.viewpoints.iter().find(|v| v.label.eq_ignore_ascii_case(name)),
-        }
-        .ok_or_else(|| {
-            let labels: Vec<String> =
-                sc.viewpoints.iter().enumerate().map(|(i, v)| format!("{} {}", i + 1, v.label)).collect();
-            anyhow!(
-                "no viewpoint `{name}` in this scene (it has: {})",
-                if labels.is_empty() { "none".into() } else { labels.join("; ") }
-            )
-        })?;
+        let vp = find_viewpoint(sc, name)?;
         let g = vp.grid_position;
         let feet = frame.grid_to_world(DVec3::new(g[0], g[1], g[2]));
         let eye = feet + DVec3::Z * vp.eye_height;
@@ -250,15 +239,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
     for warn in sc.warnings.to_strings() {
         eprintln!("warning: {warn}");
     }
-    let loc = sc.info.location.as_ref();
-    let obs = Observer::from_degrees(
-        loc.map_or(0.0, |l| l.lat_deg),
-        loc.map_or(0.0, |l| l.lon_deg),
-        sc.altitude_m.unwrap_or(sc.info.coord.origin[2]),
-    )?;
-    if loc.is_none() {
-        eprintln!("warning: {}: the scene has no [location]; the sky of 0° N 0° E is used", sc.info.ini_file);
-    }
+    let obs = scene_observer(&sc)?;
     let times: Vec<f64> = match (&a.from, &a.to, &a.step) {
         (Some(f), Some(t), Some(st)) => {
             let (t0, t1, dt) = (instant_at(f, &obs, &a.model)?, instant_at(t, &obs, &a.model)?, parse_step(st)?);
