@@ -24,6 +24,8 @@ pub struct MainPipelines {
     pub aov: [wgpu::RenderPipeline; 2],
     /// MSAA samples of `color`.
     pub samples: u32,
+    /// Format of the colour target.
+    pub format: wgpu::TextureFormat,
 }
 
 /// The WGSL source of the main pass.
@@ -37,8 +39,14 @@ fn source() -> String {
 }
 
 impl MainPipelines {
-    /// Builds the pipelines for `samples` (1 or 4) and the scene's `material_layout`.
-    pub fn new(gpu: &Gpu, material_layout: &wgpu::BindGroupLayout, samples: u32) -> MainPipelines {
+    /// Builds the pipelines for `samples` (1 or 4), the scene's `material_layout` and a colour
+    /// target of `format` (an sRGB format: the shader writes linear values).
+    pub fn new(
+        gpu: &Gpu,
+        material_layout: &wgpu::BindGroupLayout,
+        samples: u32,
+        format: wgpu::TextureFormat,
+    ) -> MainPipelines {
         let d = &gpu.device;
         let shader = d.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("main"),
@@ -116,7 +124,7 @@ impl MainPipelines {
                     .collect()
             } else {
                 vec![Some(wgpu::ColorTargetState {
-                    format: COLOR,
+                    format,
                     blend: if blend { Some(wgpu::BlendState::ALPHA_BLENDING) } else { None },
                     write_mask: wgpu::ColorWrites::ALL,
                 })]
@@ -157,6 +165,6 @@ impl MainPipelines {
         let color =
             [make(false, false, false), make(true, false, false), make(false, true, false), make(true, true, false)];
         let aov = [make(false, false, true), make(true, false, true)];
-        MainPipelines { frame_layout, color, aov, samples }
+        MainPipelines { frame_layout, color, aov, samples, format }
     }
 }

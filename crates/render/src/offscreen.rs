@@ -174,8 +174,14 @@ pub struct Renderer {
 }
 
 impl Renderer {
-    /// Builds the pipelines for `samples` (1 or 4) and the material layout of `scene`.
+    /// Builds the pipelines for `samples` (1 or 4) and the material layout of `scene`, for
+    /// offscreen images (sRGB RGBA).
     pub fn new(gpu: &Gpu, scene: &GpuScene, samples: u32) -> Renderer {
+        Renderer::with_format(gpu, scene, samples, COLOR)
+    }
+
+    /// The same for targets of `format` (a window surface's sRGB format).
+    pub fn with_format(gpu: &Gpu, scene: &GpuScene, samples: u32, format: wgpu::TextureFormat) -> Renderer {
         let compare_sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("shadow compare"),
             address_mode_u: wgpu::AddressMode::ClampToEdge,
@@ -186,7 +192,7 @@ impl Renderer {
             ..Default::default()
         });
         Renderer {
-            main: MainPipelines::new(gpu, &scene.material_layout, samples),
+            main: MainPipelines::new(gpu, &scene.material_layout, samples, format),
             shadow_pass: ShadowPass::new(gpu, &scene.material_layout),
             maps: None,
             compare_sampler,
@@ -198,139 +204,13 @@ impl Renderer {
         self.maps.as_ref()
     }
 
-    /// The shadow maps of the last frame as grey images (white at the light's near plane, black
-    /// at its far plane), one per split: the debug view of the maps. Drawn through a small pass,
-    /// since GL cannot copy depth textures to buffers.
+    /// The shadow maps of the last frame as grey images, one per split (the debug view of the
+    /// maps, [`crate::shadow::map_view`]).
     pub fn read_shadow_maps(&self, gpu: &Gpu) -> Result<Vec<Image>, RenderError> {
-        let Some(m) = &self.maps else { return Ok(Vec::new()) };
-        let d = &gpu.device;
-        let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("map view"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("shaders/map_view.wgsl").into()),
-        });
-        let layout = d.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("map view"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2Array,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-            ],
-        });
-        let pipeline = d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("map view"),
-            layout: Some(&d.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("map view"),
-                bind_group_layouts: &[Some(&layout)],
-                immediate_size: 0,
-            })),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_full"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: Default::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_map"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: wgpu::TextureFormat::Rgba8Unorm,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let mut enc = d.create_command_encoder(&Default::default());
-        let mut copies = Vec::new();
-        let mut keep = Vec::new();
-        for l in 0..m.layers {
-            let target = d.create_texture(&wgpu::TextureDescriptor {
-                label: Some("map view"),
-                size: wgpu::Extent3d { width: m.size, height: m.size, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba8Unorm,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-                view_formats: &[],
-            });
-            let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("layer"),
-                contents: bytemuck::cast_slice(&[l, 0, 0, 0]),
-                usage: wgpu::BufferUsages::UNIFORM,
-            });
-            let bg = d.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("map view"),
-                layout: &layout,
-                entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&m.array_view) },
-                    wgpu::BindGroupEntry { binding: 1, resource: ubuf.as_entire_binding() },
-                ],
-            });
-            {
-                let view = target.create_view(&Default::default());
-                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("map view"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_pipeline(&pipeline);
-                pass.set_bind_group(0, &bg, &[]);
-                pass.draw(0..3, 0..1);
-            }
-            copies.push(readback::copy(gpu, &mut enc, &target, 0, (m.size, m.size), 4));
-            keep.push(target);
+        match &self.maps {
+            Some(m) => crate::shadow::map_view::read_shadow_maps(gpu, m),
+            None => Ok(Vec::new()),
         }
-        gpu.queue.submit([enc.finish()]);
-        copies
-            .into_iter()
-            .map(|c| {
-                let mut rgba = c.read(gpu)?;
-                // Stretch the grey levels of the casters (the far plane stays black) for contrast.
-                let (lo, hi) =
-                    rgba.chunks(4).filter(|p| p[0] > 0).fold((255u8, 0u8), |(lo, hi), p| (lo.min(p[0]), hi.max(p[0])));
-                if hi > lo {
-                    for p in rgba.chunks_mut(4).filter(|p| p[0] > 0) {
-                        let v = (40 + (p[0] - lo) as u32 * 215 / (hi - lo) as u32) as u8;
-                        p[..3].fill(v);
-                    }
-                }
-                Ok(Image { width: m.size, height: m.size, rgba })
-            })
-            .collect()
     }
 
     /// Draws `scene` (uploaded as `gs`) with `s` and reads the image (and the AOVs) back.
@@ -342,7 +222,7 @@ impl Renderer {
         }
         let oom_scope = d.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation_scope = d.push_error_scope(wgpu::ErrorFilter::Validation);
-        let result = self.record(gpu, gs, scene, s);
+        let result = self.record(gpu, gs, scene, s, None);
         let validation = pollster::block_on(validation_scope.pop());
         let oom = pollster::block_on(oom_scope.pop());
         if let Some(e) = oom {
@@ -354,7 +234,41 @@ impl Renderer {
         result
     }
 
-    fn record(&mut self, gpu: &Gpu, gs: &GpuScene, scene: &Scene, s: &FrameSettings) -> Result<Frame, RenderError> {
+    /// Draws `scene` into `target` (a window's surface texture: `s.width`×`s.height`, the format
+    /// the renderer was built for, RENDER_ATTACHMENT) and submits, without reading back. AOVs
+    /// are not drawn.
+    pub fn render_into(
+        &mut self,
+        gpu: &Gpu,
+        gs: &GpuScene,
+        scene: &Scene,
+        s: &FrameSettings,
+        target: &wgpu::Texture,
+    ) -> Result<FrameStats, RenderError> {
+        let d = &gpu.device;
+        let oom_scope = d.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation_scope = d.push_error_scope(wgpu::ErrorFilter::Validation);
+        let s = FrameSettings { aovs: false, ..*s };
+        let result = self.record(gpu, gs, scene, &s, Some(target));
+        let validation = pollster::block_on(validation_scope.pop());
+        let oom = pollster::block_on(oom_scope.pop());
+        if let Some(e) = oom {
+            return Err(RenderError::Device(format!("out of GPU memory: {e}")));
+        }
+        if let Some(e) = validation {
+            return Err(RenderError::Device(e.to_string()));
+        }
+        result.map(|f| f.stats)
+    }
+
+    fn record(
+        &mut self,
+        gpu: &Gpu,
+        gs: &GpuScene,
+        scene: &Scene,
+        s: &FrameSettings,
+        external: Option<&wgpu::Texture>,
+    ) -> Result<Frame, RenderError> {
         let d = &gpu.device;
         let aspect = s.width as f64 / s.height as f64;
         let vp = s.camera.view_proj(aspect);
@@ -417,8 +331,16 @@ impl Renderer {
             })
         };
         let samples = self.main.samples;
-        let resolved = target(1, COLOR, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
-        let msaa = (samples > 1).then(|| target(samples, COLOR, wgpu::TextureUsages::RENDER_ATTACHMENT));
+        let format = self.main.format;
+        let own;
+        let resolved = match external {
+            Some(t) => t,
+            None => {
+                own = target(1, format, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
+                &own
+            }
+        };
+        let msaa = (samples > 1).then(|| target(samples, format, wgpu::TextureUsages::RENDER_ATTACHMENT));
         let depth = target(samples, DEPTH, wgpu::TextureUsages::RENDER_ATTACHMENT);
         let resolved_view = resolved.create_view(&Default::default());
         let msaa_view = msaa.as_ref().map(|t| t.create_view(&Default::default()));
@@ -496,7 +418,7 @@ impl Renderer {
                 draw(gi, true);
             }
         }
-        let image_copy = readback::copy(gpu, &mut enc, &resolved, 0, (s.width, s.height), 4);
+        let image_copy = external.is_none().then(|| readback::copy(gpu, &mut enc, resolved, 0, (s.width, s.height), 4));
         let aov_copies = s.aovs.then(|| {
             let textures: Vec<wgpu::Texture> = AOV_FORMATS
                 .iter()
@@ -548,7 +470,10 @@ impl Renderer {
             std::array::from_fn::<_, 2, _>(|k| readback::copy(gpu, &mut enc, &textures[k], 0, (s.width, s.height), 16))
         });
         gpu.queue.submit([enc.finish()]);
-        let rgba = image_copy.read(gpu)?;
+        let rgba = match image_copy {
+            Some(c) => c.read(gpu)?,
+            None => Vec::new(),
+        };
         let aovs = match aov_copies {
             Some(copies) => {
                 let [a, b] = copies;

@@ -5,6 +5,7 @@
 pub mod accuracy;
 pub mod cascades;
 pub mod focus;
+pub mod map_view;
 pub mod pass;
 
 use crate::camera::Camera;
