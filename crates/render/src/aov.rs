@@ -51,6 +51,26 @@ impl Aovs {
         Aovs { width, height, surface, normal_shadow, albedo }
     }
 
+    /// `width`×`height` pixels of sky (for stitching tiles).
+    pub fn empty(width: u32, height: u32) -> Aovs {
+        let n = (width as usize) * (height as usize);
+        Aovs { width, height, surface: vec![None; n], normal_shadow: vec![[0.0; 4]; n], albedo: vec![[0.0; 4]; n] }
+    }
+
+    /// Copies `part` into these AOVs with its top left at (`x`, `y`).
+    pub fn paste(&mut self, part: &Aovs, x: u32, y: u32) {
+        for row in 0..part.height as usize {
+            let w = part.width as usize;
+            let (src, dst) = (row * w, (y as usize + row) * self.width as usize + x as usize);
+            if dst + w > self.surface.len() || src + w > part.surface.len() {
+                return;
+            }
+            self.surface[dst..dst + w].copy_from_slice(&part.surface[src..src + w]);
+            self.normal_shadow[dst..dst + w].copy_from_slice(&part.normal_shadow[src..src + w]);
+            self.albedo[dst..dst + w].copy_from_slice(&part.albedo[src..src + w]);
+        }
+    }
+
     /// One AOV by name as (channels, values row by row): 1 channel for `depth` and `shadow`,
     /// 3 for the others. `None` for an unknown name.
     pub fn channel(&self, name: &str) -> Option<(usize, Vec<f32>)> {

@@ -171,6 +171,37 @@ pub struct Renderer {
     shadow_pass: ShadowPass,
     maps: Option<ShadowMaps>,
     compare_sampler: wgpu::Sampler,
+    max_tile: u32,
+}
+
+/// The largest image `render` makes, pixels (a 400-megapixel RGBA image is 1.6 GB).
+pub const MAX_PIXELS: u64 = 400_000_000;
+
+/// A rectangle of the full image drawn on its own (pixels from the top left).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Tile {
+    x: u32,
+    y: u32,
+    w: u32,
+    h: u32,
+}
+
+impl Tile {
+    /// The clip-space transform that makes this tile of a `width`×`height` image fill the
+    /// viewport: NDC x from [2x/W − 1, 2(x + w)/W − 1] and y (up) from [1 − 2(y + h)/H, 1 − 2y/H]
+    /// to [−1, 1]; depth untouched.
+    fn clip_matrix(&self, width: u32, height: u32) -> Mat4 {
+        let (fw, fh) = (width as f32, height as f32);
+        let (x0, x1) = (2.0 * self.x as f32 / fw - 1.0, 2.0 * (self.x + self.w) as f32 / fw - 1.0);
+        let (y0, y1) = (1.0 - 2.0 * (self.y + self.h) as f32 / fh, 1.0 - 2.0 * self.y as f32 / fh);
+        let (sx, sy) = (2.0 / (x1 - x0), 2.0 / (y1 - y0));
+        Mat4::from_cols(
+            glam::Vec4::new(sx, 0.0, 0.0, 0.0),
+            glam::Vec4::new(0.0, sy, 0.0, 0.0),
+            glam::Vec4::new(0.0, 0.0, 1.0, 0.0),
+            glam::Vec4::new(-(x0 + x1) / (x1 - x0), -(y0 + y1) / (y1 - y0), 0.0, 1.0),
+        )
+    }
 }
 
 impl Renderer {
@@ -196,6 +227,7 @@ impl Renderer {
             shadow_pass: ShadowPass::new(gpu, &scene.material_layout),
             maps: None,
             compare_sampler,
+            max_tile: u32::MAX,
         }
     }
 
@@ -214,15 +246,70 @@ impl Renderer {
     }
 
     /// Draws `scene` (uploaded as `gs`) with `s` and reads the image (and the AOVs) back.
+    /// Images larger than the device's texture limit (or [`Renderer::set_max_tile`]) are drawn
+    /// in tiles of an off-axis projection of the same camera, with the shadow maps of the whole
+    /// view, and stitched.
     pub fn render(&mut self, gpu: &Gpu, gs: &GpuScene, scene: &Scene, s: &FrameSettings) -> Result<Frame, RenderError> {
-        let d = &gpu.device;
-        let max = d.limits().max_texture_dimension_2d;
-        if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
-            return Err(RenderError::Size(format!("{}×{} (the device allows 1…{max} a side)", s.width, s.height)));
+        let max = gpu.device.limits().max_texture_dimension_2d.min(self.max_tile).max(16);
+        if s.width == 0 || s.height == 0 {
+            return Err(RenderError::Size(format!("{}×{}: both sides must be at least 1 pixel", s.width, s.height)));
         }
+        let (w, h) = (s.width as u64, s.height as u64);
+        if w * h > MAX_PIXELS {
+            return Err(RenderError::Size(format!(
+                "{}×{} is more than {} megapixels",
+                s.width,
+                s.height,
+                MAX_PIXELS / 1_000_000
+            )));
+        }
+        if s.width <= max && s.height <= max {
+            return self.checked(gpu, |r| r.record(gpu, gs, scene, s, None, None));
+        }
+        let (nx, ny) = (s.width.div_ceil(max), s.height.div_ceil(max));
+        let mut rgba = vec![0u8; (w * h * 4) as usize];
+        let mut aovs = s.aovs.then(|| Aovs::empty(s.width, s.height));
+        let mut stats = FrameStats::default();
+        let mut plan = None;
+        for ty in 0..ny {
+            for tx in 0..nx {
+                let t =
+                    Tile { x: tx * max, y: ty * max, w: max.min(s.width - tx * max), h: max.min(s.height - ty * max) };
+                let f = self.checked(gpu, |r| r.record(gpu, gs, scene, s, None, Some(t)))?;
+                for row in 0..t.h as usize {
+                    let src = row * t.w as usize * 4;
+                    let dst = ((t.y as usize + row) * s.width as usize + t.x as usize) * 4;
+                    rgba[dst..dst + t.w as usize * 4].copy_from_slice(&f.image.rgba[src..src + t.w as usize * 4]);
+                }
+                if let (Some(all), Some(part)) = (aovs.as_mut(), f.aovs.as_ref()) {
+                    all.paste(part, t.x, t.y);
+                }
+                stats.groups_drawn += f.stats.groups_drawn;
+                stats.groups_culled += f.stats.groups_culled;
+                stats.triangles += f.stats.triangles;
+                stats.shadow = f.stats.shadow;
+                plan = f.shadow_plan;
+            }
+        }
+        Ok(Frame { image: Image { width: s.width, height: s.height, rgba }, aovs, stats, shadow_plan: plan })
+    }
+
+    /// The largest tile side (default: the device's limit); smaller values force tiling (for
+    /// tests and for devices that run out of memory on large targets).
+    pub fn set_max_tile(&mut self, side: u32) {
+        self.max_tile = side.max(16);
+    }
+
+    /// Runs `f` inside error scopes: validation errors and out-of-memory become errors.
+    fn checked<T>(
+        &mut self,
+        gpu: &Gpu,
+        f: impl FnOnce(&mut Renderer) -> Result<T, RenderError>,
+    ) -> Result<T, RenderError> {
+        let d = &gpu.device;
         let oom_scope = d.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation_scope = d.push_error_scope(wgpu::ErrorFilter::Validation);
-        let result = self.record(gpu, gs, scene, s, None);
+        let result = f(self);
         let validation = pollster::block_on(validation_scope.pop());
         let oom = pollster::block_on(oom_scope.pop());
         if let Some(e) = oom {
@@ -245,20 +332,8 @@ impl Renderer {
         s: &FrameSettings,
         target: &wgpu::Texture,
     ) -> Result<FrameStats, RenderError> {
-        let d = &gpu.device;
-        let oom_scope = d.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        let validation_scope = d.push_error_scope(wgpu::ErrorFilter::Validation);
         let s = FrameSettings { aovs: false, ..*s };
-        let result = self.record(gpu, gs, scene, &s, Some(target));
-        let validation = pollster::block_on(validation_scope.pop());
-        let oom = pollster::block_on(oom_scope.pop());
-        if let Some(e) = oom {
-            return Err(RenderError::Device(format!("out of GPU memory: {e}")));
-        }
-        if let Some(e) = validation {
-            return Err(RenderError::Device(e.to_string()));
-        }
-        result.map(|f| f.stats)
+        self.checked(gpu, |r| r.record(gpu, gs, scene, &s, Some(target), None)).map(|f| f.stats)
     }
 
     fn record(
@@ -268,10 +343,16 @@ impl Renderer {
         scene: &Scene,
         s: &FrameSettings,
         external: Option<&wgpu::Texture>,
+        tile: Option<Tile>,
     ) -> Result<Frame, RenderError> {
         let d = &gpu.device;
         let aspect = s.width as f64 / s.height as f64;
-        let vp = s.camera.view_proj(aspect);
+        let full_vp = s.camera.view_proj(aspect);
+        let (tw, th) = tile.map_or((s.width, s.height), |t| (t.w, t.h));
+        let vp = match tile {
+            Some(t) => t.clip_matrix(s.width, s.height) * full_vp,
+            None => full_vp,
+        };
         let e = s.camera.eye.as_vec3();
         let to_light = DVec3::from_array(s.light.direction.map(f64::from));
         let mut shadows = s.shadows;
@@ -317,7 +398,7 @@ impl Renderer {
                 wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::TextureView(&maps.array_view) },
             ],
         });
-        let size2 = wgpu::Extent3d { width: s.width, height: s.height, depth_or_array_layers: 1 };
+        let size2 = wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 };
         let target = |samples: u32, format, usage| {
             d.create_texture(&wgpu::TextureDescriptor {
                 label: None,
@@ -418,7 +499,7 @@ impl Renderer {
                 draw(gi, true);
             }
         }
-        let image_copy = external.is_none().then(|| readback::copy(gpu, &mut enc, resolved, 0, (s.width, s.height), 4));
+        let image_copy = external.is_none().then(|| readback::copy(gpu, &mut enc, resolved, 0, (tw, th), 4));
         let aov_copies = s.aovs.then(|| {
             let textures: Vec<wgpu::Texture> = AOV_FORMATS
                 .iter()
@@ -467,7 +548,7 @@ impl Renderer {
                     pass.draw_indexed(r.start as u32..r.end as u32, 0, 0..1);
                 }
             }
-            std::array::from_fn::<_, 2, _>(|k| readback::copy(gpu, &mut enc, &textures[k], 0, (s.width, s.height), 16))
+            std::array::from_fn::<_, 2, _>(|k| readback::copy(gpu, &mut enc, &textures[k], 0, (tw, th), 16))
         });
         gpu.queue.submit([enc.finish()]);
         let rgba = match image_copy {
@@ -477,11 +558,11 @@ impl Renderer {
         let aovs = match aov_copies {
             Some(copies) => {
                 let [a, b] = copies;
-                Some(Aovs::from_targets(s.width, s.height, &a.read(gpu)?, &b.read(gpu)?))
+                Some(Aovs::from_targets(tw, th, &a.read(gpu)?, &b.read(gpu)?))
             }
             None => None,
         };
-        Ok(Frame { image: Image { width: s.width, height: s.height, rgba }, aovs, stats, shadow_plan: plan })
+        Ok(Frame { image: Image { width: tw, height: th, rgba }, aovs, stats, shadow_plan: plan })
     }
 }
 

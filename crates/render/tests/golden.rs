@@ -369,3 +369,58 @@ fn parallax_mapping_shifts_a_sunken_texture_along_the_view() {
     assert!(flat.abs() < 0.03, "without parallax the boundary is at x = 0: {flat}");
     assert!((sunk - flat + 0.2).abs() < 0.04, "with parallax it moves 0.2 m west: {flat} → {sunk}");
 }
+
+#[test]
+fn tiled_renders_match_one_piece() {
+    // Images larger than the device's limit are drawn in tiles of an off-axis projection; here
+    // tiling is forced (64-pixel tiles, the last ones partial) and the stitched image and AOVs
+    // must equal the one-piece render (PCF shadows: no per-pixel noise that depends on tiles).
+    let gpu = gpu();
+    let src = scene::discover::resolve_scene_arg(None).unwrap_or_else(|e| panic!("{e}"));
+    let sc = load_scene(src, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
+    let mut r = Renderer::new(&gpu, &gs, 1);
+    let settings = FrameSettings {
+        camera: Camera {
+            eye: DVec3::new(-26.0, -76.0, 35.0),
+            azimuth_deg: 20.0,
+            altitude_deg: -23.6,
+            fov_deg: 70.0,
+            near: 0.3,
+            far: 3000.0,
+        },
+        width: 200,
+        height: 120,
+        light: FrameLight {
+            direction: [0.5, -0.5, 0.707],
+            directional: [0.7; 3],
+            ambient: [0.3; 3],
+            specular: 0.5,
+            emissive: 0.0,
+            angular_radius: 0.0,
+        },
+        background: [0.3, 0.5, 0.85],
+        normal_maps: true,
+        culling: true,
+        shadows: ShadowSettings { filter: render::shadow::ShadowFilter::Pcf, ..Default::default() },
+        aovs: true,
+        torch: None,
+        parallax_scale: render::offscreen::PARALLAX_SCALE,
+    };
+    let whole = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+    r.set_max_tile(64);
+    let tiled = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((tiled.image.width, tiled.image.height), (200, 120));
+    let bad = whole.image.rgba.iter().zip(&tiled.image.rgba).filter(|(a, b)| a.abs_diff(**b) > 3).count();
+    if bad * 1000 >= whole.image.rgba.len() {
+        let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/golden-diff");
+        let _ = std::fs::create_dir_all(&out);
+        encode(&out.join("tiled_whole.png"), &whole.image);
+        encode(&out.join("tiled_tiles.png"), &tiled.image);
+    }
+    assert!(bad * 1000 < whole.image.rgba.len(), "{bad} channel values differ by more than 3 levels");
+    let (a, b) = (whole.aovs.unwrap_or_else(|| panic!()), tiled.aovs.unwrap_or_else(|| panic!()));
+    let (pa, pb) = (a.channel("position").unwrap_or_default().1, b.channel("position").unwrap_or_default().1);
+    let far = pa.iter().zip(&pb).filter(|(x, y)| !(x.is_nan() && y.is_nan()) && (*x - *y).abs() > 0.05).count();
+    assert!(far * 1000 < pa.len(), "{far} position values differ by more than 5 cm");
+}
