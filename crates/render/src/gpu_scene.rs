@@ -2,6 +2,7 @@
 //! chains) and one bind group per material.
 
 use crate::device::Gpu;
+use crate::mesh_buffers::MeshBuffers;
 use scene::light_visibility::{casting, Casting};
 use scene::material::Material;
 use scene::texture::TextureImage;
@@ -68,12 +69,8 @@ fn material_state(m: &Material, textures: &[TextureImage], jd_ut: f64) -> (Mater
 
 /// The uploaded scene.
 pub struct GpuScene {
-    /// Positions, normals, texture coordinates (32 bytes a vertex).
-    pub vertices: wgpu::Buffer,
-    /// Tangents (16 bytes a vertex).
-    pub tangents: wgpu::Buffer,
-    /// Triangle indices.
-    pub indices: wgpu::Buffer,
+    /// Vertex, tangent and index buffers (split where the mesh exceeds the device's buffer size).
+    pub mesh: MeshBuffers,
     /// Per material of the scene.
     pub materials: Vec<GpuMaterial>,
     /// Layout of group 1.
@@ -194,32 +191,12 @@ impl GpuScene {
     pub fn upload(gpu: &Gpu, scene: &Scene, jd_ut: f64) -> GpuScene {
         let d = &gpu.device;
         let mesh = &scene.mesh;
-        let vbytes: Vec<u8> = mesh
-            .vertices
-            .iter()
-            .flat_map(|v| v.position.iter().chain(v.normal.iter()).chain(v.uv.iter()).flat_map(|f| f.to_le_bytes()))
-            .collect();
         let tangents: Vec<[f32; 4]> = if mesh.tangents.len() == mesh.vertices.len() {
             mesh.tangents.clone()
         } else {
             vec![[1.0, 0.0, 0.0, 1.0]; mesh.vertices.len()]
         };
-        let nonempty = |b: Vec<u8>| if b.is_empty() { vec![0u8; 64] } else { b };
-        let vertices = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("vertices"),
-            contents: &nonempty(vbytes),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let tangents = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("tangents"),
-            contents: &nonempty(bytemuck::cast_slice(&tangents).to_vec()),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let indices = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("indices"),
-            contents: &nonempty(bytemuck::cast_slice(&mesh.indices).to_vec()),
-            usage: wgpu::BufferUsages::INDEX,
-        });
+        let mesh_buffers = MeshBuffers::upload(gpu, mesh, &tangents);
         let tex_entry = |binding| wgpu::BindGroupLayoutEntry {
             binding,
             visibility: wgpu::ShaderStages::FRAGMENT,
@@ -312,7 +289,7 @@ impl GpuScene {
                 }
             })
             .collect();
-        GpuScene { vertices, tangents, indices, materials, material_layout, downscaled }
+        GpuScene { mesh: mesh_buffers, materials, material_layout, downscaled }
     }
 
     /// Sets the vis_fadeIn/vis_fadeOut fades of every material for the instant `jd_ut` (for

@@ -481,14 +481,14 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            bind_scene(&mut pass, &frame_bg, gs);
+            pass.set_bind_group(0, &frame_bg, &[]);
+            let mut bound = None;
             let mut draw = |gi: usize, blend: bool| {
                 let g = &scene.mesh.groups[gi];
                 let m = &gs.materials[g.material];
                 pass.set_pipeline(&self.main.color[m.two_sided as usize | if blend { 2 } else { 0 }]);
                 pass.set_bind_group(1, &m.bind_group, &[]);
-                let r = g.index_range();
-                pass.draw_indexed(r.start as u32..r.end as u32, 0, 0..1);
+                gs.mesh.draw_group(&mut pass, gi, &mut bound, true);
                 stats.groups_drawn += 1;
                 stats.triangles += g.triangles as u64;
             };
@@ -537,15 +537,15 @@ impl Renderer {
                     occlusion_query_set: None,
                     multiview_mask: None,
                 });
-                bind_scene(&mut pass, &frame_bg, gs);
+                pass.set_bind_group(0, &frame_bg, &[]);
+                let mut bound = None;
                 // The first opaque surface; blended groups (glass, fading objects) are left out.
                 for &gi in &opaque {
                     let g = &scene.mesh.groups[gi];
                     let m = &gs.materials[g.material];
                     pass.set_pipeline(&self.main.aov[m.two_sided as usize]);
                     pass.set_bind_group(1, &m.bind_group, &[]);
-                    let r = g.index_range();
-                    pass.draw_indexed(r.start as u32..r.end as u32, 0, 0..1);
+                    gs.mesh.draw_group(&mut pass, gi, &mut bound, true);
                 }
             }
             std::array::from_fn::<_, 2, _>(|k| readback::copy(gpu, &mut enc, &textures[k], 0, (tw, th), 16))
@@ -564,13 +564,6 @@ impl Renderer {
         };
         Ok(Frame { image: Image { width: tw, height: th, rgba }, aovs, stats, shadow_plan: plan })
     }
-}
-
-fn bind_scene<'a>(pass: &mut wgpu::RenderPass<'a>, frame_bg: &'a wgpu::BindGroup, gs: &'a GpuScene) {
-    pass.set_bind_group(0, frame_bg, &[]);
-    pass.set_vertex_buffer(0, gs.vertices.slice(..));
-    pass.set_vertex_buffer(1, gs.tangents.slice(..));
-    pass.set_index_buffer(gs.indices.slice(..), wgpu::IndexFormat::Uint32);
 }
 
 /// The shadow uniform of a frame (all zero splits when there are no shadows).

@@ -424,3 +424,61 @@ fn tiled_renders_match_one_piece() {
     let far = pa.iter().zip(&pb).filter(|(x, y)| !(x.is_nan() && y.is_nan()) && (*x - *y).abs() > 0.05).count();
     assert!(far * 1000 < pa.len(), "{far} position values differ by more than 5 cm");
 }
+
+#[test]
+fn a_known_normal_map_turns_the_lit_normal() {
+    // The quad of the lit-quad test (facing −y, u along +x, v along +z) with a constant
+    // tangent-space normal map tilted 60° toward +u: pixel (0.5 + 0.5 sin 60°, 0.5,
+    // 0.5 + 0.5 cos 60°) = (238, 128, 191). MikkTSpace gives tangent +x, so the shading normal
+    // is (sin 60°, −cos 60°, 0). Lit along that normal, diffuse is 1 (0.5 without the map):
+    // colour = Kd · (ambient 0.1 + 1) = (0.88, 0.44, 0.22) → sRGB (241, 176, 130).
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    encode(&d.path().join("n.png"), &Image { width: 4, height: 4, rgba: [238, 128, 191, 255].repeat(16) });
+    std::fs::write(d.path().join("q.mtl"), "newmtl m\nKd 0.8 0.4 0.2\nKa 0.8 0.4 0.2\nmap_bump n.png\n")
+        .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        d.path().join("q.obj"),
+        "mtllib q.mtl\nv -5 5 -5\nv 5 5 -5\nv 5 5 5\nv -5 5 5\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 -1 0\nusemtl m\nf 1/1/1 2/2/1 3/3/1 4/4/1\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let sc = load_model(d.path(), "q.obj");
+    let gpu = gpu();
+    let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
+    let mut r = Renderer::new(&gpu, &gs, 1);
+    let (s, c) = 60f32.to_radians().sin_cos();
+    let settings = FrameSettings {
+        camera: Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
+        width: 32,
+        height: 32,
+        light: FrameLight {
+            direction: [s, -c, 0.0],
+            directional: [1.0; 3],
+            ambient: [0.1; 3],
+            specular: 0.0,
+            emissive: 0.0,
+            angular_radius: 0.0,
+        },
+        background: [0.0; 3],
+        normal_maps: true,
+        culling: true,
+        shadows: ShadowSettings::default(),
+        aovs: false,
+        torch: None,
+        parallax_scale: 0.0,
+    };
+    let centre = |img: &Image| img.rgba[(16 * 32 + 16) * 4..(16 * 32 + 16) * 4 + 3].to_vec();
+    let mapped = centre(&r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}")).image);
+    let want = [0.8f32, 0.4, 0.2].map(|k| srgb(k * 1.1));
+    for ch in 0..3 {
+        assert!(mapped[ch].abs_diff(want[ch]) <= 3, "pixel {mapped:?}, expected {want:?}");
+    }
+    let plain = centre(
+        &r.render(&gpu, &gs, &sc, &FrameSettings { normal_maps: false, ..settings })
+            .unwrap_or_else(|e| panic!("{e}"))
+            .image,
+    );
+    let want = [0.8f32, 0.4, 0.2].map(|k| srgb(k * 0.6));
+    for ch in 0..3 {
+        assert!(plain[ch].abs_diff(want[ch]) <= 2, "without the map {plain:?}, expected {want:?}");
+    }
+}

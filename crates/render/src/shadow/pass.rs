@@ -212,10 +212,9 @@ impl ShadowPass {
             stats.splits += 1;
             let planes = frustum_planes(&crop.matrix.as_mat4());
             pass.set_bind_group(0, &maps.caster_groups[k], &[]);
-            pass.set_vertex_buffer(0, gs.vertices.slice(..));
-            pass.set_index_buffer(gs.indices.slice(..), wgpu::IndexFormat::Uint32);
+            let mut bound = None;
             let mut current: Option<bool> = None;
-            for g in &scene.mesh.groups {
+            for (gi, g) in scene.mesh.groups.iter().enumerate() {
                 let Some(mat) = gs.materials.get(g.material) else { continue };
                 if !mat.casts || g.triangles == 0 {
                     continue;
@@ -229,8 +228,7 @@ impl ShadowPass {
                     current = Some(mat.alpha_tested);
                 }
                 pass.set_bind_group(1, &mat.bind_group, &[]);
-                let r = g.index_range();
-                pass.draw_indexed(r.start as u32..r.end as u32, 0, 0..1);
+                gs.mesh.draw_group(&mut pass, gi, &mut bound, false);
                 stats.casters_drawn += 1;
                 stats.triangles += g.triangles as u64;
             }

@@ -1,0 +1,236 @@
+//! The scene's vertex, tangent and index buffers, split into chunks where the mesh exceeds the
+//! device's `max_buffer_size`: each chunk holds its own vertices (renumbered) and indices, and
+//! each material group becomes one or more (chunk, index range) draws. A mesh that fits is one
+//! chunk with the mesh's own arrays.
+
+use crate::device::Gpu;
+use scene::mesh::Mesh;
+use std::ops::Range;
+use wgpu::util::DeviceExt;
+
+/// Bytes of one vertex (position, normal, uv) and of one tangent.
+const VERTEX_BYTES: u64 = 32;
+const TANGENT_BYTES: u64 = 16;
+
+/// What one chunk holds, before upload: global vertex ids in local order, local indices, and the
+/// draws of each group that falls in it.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ChunkPlan {
+    /// Global vertex id of each local vertex; empty = the mesh's vertices as they are.
+    pub vertex_ids: Vec<u32>,
+    /// Triangle indices into the chunk's vertices; empty = the mesh's indices as they are.
+    pub indices: Vec<u32>,
+    /// (group, index range in this chunk).
+    pub draws: Vec<(usize, Range<u32>)>,
+}
+
+/// Splits `mesh` into chunks of at most `max_vertices` vertices and `max_indices` indices.
+/// Triangles keep their order and their group; a group may span chunks.
+pub fn plan_chunks(mesh: &Mesh, max_vertices: usize, max_indices: usize) -> Vec<ChunkPlan> {
+    let (max_v, max_i) = (max_vertices.max(3), (max_indices / 3 * 3).max(3));
+    if mesh.vertices.len() <= max_v && mesh.indices.len() <= max_i {
+        let draws = mesh
+            .groups
+            .iter()
+            .enumerate()
+            .map(|(gi, g)| {
+                let r = g.index_range();
+                (gi, r.start as u32..r.end as u32)
+            })
+            .collect();
+        return vec![ChunkPlan { vertex_ids: Vec::new(), indices: Vec::new(), draws }];
+    }
+    let mut local = vec![u32::MAX; mesh.vertices.len()];
+    let mut chunks = Vec::new();
+    let mut cur = ChunkPlan::default();
+    for (gi, g) in mesh.groups.iter().enumerate() {
+        let mut start = cur.indices.len() as u32;
+        for tri in mesh.indices.get(g.index_range()).unwrap_or(&[]).chunks_exact(3) {
+            let new_vertices = tri.iter().filter(|&&v| local.get(v as usize).is_some_and(|l| *l == u32::MAX)).count();
+            if cur.vertex_ids.len() + new_vertices > max_v || cur.indices.len() + 3 > max_i {
+                if cur.indices.len() as u32 > start {
+                    cur.draws.push((gi, start..cur.indices.len() as u32));
+                }
+                for &v in &cur.vertex_ids {
+                    local[v as usize] = u32::MAX;
+                }
+                chunks.push(std::mem::take(&mut cur));
+                start = 0;
+            }
+            for &v in tri {
+                let Some(slot) = local.get_mut(v as usize) else { continue };
+                if *slot == u32::MAX {
+                    *slot = cur.vertex_ids.len() as u32;
+                    cur.vertex_ids.push(v);
+                }
+                cur.indices.push(*slot);
+            }
+        }
+        if cur.indices.len() as u32 > start {
+            cur.draws.push((gi, start..cur.indices.len() as u32));
+        }
+    }
+    if !cur.indices.is_empty() {
+        chunks.push(cur);
+    }
+    chunks
+}
+
+/// One uploaded chunk.
+pub struct MeshChunk {
+    /// Positions, normals, texture coordinates (32 bytes a vertex).
+    pub vertices: wgpu::Buffer,
+    /// Tangents (16 bytes a vertex).
+    pub tangents: wgpu::Buffer,
+    /// Triangle indices.
+    pub indices: wgpu::Buffer,
+}
+
+/// The uploaded mesh.
+pub struct MeshBuffers {
+    /// The chunks (one unless the mesh exceeds the device's buffer size).
+    pub chunks: Vec<MeshChunk>,
+    /// Per material group: its draws as (chunk, index range).
+    pub draws: Vec<Vec<(usize, Range<u32>)>>,
+}
+
+impl MeshBuffers {
+    /// Uploads `mesh` with `tangents` (one per vertex) in chunks that fit the device.
+    pub fn upload(gpu: &Gpu, mesh: &Mesh, tangents: &[[f32; 4]]) -> MeshBuffers {
+        let max = gpu.device.limits().max_buffer_size;
+        let plans = plan_chunks(mesh, (max / VERTEX_BYTES) as usize, (max / 4) as usize);
+        let d = &gpu.device;
+        let buffer = |label: &str, bytes: &[u8], usage| {
+            let contents = if bytes.is_empty() { &[0u8; 64][..] } else { bytes };
+            d.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
+        };
+        let vertex_bytes = |ids: &mut dyn Iterator<Item = usize>| -> (Vec<u8>, Vec<u8>) {
+            let mut v = Vec::new();
+            let mut t = Vec::new();
+            for i in ids {
+                let (Some(x), Some(tg)) = (mesh.vertices.get(i), tangents.get(i)) else { continue };
+                for f in x.position.iter().chain(&x.normal).chain(&x.uv) {
+                    v.extend_from_slice(&f.to_le_bytes());
+                }
+                t.extend_from_slice(bytemuck::cast_slice(tg));
+            }
+            debug_assert_eq!(v.len() as u64 / VERTEX_BYTES, t.len() as u64 / TANGENT_BYTES);
+            (v, t)
+        };
+        let mut draws = vec![Vec::new(); mesh.groups.len()];
+        let mut chunks = Vec::with_capacity(plans.len());
+        for (k, p) in plans.iter().enumerate() {
+            let (v, t, i) = if p.vertex_ids.is_empty() {
+                let (v, t) = vertex_bytes(&mut (0..mesh.vertices.len()));
+                (v, t, bytemuck::cast_slice(&mesh.indices).to_vec())
+            } else {
+                let (v, t) = vertex_bytes(&mut p.vertex_ids.iter().map(|&g| g as usize));
+                (v, t, bytemuck::cast_slice(&p.indices).to_vec())
+            };
+            chunks.push(MeshChunk {
+                vertices: buffer("vertices", &v, wgpu::BufferUsages::VERTEX),
+                tangents: buffer("tangents", &t, wgpu::BufferUsages::VERTEX),
+                indices: buffer("indices", &i, wgpu::BufferUsages::INDEX),
+            });
+            for (gi, r) in &p.draws {
+                if let Some(d) = draws.get_mut(*gi) {
+                    d.push((k, r.clone()));
+                }
+            }
+        }
+        MeshBuffers { chunks, draws }
+    }
+
+    /// Records the draws of group `gi` into `pass`, binding a chunk's buffers when it changes
+    /// (`bound` remembers the chunk bound last; `tangents` binds slot 1 too).
+    pub fn draw_group<'a>(
+        &'a self,
+        pass: &mut wgpu::RenderPass<'a>,
+        gi: usize,
+        bound: &mut Option<usize>,
+        tangents: bool,
+    ) {
+        for (k, r) in self.draws.get(gi).into_iter().flatten() {
+            let Some(c) = self.chunks.get(*k) else { continue };
+            if *bound != Some(*k) {
+                pass.set_vertex_buffer(0, c.vertices.slice(..));
+                if tangents {
+                    pass.set_vertex_buffer(1, c.tangents.slice(..));
+                }
+                pass.set_index_buffer(c.indices.slice(..), wgpu::IndexFormat::Uint32);
+                *bound = Some(*k);
+            }
+            pass.draw_indexed(r.clone(), 0, 0..1);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scene::mesh::{MeshGroup, Vertex};
+
+    /// A strip of `n` triangles over `n + 2` vertices in two groups.
+    fn strip(n: u32) -> Mesh {
+        let mut m = Mesh::default();
+        for i in 0..n + 2 {
+            m.vertices.push(Vertex { position: [i as f32, (i % 2) as f32, 0.0], ..Default::default() });
+        }
+        for i in 0..n {
+            m.indices.extend_from_slice(&[i, i + 1, i + 2]);
+        }
+        let half = n / 2;
+        m.groups.push(MeshGroup {
+            object: 0,
+            material: 0,
+            first_index: 0,
+            triangles: half,
+            bounds: Default::default(),
+        });
+        m.groups.push(MeshGroup {
+            object: 0,
+            material: 1,
+            first_index: 3 * half,
+            triangles: n - half,
+            bounds: Default::default(),
+        });
+        m
+    }
+
+    #[test]
+    fn a_mesh_that_fits_is_one_chunk_of_its_own_arrays() {
+        let m = strip(10);
+        let p = plan_chunks(&m, 100, 100);
+        assert_eq!(p.len(), 1);
+        assert!(p[0].vertex_ids.is_empty() && p[0].indices.is_empty());
+        assert_eq!(p[0].draws, vec![(0, 0..15), (1, 15..30)]);
+    }
+
+    #[test]
+    fn a_large_mesh_splits_with_every_triangle_kept_in_its_group() {
+        let m = strip(101);
+        for (max_v, max_i) in [(7, 1000), (1000, 12), (5, 9)] {
+            let plans = plan_chunks(&m, max_v, max_i);
+            assert!(plans.len() > 1);
+            let mut seen: Vec<(usize, [[f32; 3]; 3])> = Vec::new();
+            for p in &plans {
+                assert!(p.vertex_ids.len() <= max_v && p.indices.len() <= max_i, "{max_v} {max_i}");
+                for (g, r) in &p.draws {
+                    for t in p.indices[r.start as usize..r.end as usize].chunks(3) {
+                        seen.push((*g, [0, 1, 2].map(|k| m.vertices[p.vertex_ids[t[k] as usize] as usize].position)));
+                    }
+                }
+            }
+            let want: Vec<(usize, [[f32; 3]; 3])> = m
+                .groups
+                .iter()
+                .enumerate()
+                .flat_map(|(gi, g)| {
+                    m.indices[g.index_range()].chunks(3).map(move |t| (gi, [0, 1, 2].map(|k| t[k]))).collect::<Vec<_>>()
+                })
+                .map(|(gi, t)| (gi, t.map(|v| m.vertices[v as usize].position)))
+                .collect();
+            assert_eq!(seen, want, "limits {max_v}, {max_i}");
+        }
+    }
+}
