@@ -140,6 +140,22 @@ pub fn plot_horizon(profile: &HorizonProfile, points: &RiseSetPoints, width: u32
             c.img.put_pixel(x, y, Rgba([70, 85, 60, 255]));
         }
     }
+    // The curves of the rising and setting points over the year: where on the horizon the Sun
+    // (declination between the solstices) and the Moon (between the major standstills) can rise
+    // and set, drawn along the silhouette (the Moon's a little above the Sun's).
+    for (curve, col, lift) in
+        [(&points.sun_curve, [235, 150, 20, 255], 0.0), (&points.moon_curve, [120, 200, 255, 255], 6.0)]
+    {
+        let pts: Vec<(f64, f64)> = curve
+            .iter()
+            .flat_map(|p| [p.rise_azimuth_deg, p.set_azimuth_deg])
+            .flatten()
+            .map(|az| (c.x(az), c.y(profile.effective_altitude_at(az)) - 3.0 - lift))
+            .collect();
+        for (x, y) in pts {
+            c.dot(x, y, 2.0, col);
+        }
+    }
     // Diurnal arcs and the rise/set markers.
     for p in &points.paths {
         let col = colour(&p.label);
