@@ -28,6 +28,15 @@ impl Camera {
         DVec3::new(h.cos() * a.sin(), h.cos() * a.cos(), h.sin())
     }
 
+    /// The camera's image axes in the world frame: (right, up, forward), as the view matrix
+    /// uses them (up toward the zenith side; looking straight up or down, right is east).
+    pub fn basis(&self) -> (DVec3, DVec3, DVec3) {
+        let f = self.direction().normalize();
+        let side = f.cross(DVec3::Z);
+        let r = if side.length_squared() < 1e-24 { DVec3::X } else { side.normalize() };
+        (r, r.cross(f), f)
+    }
+
     /// World → clip matrix for an image of `aspect` = width / height. Computed in f64 about the
     /// eye, so positions far from the origin lose no precision before the f32 matrix.
     pub fn view_proj(&self, aspect: f64) -> Mat4 {

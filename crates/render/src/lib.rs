@@ -10,6 +10,7 @@ pub mod gpu_scene;
 pub mod main_pass;
 pub mod mesh_buffers;
 pub mod offscreen;
+pub mod projection;
 pub mod readback;
 pub mod shadow;
 

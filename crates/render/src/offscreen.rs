@@ -231,6 +231,11 @@ impl Renderer {
         }
     }
 
+    /// The colour format the renderer draws.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.main.format
+    }
+
     /// The shadow map textures of the last frame (for debug views).
     pub fn shadow_maps(&self) -> Option<&ShadowMaps> {
         self.maps.as_ref()
@@ -332,6 +337,18 @@ impl Renderer {
         s: &FrameSettings,
         target: &wgpu::Texture,
     ) -> Result<FrameStats, RenderError> {
+        self.render_into_view(gpu, gs, scene, s, &target.create_view(&Default::default()))
+    }
+
+    /// [`Renderer::render_into`] for a view (e.g. one layer of an array texture).
+    pub fn render_into_view(
+        &mut self,
+        gpu: &Gpu,
+        gs: &GpuScene,
+        scene: &Scene,
+        s: &FrameSettings,
+        target: &wgpu::TextureView,
+    ) -> Result<FrameStats, RenderError> {
         let s = FrameSettings { aovs: false, ..*s };
         self.checked(gpu, |r| r.record(gpu, gs, scene, &s, Some(target), None)).map(|f| f.stats)
     }
@@ -342,7 +359,7 @@ impl Renderer {
         gs: &GpuScene,
         scene: &Scene,
         s: &FrameSettings,
-        external: Option<&wgpu::Texture>,
+        external: Option<&wgpu::TextureView>,
         tile: Option<Tile>,
     ) -> Result<Frame, RenderError> {
         let d = &gpu.device;
@@ -413,17 +430,16 @@ impl Renderer {
         };
         let samples = self.main.samples;
         let format = self.main.format;
-        let own;
-        let resolved = match external {
-            Some(t) => t,
-            None => {
-                own = target(1, format, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
-                &own
-            }
-        };
+        let own = external
+            .is_none()
+            .then(|| target(1, format, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC));
         let msaa = (samples > 1).then(|| target(samples, format, wgpu::TextureUsages::RENDER_ATTACHMENT));
         let depth = target(samples, DEPTH, wgpu::TextureUsages::RENDER_ATTACHMENT);
-        let resolved_view = resolved.create_view(&Default::default());
+        let resolved_view = match (external, &own) {
+            (Some(v), _) => v.clone(),
+            (None, Some(t)) => t.create_view(&Default::default()),
+            (None, None) => return Err(RenderError::Device("no colour target".into())),
+        };
         let msaa_view = msaa.as_ref().map(|t| t.create_view(&Default::default()));
         let depth_view = depth.create_view(&Default::default());
 
@@ -499,7 +515,7 @@ impl Renderer {
                 draw(gi, true);
             }
         }
-        let image_copy = external.is_none().then(|| readback::copy(gpu, &mut enc, resolved, 0, (tw, th), 4));
+        let image_copy = own.as_ref().map(|t| readback::copy(gpu, &mut enc, t, 0, (tw, th), 4));
         let aov_copies = s.aovs.then(|| {
             let textures: Vec<wgpu::Texture> = AOV_FORMATS
                 .iter()

@@ -14,6 +14,7 @@ use render::camera::Camera;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameLight, FrameSettings, FrameStats, Renderer, Torch, PARALLAX_SCALE};
+use render::projection::Projection;
 use render::shadow::{ShadowFilter, ShadowSettings};
 use scene::discover::resolve_scene_arg;
 use scene::{load_scene, LoadOptions, Scene};
@@ -45,6 +46,15 @@ pub struct RenderArgs {
     /// Image size WxH in pixels.
     #[arg(long, default_value = "1280x720")]
     pub size: String,
+    /// Projection: perspective, fisheye (equidistant, FOV up to 360°), stereographic, equirect
+    /// (360° × 180°), cylindrical, or domemaster (180° square fisheye about the zenith). All but
+    /// perspective are drawn through six cube faces and remapped per pixel.
+    #[arg(long, default_value = "perspective", value_parser = ["perspective", "fisheye", "stereographic", "equirect", "cylindrical", "domemaster"])]
+    pub projection: String,
+    /// Side of the cube faces in pixels for the non-perspective projections (default: as sharp
+    /// at the centre as the output).
+    #[arg(long)]
+    pub face_size: Option<u32>,
     /// Output PNG.
     #[arg(long, default_value = "render.png")]
     pub out: PathBuf,
@@ -263,6 +273,9 @@ pub fn run(a: RenderArgs) -> Result<()> {
         }
     }
     let shadows = a.shadows.settings(&sc)?;
+    if a.projection != "perspective" && !a.aov.is_empty() {
+        bail!("--aov needs --projection perspective (the cube projections draw no AOVs)");
+    }
     if !(a.torch_brightness.is_finite()
         && a.torch_brightness >= 0.0
         && a.torch_range.is_finite()
@@ -352,7 +365,9 @@ fn frame(
         torch: a.torch.then_some(Torch { brightness: a.torch_brightness, range: a.torch_range }),
         parallax_scale: if a.no_parallax { 0.0 } else { PARALLAX_SCALE },
     };
-    let f = renderer.render(gpu, gs, sc, &settings)?;
+    let projection =
+        Projection::ALL.iter().find(|(n, _)| *n == a.projection).map_or(Projection::Perspective, |(_, p)| *p);
+    let f = renderer.render_projected(gpu, gs, sc, &settings, projection, a.face_size)?;
     let (img, stats) = (&f.image, f.stats);
     let l = &sky.light;
     let text = [
@@ -388,7 +403,8 @@ fn frame(
         (
             "scenery3d:options",
             format!(
-                "size {}x{}, samples {}, normal maps {}, parallax {}, torch {}, culling {}, shadows {}, refraction {}",
+                "projection {}, size {}x{}, samples {}, normal maps {}, parallax {}, torch {}, culling {}, shadows {}, refraction {}",
+                a.projection,
                 size.0,
                 size.1,
                 size.2,

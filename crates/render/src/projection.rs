@@ -1,0 +1,307 @@
+//! The projections of a planetarium (CONVENTIONS.md `--projection`; thesis §2.3 done through a
+//! cubemap): the scene is drawn into six perspective cube faces (each with its own focused
+//! shadow maps) and remapped per output pixel in one pass by the projection's formula
+//! (`shaders/projection.wgsl`), so there are no seams and no stretching from a subdivided cube.
+//! The faces are drawn a little wider than 90° so that bilinear sampling never reaches their
+//! edges.
+
+use crate::camera::Camera;
+use crate::device::Gpu;
+use crate::gpu_scene::GpuScene;
+use crate::offscreen::{Frame, FrameSettings, FrameStats, Image, Renderer};
+use crate::readback;
+use crate::RenderError;
+use glam::DVec3;
+use scene::Scene;
+use wgpu::util::DeviceExt;
+
+/// A projection of the output image.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Projection {
+    /// The plain perspective of the camera (FOV across the width).
+    #[default]
+    Perspective,
+    /// Equidistant fisheye: the image radius proportional to the angle from the view direction,
+    /// FOV (up to 360°) across the width.
+    Fisheye,
+    /// Stereographic: radius ∝ tan(angle / 2), FOV across the width.
+    Stereographic,
+    /// Equirectangular panorama, 360° × 180°: azimuth to the right (edges at the view azimuth
+    /// ∓ 180°), altitude +90° at the top row and −90° at the bottom.
+    Equirect,
+    /// Central cylindrical: x ∝ azimuth from the view azimuth (FOV across the width), y ∝
+    /// tan(altitude) about the view altitude, on the same scale.
+    Cylindrical,
+    /// The planetarium domemaster: a square 180° equidistant fisheye centred on the zenith, the
+    /// view azimuth at the bottom edge, mirrored as seen from inside the dome.
+    Domemaster,
+}
+
+impl Projection {
+    /// Every projection by its command-line name.
+    pub const ALL: [(&'static str, Projection); 6] = [
+        ("perspective", Projection::Perspective),
+        ("fisheye", Projection::Fisheye),
+        ("stereographic", Projection::Stereographic),
+        ("equirect", Projection::Equirect),
+        ("cylindrical", Projection::Cylindrical),
+        ("domemaster", Projection::Domemaster),
+    ];
+
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        Self::ALL.iter().find(|(_, p)| *p == self).map_or("perspective", |(n, _)| n)
+    }
+
+    fn shader_id(self) -> f32 {
+        match self {
+            Projection::Perspective => 0.0,
+            Projection::Fisheye => 1.0,
+            Projection::Stereographic => 2.0,
+            Projection::Equirect => 3.0,
+            Projection::Cylindrical => 4.0,
+            Projection::Domemaster => 5.0,
+        }
+    }
+
+    /// The angle the output's width spans, radians (for the face resolution).
+    fn width_angle(self, fov_deg: f64) -> f64 {
+        match self {
+            Projection::Equirect => std::f64::consts::TAU,
+            Projection::Domemaster => std::f64::consts::PI,
+            _ => fov_deg.clamp(1.0, 360.0).to_radians(),
+        }
+    }
+}
+
+/// Matches `Remap` in projection.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct RemapUniform {
+    face_right: [[f32; 4]; 6],
+    face_up: [[f32; 4]; 6],
+    face_forward: [[f32; 4]; 6],
+    right: [f32; 4],
+    up: [f32; 4],
+    forward: [f32; 4],
+    params: [f32; 4],
+    size: [f32; 4],
+    background: [f32; 4],
+}
+
+/// The six face cameras at `eye` (east, west, north, south, up, down) with the FOV `fov_deg`.
+fn face_cameras(c: &Camera, fov_deg: f64) -> [Camera; 6] {
+    let face = |az: f64, alt: f64| Camera { azimuth_deg: az, altitude_deg: alt, fov_deg, ..*c };
+    [face(90.0, 0.0), face(270.0, 0.0), face(0.0, 0.0), face(180.0, 0.0), face(0.0, 90.0), face(0.0, -90.0)]
+}
+
+fn v4(v: DVec3) -> [f32; 4] {
+    [v.x as f32, v.y as f32, v.z as f32, 0.0]
+}
+
+/// The side of the cube faces for an output of `width` pixels in `projection` (as many face
+/// pixels per radian at the face centre as the output has at its centre), capped by `max`.
+pub fn face_size(projection: Projection, width: u32, fov_deg: f64, max: u32) -> u32 {
+    let per_radian = width as f64 / projection.width_angle(fov_deg);
+    ((2.0 * per_radian).ceil() as u32).clamp(64, max.min(8192))
+}
+
+impl Renderer {
+    /// Draws `s` through `projection` (the camera's eye, view azimuth and altitude, FOV across
+    /// the width where the projection uses one). Perspective is [`Renderer::render`]; the
+    /// others go through six cube faces of `face` pixels (default [`face_size`]). AOVs are not
+    /// drawn for the cube projections.
+    pub fn render_projected(
+        &mut self,
+        gpu: &Gpu,
+        gs: &GpuScene,
+        scene: &Scene,
+        s: &FrameSettings,
+        projection: Projection,
+        face: Option<u32>,
+    ) -> Result<Frame, RenderError> {
+        if projection == Projection::Perspective {
+            return self.render(gpu, gs, scene, s);
+        }
+        let d = &gpu.device;
+        let max = d.limits().max_texture_dimension_2d;
+        if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
+            return Err(RenderError::Size(format!("{}×{} (the device allows 1…{max} a side)", s.width, s.height)));
+        }
+        let n = face.unwrap_or_else(|| face_size(projection, s.width, s.camera.fov_deg, max)).clamp(16, max);
+        // Two texels of margin on every side.
+        let t = 1.0 + 2.0 / n as f64;
+        let fov = 2.0 * t.atan().to_degrees();
+        let cams = face_cameras(&s.camera, fov);
+        let format = self.format();
+        let mut stats = FrameStats::default();
+        let mut faces = Vec::with_capacity(6);
+        for cam in &cams {
+            let face = d.create_texture(&wgpu::TextureDescriptor {
+                label: Some("cube face"),
+                size: wgpu::Extent3d { width: n, height: n, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            });
+            let fs = FrameSettings { camera: *cam, width: n, height: n, aovs: false, ..*s };
+            let st = self.render_into(gpu, gs, scene, &fs, &face)?;
+            stats.groups_drawn += st.groups_drawn;
+            stats.groups_culled += st.groups_culled;
+            stats.triangles += st.triangles;
+            stats.shadow.splits += st.shadow.splits;
+            stats.shadow.casters_drawn += st.shadow.casters_drawn;
+            stats.shadow.casters_culled += st.shadow.casters_culled;
+            stats.shadow.triangles += st.shadow.triangles;
+            faces.push(face);
+        }
+        let (r, u, f) = s.camera.basis();
+        let bases = cams.map(|c| c.basis());
+        let bg = s.background.map(|c| c.max(0.0));
+        let uniform = RemapUniform {
+            face_right: bases.map(|b| v4(b.0)),
+            face_up: bases.map(|b| v4(b.1)),
+            face_forward: bases.map(|b| v4(b.2)),
+            right: v4(r),
+            up: v4(u),
+            forward: v4(f),
+            params: [
+                projection.shader_id(),
+                s.camera.fov_deg.clamp(1.0, 360.0).to_radians() as f32,
+                s.camera.azimuth_deg.to_radians() as f32,
+                s.camera.altitude_deg.clamp(-89.0, 89.0).to_radians() as f32,
+            ],
+            size: [s.width as f32, s.height as f32, t as f32, 0.0],
+            background: [bg[0], bg[1], bg[2], 1.0],
+        };
+        let image = remap(gpu, &faces, &uniform, format, (s.width, s.height))?;
+        Ok(Frame { image, aovs: None, stats, shadow_plan: None })
+    }
+}
+
+/// The remap pass: every output pixel from the faces.
+fn remap(
+    gpu: &Gpu,
+    faces: &[wgpu::Texture],
+    uniform: &RemapUniform,
+    format: wgpu::TextureFormat,
+    (w, h): (u32, u32),
+) -> Result<Image, RenderError> {
+    let d = &gpu.device;
+    let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("projection"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("shaders/projection.wgsl").into()),
+    });
+    let face_ty = wgpu::BindingType::Texture {
+        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+        view_dimension: wgpu::TextureViewDimension::D2,
+        multisampled: false,
+    };
+    let entry =
+        |binding, ty| wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::FRAGMENT, ty, count: None };
+    let layout = d.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("projection"),
+        entries: &[
+            entry(
+                0,
+                wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+            ),
+            entry(1, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
+            entry(2, face_ty),
+            entry(3, face_ty),
+            entry(4, face_ty),
+            entry(5, face_ty),
+            entry(6, face_ty),
+            entry(7, face_ty),
+        ],
+    });
+    let pipeline = d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("projection"),
+        layout: Some(&d.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("projection"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        })),
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs_full"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: Default::default(),
+        depth_stencil: None,
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("fs_remap"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("remap"),
+        contents: bytemuck::bytes_of(uniform),
+        usage: wgpu::BufferUsages::UNIFORM,
+    });
+    let sampler = d.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("faces"),
+        mag_filter: wgpu::FilterMode::Linear,
+        min_filter: wgpu::FilterMode::Linear,
+        ..Default::default()
+    });
+    let views: Vec<wgpu::TextureView> = faces.iter().map(|f| f.create_view(&Default::default())).collect();
+    let mut entries = vec![
+        wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() },
+        wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&sampler) },
+    ];
+    for (k, v) in views.iter().enumerate() {
+        entries.push(wgpu::BindGroupEntry { binding: 2 + k as u32, resource: wgpu::BindingResource::TextureView(v) });
+    }
+    let bg = d.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("projection"),
+        layout: &layout,
+        entries: &entries,
+    });
+    let out = d.create_texture(&wgpu::TextureDescriptor {
+        label: Some("projected"),
+        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let mut enc = d.create_command_encoder(&Default::default());
+    {
+        let out_view = out.create_view(&Default::default());
+        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("projection"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &out_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bg, &[]);
+        pass.draw(0..3, 0..1);
+    }
+    let copy = readback::copy(gpu, &mut enc, &out, 0, (w, h), 4);
+    gpu.queue.submit([enc.finish()]);
+    Ok(Image { width: w, height: h, rgba: copy.read(gpu)? })
+}
