@@ -6,6 +6,7 @@ pub mod aov;
 pub mod camera;
 pub mod culling;
 pub mod device;
+pub mod fullscreen;
 pub mod gpu_scene;
 pub mod main_pass;
 pub mod mesh_buffers;

@@ -7,9 +7,9 @@
 
 use crate::camera::Camera;
 use crate::device::Gpu;
+use crate::fullscreen::{FullscreenPass, UNIFORM};
 use crate::gpu_scene::GpuScene;
 use crate::offscreen::{Frame, FrameSettings, FrameStats, Image, Renderer};
-use crate::readback;
 use crate::RenderError;
 use glam::DVec3;
 use scene::Scene;
@@ -191,62 +191,20 @@ fn remap(
     (w, h): (u32, u32),
 ) -> Result<Image, RenderError> {
     let d = &gpu.device;
-    let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("projection"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("shaders/projection.wgsl").into()),
-    });
-    let face_ty = wgpu::BindingType::Texture {
+    let face = wgpu::BindingType::Texture {
         sample_type: wgpu::TextureSampleType::Float { filterable: true },
         view_dimension: wgpu::TextureViewDimension::D2,
         multisampled: false,
     };
-    let entry =
-        |binding, ty| wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::FRAGMENT, ty, count: None };
-    let layout = d.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("projection"),
-        entries: &[
-            entry(
-                0,
-                wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-            ),
-            entry(1, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
-            entry(2, face_ty),
-            entry(3, face_ty),
-            entry(4, face_ty),
-            entry(5, face_ty),
-            entry(6, face_ty),
-            entry(7, face_ty),
-        ],
-    });
-    let pipeline = d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("projection"),
-        layout: Some(&d.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("projection"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        })),
-        vertex: wgpu::VertexState {
-            module: &module,
-            entry_point: Some("vs_full"),
-            compilation_options: Default::default(),
-            buffers: &[],
-        },
-        primitive: Default::default(),
-        depth_stencil: None,
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &module,
-            entry_point: Some("fs_remap"),
-            compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
+    let sampler_ty = wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering);
+    let pass = FullscreenPass::new(
+        gpu,
+        "projection",
+        include_str!("shaders/projection.wgsl"),
+        "fs_remap",
+        &[UNIFORM, sampler_ty, face, face, face, face, face, face],
+        format,
+    );
     let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("remap"),
         contents: bytemuck::bytes_of(uniform),
@@ -268,40 +226,8 @@ fn remap(
     }
     let bg = d.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("projection"),
-        layout: &layout,
+        layout: &pass.layout,
         entries: &entries,
     });
-    let out = d.create_texture(&wgpu::TextureDescriptor {
-        label: Some("projected"),
-        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
-    let mut enc = d.create_command_encoder(&Default::default());
-    {
-        let out_view = out.create_view(&Default::default());
-        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("projection"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &out_view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &bg, &[]);
-        pass.draw(0..3, 0..1);
-    }
-    let copy = readback::copy(gpu, &mut enc, &out, 0, (w, h), 4);
-    gpu.queue.submit([enc.finish()]);
-    Ok(Image { width: w, height: h, rgba: copy.read(gpu)? })
+    Ok(Image { width: w, height: h, rgba: pass.draw(gpu, &bg, format, (w, h))? })
 }

@@ -18,6 +18,22 @@ use crate::texture::TextureImage;
 use glam::Vec3;
 use rayon::prelude::*;
 
+/// `samples` unit directions spread area-uniformly over the disc of angular radius
+/// `angular_radius` (radians, at most π) about the unit vector `l` (any frame): a Vogel
+/// (golden-angle) spiral on the spherical cap, 1 − cos ρ = 2 sin²(ρ/2) uniform in [0, 1 − cos R]
+/// (Vogel 1979, "A better way to construct the sunflower head").
+pub fn disc_directions(l: glam::DVec3, angular_radius: f64, samples: u32) -> impl Iterator<Item = glam::DVec3> {
+    let (e1, e2) = l.any_orthonormal_pair();
+    let sin_half = (0.5 * angular_radius.clamp(0.0, std::f64::consts::PI)).sin();
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    (0..samples).map(move |i| {
+        let s = (i as f64 + 0.5) / samples.max(1) as f64;
+        let rho = 2.0 * (s.sqrt() * sin_half).asin();
+        let phi = i as f64 * golden;
+        l * rho.cos() + (e1 * phi.cos() + e2 * phi.sin()) * rho.sin()
+    })
+}
+
 /// How a material takes part in shadows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Casting {
@@ -242,20 +258,9 @@ impl SceneOccluder {
         if samples <= 1 || angular_radius.is_nan() || angular_radius <= 0.0 {
             return if self.blocked(origin, l, 0.0, f32::INFINITY) { 0.0 } else { 1.0 };
         }
-        let (e1, e2) = l.any_orthonormal_pair();
-        let sin_half = (0.5 * angular_radius.min(std::f32::consts::PI)).sin();
-        let golden = std::f32::consts::PI * (3.0 - 5f32.sqrt());
-        let mut lit = 0u32;
-        for i in 0..samples {
-            // Area-uniform on the cap: 1 − cos ρ = 2 sin²(ρ/2) uniform in [0, 1 − cos R].
-            let s = (i as f32 + 0.5) / samples as f32;
-            let rho = 2.0 * (s.sqrt() * sin_half).asin();
-            let phi = i as f32 * golden;
-            let d = l * rho.cos() + (e1 * phi.cos() + e2 * phi.sin()) * rho.sin();
-            if !self.blocked(origin, d, 0.0, f32::INFINITY) {
-                lit += 1;
-            }
-        }
+        let lit = disc_directions(l.as_dvec3(), angular_radius as f64, samples)
+            .filter(|d| !self.blocked(origin, d.as_vec3(), 0.0, f32::INFINITY))
+            .count();
         lit as f32 / samples as f32
     }
 

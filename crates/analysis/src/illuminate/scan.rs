@@ -83,19 +83,8 @@ impl Probe<'_> {
         if samples <= 1 || p.semidiameter <= 0.0 {
             return if self.visible(l) { 1.0 } else { 0.0 };
         }
-        let (e1, e2) = l.any_orthonormal_pair();
-        let sin_half = (0.5 * p.semidiameter).sin();
-        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
-        let mut lit = 0u32;
-        for i in 0..samples {
-            let s = (i as f64 + 0.5) / samples as f64;
-            let rho = 2.0 * (s.sqrt() * sin_half).asin();
-            let phi = i as f64 * golden;
-            let d = l * rho.cos() + (e1 * phi.cos() + e2 * phi.sin()) * rho.sin();
-            if self.visible(d) {
-                lit += 1;
-            }
-        }
+        let lit =
+            scene::light_visibility::disc_directions(l, p.semidiameter, samples).filter(|d| self.visible(*d)).count();
         lit as f64 / samples as f64
     }
 }

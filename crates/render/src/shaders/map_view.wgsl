@@ -1,5 +1,5 @@
 // Debug view of one shadow map: its depths as grey levels (white at the light's near plane),
-// drawn by one full-screen triangle.
+// drawn by one full-screen triangle (after fullscreen.wgsl).
 
 @group(0) @binding(0) var depths: texture_2d_array<f32>;
 
@@ -7,12 +7,6 @@ struct Layer {
     index: vec4<u32>,
 };
 @group(0) @binding(1) var<uniform> layer: Layer;
-
-@vertex
-fn vs_full(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
-    return vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0);
-}
 
 @fragment
 fn fs_map(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {

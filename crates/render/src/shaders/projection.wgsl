@@ -43,12 +43,6 @@ fn sample_face(k: i32, uv: vec2<f32>) -> vec4<f32> {
     }
 }
 
-@vertex
-fn vs_full(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
-    return vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0);
-}
-
 // A direction from azimuth (from north through east) and altitude, radians: x east, y north, z up.
 fn enu(az: f32, alt: f32) -> vec3<f32> {
     return vec3<f32>(cos(alt) * sin(az), cos(alt) * cos(az), sin(alt));

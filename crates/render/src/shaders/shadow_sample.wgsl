@@ -212,6 +212,19 @@ fn split_visibility(layer: i32, world: vec3<f32>, n: vec3<f32>, frag: vec2<f32>)
     return pcss(uv, layer, z, rot);
 }
 
+// The split that covers view distance `vd` (metres); the number of splits beyond them all.
+fn split_index(vd: f32) -> i32 {
+    let splits = i32(shadow.params.x);
+    var i = 0;
+    loop {
+        if (i >= splits || vd <= shadow.split_far[i]) {
+            break;
+        }
+        i++;
+    }
+    return i;
+}
+
 // The visibility of the directional light at `world` (1 = lit), choosing the split by view
 // distance and blending into the next split over the last part of each.
 fn shadow_visibility(world: vec3<f32>, n: vec3<f32>, frag: vec2<f32>) -> f32 {
@@ -223,13 +236,7 @@ fn shadow_visibility(world: vec3<f32>, n: vec3<f32>, frag: vec2<f32>) -> f32 {
         return 0.0; // turned away from the light: in its own shadow
     }
     let vd = dot(world - shadow.eye.xyz, shadow.view_dir.xyz);
-    var i = 0;
-    loop {
-        if (i >= splits || vd <= shadow.split_far[i]) {
-            break;
-        }
-        i++;
-    }
+    let i = split_index(vd);
     if (i >= splits) {
         return 1.0; // beyond the shadow distance
     }
@@ -249,15 +256,7 @@ fn shadow_visibility(world: vec3<f32>, n: vec3<f32>, frag: vec2<f32>) -> f32 {
 
 // Debug tint of the split a fragment reads (red, green, blue, yellow).
 fn split_tint(world: vec3<f32>) -> vec3<f32> {
-    let splits = i32(shadow.params.x);
-    let vd = dot(world - shadow.eye.xyz, shadow.view_dir.xyz);
-    var i = 0;
-    loop {
-        if (i >= splits || vd <= shadow.split_far[i]) {
-            break;
-        }
-        i++;
-    }
+    let i = split_index(dot(world - shadow.eye.xyz, shadow.view_dir.xyz));
     var tints = array<vec3<f32>, 5>(
         vec3<f32>(1.0, 0.35, 0.35),
         vec3<f32>(0.35, 1.0, 0.35),
