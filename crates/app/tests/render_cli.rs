@@ -77,3 +77,75 @@ fn render_rejects_bad_arguments_clearly() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// Reads a one- or three-channel float EXR as (width, height, values per pixel).
+fn read_exr(path: &std::path::Path) -> (usize, usize, Vec<Vec<f32>>) {
+    use exr::prelude::*;
+    let img = read_all_flat_layers_from_file(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let layer = &img.layer_data[0];
+    let (w, h) = (layer.size.width(), layer.size.height());
+    // Channels are stored by name (B, G, R): take them as R, G, B (x, y, z), or Y.
+    let named = |n: &str| {
+        layer
+            .channel_data
+            .list
+            .iter()
+            .find(|c| c.name.to_string() == n)
+            .map(|c| c.sample_data.values_as_f32().collect::<Vec<f32>>())
+    };
+    let chans: Vec<Vec<f32>> = ["R", "G", "B", "Y"].iter().filter_map(|n| named(n)).collect();
+    let px = (0..w * h).map(|i| chans.iter().map(|c| c[i]).collect()).collect();
+    (w, h, px)
+}
+
+#[test]
+fn aovs_are_float_exr_with_world_positions_and_nan_sky() {
+    // The pole_fence scene (flat ground at z = 0, grid = world): from 10 m up at (0, −10), looking
+    // north 10° down, the image centre meets the ground 10 / tan 10° = 56.71 m ahead, at world
+    // (0, 46.71, 0), at a view depth of 56.71 / cos 10° = 57.59 m; the top rows see sky.
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let out = d.path().join("a.png");
+    let scene = format!("{}/../render/tests/data/pole_fence", env!("CARGO_MANIFEST_DIR"));
+    let (code, err) = run(&[
+        "render",
+        &scene,
+        "--at",
+        "2026-06-21T10:00:00Z",
+        "--camera",
+        "0,-10,10,0,-10,60",
+        "--size",
+        "65x37",
+        "--aov",
+        "depth,position,normal,shadow",
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (w, h, pos) = read_exr(&d.path().join("a.position.exr"));
+    assert_eq!((w, h), (65, 37));
+    let c = &pos[18 * 65 + 32];
+    assert!(c[0].abs() < 0.05 && (c[1] - 46.71).abs() < 0.8 && c[2].abs() < 1e-3, "centre at {c:?}");
+    assert!(pos[0].iter().all(|v| v.is_nan()), "sky has NaN positions: {:?}", pos[0]);
+    let (_, _, depth) = read_exr(&d.path().join("a.depth.exr"));
+    assert!((depth[18 * 65 + 32][0] - 57.59).abs() < 0.8, "depth {:?}", depth[18 * 65 + 32]);
+    assert!(depth[0][0].is_infinite());
+    let (_, _, normal) = read_exr(&d.path().join("a.normal.exr"));
+    let n = &normal[18 * 65 + 32];
+    assert!(n[0].abs() < 0.01 && n[1].abs() < 0.01 && (n[2] - 1.0).abs() < 0.01, "ground normal {n:?}");
+    let (_, _, shadow) = read_exr(&d.path().join("a.shadow.exr"));
+    assert!((0.99..=1.0).contains(&shadow[18 * 65 + 32][0]), "open ground at 10 UT is lit: {:?}", shadow[18 * 65 + 32]);
+    // AOVs and a cube projection do not go together.
+    let (code, err) = run(&[
+        "render",
+        "--at",
+        "2026-06-21T10:00:00Z",
+        "--projection",
+        "fisheye",
+        "--aov",
+        "depth",
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("--projection perspective"), "{err}");
+}

@@ -163,6 +163,8 @@ struct ShadowUniform {
     eye: [f32; 4],
     to_light: [f32; 4],
     bias: [f32; 4],
+    light_right: [f32; 4],
+    light_up: [f32; 4],
 }
 
 /// The renderer of offscreen frames for one uploaded scene and sample count.
@@ -603,8 +605,13 @@ fn shadow_uniform(
         eye: [e.x, e.y, e.z, 1.0],
         to_light: [light.direction[0], light.direction[1], light.direction[2], 0.0],
         bias: [s.normal_offset, s.depth_bias, 0.0, 0.0],
+        light_right: [0.0; 4],
+        light_up: [0.0; 4],
     };
     let Some(p) = plan else { return u };
+    let (r, up) = (p.basis.right.as_vec3(), p.basis.up.as_vec3());
+    u.light_right = [r.x, r.y, r.z, 0.0];
+    u.light_up = [up.x, up.y, up.z, 0.0];
     for (k, sp) in p.splits.iter().enumerate().take(4) {
         u.split_far[k] = sp.far.min(f32::MAX as f64) as f32;
         if let Some(c) = sp.crop {

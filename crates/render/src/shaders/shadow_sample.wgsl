@@ -14,7 +14,15 @@ struct Shadow {
     eye: vec4<f32>,                  // camera position (world)
     to_light: vec4<f32>,             // unit vector toward the light (world)
     bias: vec4<f32>,                 // x: normal offset, y: depth bias (both in texels of the split)
+    light_right: vec4<f32>,          // the light basis (world): map x
+    light_up: vec4<f32>,             // map y (up in the map, down in its texture coordinates)
 };
+
+// The receiver's plane in the map: its depth change per unit of map uv (receiver-plane depth
+// bias, Isidoro 2006, "Shadow mapping: GPU-based tips and techniques"), so that filter taps
+// away from the pixel compare against the surface's own depth there, not the pixel's: a sloped
+// receiver does not shadow itself across a wide PCF or PCSS disc.
+var<private> receiver_slope: vec2<f32>;
 
 @group(0) @binding(1) var<uniform> shadow: Shadow;
 @group(0) @binding(2) var shadow_map: texture_depth_2d_array;
@@ -134,12 +142,14 @@ fn poisson_pcf(uv: vec2<f32>, layer: i32, z: f32, r: f32, taps: i32, rot: mat2x2
     var sum = 0.0;
     if (taps == 16) {
         for (var k = 0; k < 16; k++) {
-            sum += cmp(uv + rot * POISSON16[k] * r, layer, z);
+            let o = rot * POISSON16[k] * r;
+            sum += cmp(uv + o, layer, z + dot(receiver_slope, o));
         }
         return sum / 16.0;
     }
     for (var k = 0; k < 64; k++) {
-        sum += cmp(uv + rot * POISSON64[k] * r, layer, z);
+        let o = rot * POISSON64[k] * r;
+        sum += cmp(uv + o, layer, z + dot(receiver_slope, o));
     }
     return sum / 64.0;
 }
@@ -161,10 +171,10 @@ fn pcss(uv: vec2<f32>, layer: i32, z: f32, rot: mat2x2<f32>) -> f32 {
     var blockers = 0.0;
     var depth_sum = 0.0;
     for (var k = 0; k < 16; k++) {
-        let p = uv + rot * POISSON16[k] * search;
-        let t = vec2<i32>(clamp(p * size, vec2<f32>(0.0), vec2<f32>(size - 1.0)));
+        let o = rot * POISSON16[k] * search;
+        let t = vec2<i32>(clamp((uv + o) * size, vec2<f32>(0.0), vec2<f32>(size - 1.0)));
         let d = textureLoad(shadow_depths, t, layer, 0).r;
-        if (d < z) {
+        if (d < z + dot(receiver_slope, o)) {
             blockers += 1.0;
             depth_sum += d;
         }
@@ -196,6 +206,11 @@ fn split_visibility(layer: i32, world: vec3<f32>, n: vec3<f32>, frag: vec2<f32>)
     let kind = i32(shadow.params.y);
     let size = shadow.params.w;
     let rot = pixel_rotation(frag);
+    // The plane n·(Δx, Δy, Δz) = 0 in the light basis gives Δz = −(n_x Δx + n_y Δy) / n_z, with
+    // n_z = −n·l; uv x runs with the map's x and uv y against its y. Kept finite at grazing light.
+    let extent = size * texel / shadow.depth_m[layer];
+    let nl = max(ndl, 0.2);
+    receiver_slope = vec2<f32>(dot(n, shadow.light_right.xyz), -dot(n, shadow.light_up.xyz)) / nl * extent;
     if (kind == FILTER_HARD) {
         let t = vec2<i32>(clamp(uv * size, vec2<f32>(0.0), vec2<f32>(size - 1.0)));
         return select(0.0, 1.0, z <= textureLoad(shadow_depths, t, layer, 0).r);
