@@ -210,7 +210,12 @@ fn split_visibility(layer: i32, world: vec3<f32>, n: vec3<f32>, frag: vec2<f32>)
     // n_z = −n·l; uv x runs with the map's x and uv y against its y. Kept finite at grazing light.
     let extent = size * texel / shadow.depth_m[layer];
     let nl = max(ndl, 0.2);
-    receiver_slope = vec2<f32>(dot(n, shadow.light_right.xyz), -dot(n, shadow.light_up.xyz)) / nl * extent;
+    // Only PCSS, whose discs reach many texels, needs it; the fixed 1.5-texel filters measured
+    // better (against the ray caster) with the constant and slope-scaled biases alone.
+    receiver_slope = vec2<f32>(0.0);
+    if (kind == FILTER_PCSS) {
+        receiver_slope = vec2<f32>(dot(n, shadow.light_right.xyz), -dot(n, shadow.light_up.xyz)) / nl * extent;
+    }
     if (kind == FILTER_HARD) {
         let t = vec2<i32>(clamp(uv * size, vec2<f32>(0.0), vec2<f32>(size - 1.0)));
         return select(0.0, 1.0, z <= textureLoad(shadow_depths, t, layer, 0).r);
