@@ -2,6 +2,8 @@
 //! correct sky. This binary holds the command line; the work is done by the library crates.
 
 mod cmd;
+mod frame;
+mod viewer;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -13,14 +15,20 @@ use std::process::ExitCode;
 /// path (SCENERY3D_PATH, $XDG_DATA_HOME/scenery3d/scenes, ~/.stellarium/scenery3d, then the
 /// built-in scenes). Without SCENE the built-in Goseck circle is used.
 #[derive(Debug, Parser)]
-#[command(name = "scenery3d", version, about, long_about)]
+#[command(name = "scenery3d", version, about, long_about, args_conflicts_with_subcommands = true)]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
+    /// Without a subcommand: the viewer (`scenery3d [SCENE]` = `scenery3d view [SCENE]`).
+    #[command(flatten)]
+    view: viewer::ViewArgs,
 }
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Walk through the scene in a window under the sky of any moment (the default without a
+    /// subcommand): W/A/S/D, mouse drag, J/K/L for time, F1 for the keys.
+    View(Box<viewer::ViewArgs>),
     /// Load a scene and report what it holds: geometry, materials, textures, location, grid,
     /// start view, warnings and load times.
     Info(cmd::info::InfoArgs),
@@ -45,13 +53,15 @@ fn main() -> ExitCode {
     reset_sigpipe();
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Info(a) => cmd::info::run(a),
-        Command::List(a) => cmd::list::run(a),
-        Command::Sky(a) => cmd::sky::run(a),
-        Command::Events(a) => cmd::events::run(a),
-        Command::Render(a) => cmd::render::run(*a),
-        Command::Illuminate(a) => cmd::illuminate::run(*a),
-        Command::Horizon(a) => cmd::horizon::run(*a),
+        None => viewer::run(cli.view),
+        Some(Command::View(a)) => viewer::run(*a),
+        Some(Command::Info(a)) => cmd::info::run(a),
+        Some(Command::List(a)) => cmd::list::run(a),
+        Some(Command::Sky(a)) => cmd::sky::run(a),
+        Some(Command::Events(a)) => cmd::events::run(a),
+        Some(Command::Render(a)) => cmd::render::run(*a),
+        Some(Command::Illuminate(a)) => cmd::illuminate::run(*a),
+        Some(Command::Horizon(a)) => cmd::horizon::run(*a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

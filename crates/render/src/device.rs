@@ -73,43 +73,62 @@ impl Gpu {
     pub fn open(name: Option<&str>) -> Result<Gpu, RenderError> {
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
         let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
-        let mut list = pollster::block_on(instance.enumerate_adapters(backends));
-        let wanted =
-            name.map(str::to_string).or_else(|| std::env::var("WGPU_ADAPTER_NAME").ok()).map(|s| s.to_lowercase());
-        if list.is_empty() {
-            return Err(RenderError::NoAdapter(
-                "no graphics adapter found (install Mesa's llvmpipe or lavapipe for software rendering)".into(),
-            ));
-        }
-        let adapter = match &wanted {
-            Some(w) => {
-                let names: Vec<String> = list.iter().map(|a| summary(a).to_string()).collect();
-                let i = list.iter().position(|a| a.get_info().name.to_lowercase().contains(w.as_str())).ok_or_else(
-                    || RenderError::NoAdapter(format!("no adapter named like `{w}`; available: {}", names.join("; "))),
-                )?;
-                list.swap_remove(i)
-            }
-            None => {
-                // Vulkan before GL on the same kind of device (GL on Mesa is the slower path).
-                list.sort_by_key(|a| {
-                    let i = a.get_info();
-                    (rank(i.device_type), if i.backend == wgpu::Backend::Gl { 1 } else { 0 })
-                });
-                list.remove(0)
-            }
-        };
-        let limits = adapter.limits();
-        let features = adapter.features() & wgpu::Features::DEPTH_CLIP_CONTROL;
-        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            label: Some("scenery3d"),
-            required_features: features,
-            required_limits: limits,
-            experimental_features: wgpu::ExperimentalFeatures::disabled(),
-            memory_hints: wgpu::MemoryHints::Performance,
-            trace: wgpu::Trace::Off,
-        }))
-        .map_err(|e| RenderError::Device(e.to_string()))?;
-        let summary = summary(&adapter);
-        Ok(Gpu { adapter, device, queue, summary })
+        let list = pollster::block_on(instance.enumerate_adapters(backends));
+        open_from(list, name)
     }
+
+    /// The same choice among the adapters of `instance` that can present to `surface` (a
+    /// window's surface made by that instance; for GL the instance needs the window system's
+    /// display handle). The viewer's constructor.
+    pub fn open_for_surface(
+        instance: &wgpu::Instance,
+        surface: &wgpu::Surface<'_>,
+        name: Option<&str>,
+    ) -> Result<Gpu, RenderError> {
+        let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
+        let mut list = pollster::block_on(instance.enumerate_adapters(backends));
+        list.retain(|a| a.is_surface_supported(surface));
+        open_from(list, name)
+    }
+}
+
+/// Chooses from `list` (see [`Gpu::open`]) and opens a device on it.
+fn open_from(mut list: Vec<wgpu::Adapter>, name: Option<&str>) -> Result<Gpu, RenderError> {
+    let wanted = name.map(str::to_string).or_else(|| std::env::var("WGPU_ADAPTER_NAME").ok()).map(|s| s.to_lowercase());
+    if list.is_empty() {
+        return Err(RenderError::NoAdapter(
+            "no graphics adapter found (install Mesa's llvmpipe or lavapipe for software rendering)".into(),
+        ));
+    }
+    let adapter = match &wanted {
+        Some(w) => {
+            let names: Vec<String> = list.iter().map(|a| summary(a).to_string()).collect();
+            let i =
+                list.iter().position(|a| a.get_info().name.to_lowercase().contains(w.as_str())).ok_or_else(|| {
+                    RenderError::NoAdapter(format!("no adapter named like `{w}`; available: {}", names.join("; ")))
+                })?;
+            list.swap_remove(i)
+        }
+        None => {
+            // Vulkan before GL on the same kind of device (GL on Mesa is the slower path).
+            list.sort_by_key(|a| {
+                let i = a.get_info();
+                (rank(i.device_type), if i.backend == wgpu::Backend::Gl { 1 } else { 0 })
+            });
+            list.remove(0)
+        }
+    };
+    let limits = adapter.limits();
+    let features = adapter.features() & wgpu::Features::DEPTH_CLIP_CONTROL;
+    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        label: Some("scenery3d"),
+        required_features: features,
+        required_limits: limits,
+        experimental_features: wgpu::ExperimentalFeatures::disabled(),
+        memory_hints: wgpu::MemoryHints::Performance,
+        trace: wgpu::Trace::Off,
+    }))
+    .map_err(|e| RenderError::Device(e.to_string()))?;
+    let summary = summary(&adapter);
+    Ok(Gpu { adapter, device, queue, summary })
 }

@@ -13,7 +13,7 @@ fn temporary(path: &Path) -> PathBuf {
 }
 
 /// Writes through `write` into a temporary file, then renames it to `path`.
-fn atomically(path: &Path, write: impl FnOnce(std::fs::File) -> Result<()>) -> Result<()> {
+pub fn atomically(path: &Path, write: impl FnOnce(std::fs::File) -> Result<()>) -> Result<()> {
     let tmp = temporary(path);
     let f = std::fs::File::create(&tmp).with_context(|| format!("{}", tmp.display()))?;
     if let Err(e) = write(f) {

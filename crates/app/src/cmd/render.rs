@@ -3,17 +3,15 @@
 
 use super::output::{write_exr, write_png};
 use super::place::{find_viewpoint, instant_at, scene_observer, InstantArgs, ModelArgs};
+use crate::frame::{frame_settings, light_diameter, options_text, png_text, Look, Metadata};
 use anyhow::{anyhow, bail, Context, Result};
-use astro::ephem::Body;
-use astro::light::LightSource;
 use astro::sky::{sky_at, SkyOptions};
-use astro::time::format_utc;
 use astro::topocentric::Observer;
 use glam::DVec3;
 use render::camera::Camera;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
-use render::offscreen::{FrameLight, FrameSettings, FrameStats, Renderer, Torch, PARALLAX_SCALE};
+use render::offscreen::{FrameSettings, FrameStats, Renderer, Torch};
 use render::shadow::{ShadowFilter, ShadowSettings};
 use scene::discover::resolve_scene_arg;
 use scene::{load_scene, LoadOptions, Scene};
@@ -165,7 +163,8 @@ fn parse_step(s: &str) -> Result<f64> {
     Ok(days)
 }
 
-fn parse_size(s: &str) -> Result<(u32, u32)> {
+/// An image or window size `WxH` in pixels.
+pub fn parse_size(s: &str) -> Result<(u32, u32)> {
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| anyhow!("--size `{s}`: expected WxH, e.g. 1280x720"))?;
     let (w, h): (u32, u32) = (w.trim().parse().context("--size width")?, h.trim().parse().context("--size height")?);
     if w == 0 || h == 0 {
@@ -217,16 +216,6 @@ fn camera(a: &RenderArgs, sc: &Scene) -> Result<(Camera, String)> {
         },
         "start view".into(),
     ))
-}
-
-/// The background until the sky pass exists: a plain colour from the Sun's altitude (degrees),
-/// blue by day, deepening through twilight to night (linear RGB).
-pub fn background(sun_alt_deg: f64) -> [f32; 3] {
-    let day = [0.30f32, 0.50, 0.85];
-    let night = [0.004f32, 0.006, 0.015];
-    let t = ((sun_alt_deg + 12.0) / 18.0).clamp(0.0, 1.0) as f32;
-    let t = t * t * (3.0 - 2.0 * t);
-    [0, 1, 2].map(|i| night[i] + (day[i] - night[i]) * t)
 }
 
 pub fn run(a: RenderArgs) -> Result<()> {
@@ -332,76 +321,30 @@ fn frame(
 ) -> Result<FrameStats> {
     let (cam, cam_desc, size) = (view.cam, view.cam_desc, view.size);
     let sky = sky_at(obs, jd_ut, &SkyOptions { atmosphere: a.model.atmosphere(), delta_t: a.model.delta_t() })?;
-    let sun_alt = sky.bodies[0].altitude.to_degrees();
-    let diameter = match sky.light.source {
-        LightSource::Sun => diameter_of(&sky, Body::Sun),
-        LightSource::Moon => diameter_of(&sky, Body::Moon),
-        // Venus is a point (under 1′): its shadows stay sharp.
-        LightSource::Venus | LightSource::None => 0.0,
-    };
-    let settings = FrameSettings {
-        camera: cam,
-        width: size.0,
-        height: size.1,
-        light: FrameLight::from_astro(&sky.light, diameter),
-        background: background(sun_alt),
+    let look = Look {
         normal_maps: !a.no_normal_maps,
-        culling: !a.no_culling,
-        shadows: view.shadows,
-        aovs: !a.aov.is_empty(),
+        parallax: !a.no_parallax,
         torch: a.torch.then_some(Torch { brightness: a.torch_brightness, range: a.torch_range }),
-        parallax_scale: if a.no_parallax { 0.0 } else { PARALLAX_SCALE },
+        culling: !a.no_culling,
     };
+    let settings =
+        FrameSettings { aovs: !a.aov.is_empty(), ..frame_settings(&sky, cam, (size.0, size.1), &look, view.shadows) };
     let f = renderer.render(gpu, gs, sc, &settings)?;
     let (img, stats) = (&f.image, f.stats);
-    let l = &sky.light;
-    let text = [
-        ("Software", format!("scenery3d {}", env!("CARGO_PKG_VERSION"))),
-        ("scenery3d:scene", format!("{} ({})", sc.info.name, sc.path)),
-        (
-            "scenery3d:time",
-            format!("{} (JD {:.6} UT, {:.6} TT, ΔT {:.1} ± {:.1} s)", format_utc(jd_ut, a.model.calendar()), sky.jd_ut, sky.jd_tt, sky.delta_t.seconds, sky.delta_t.sigma_s),
-        ),
-        (
-            "scenery3d:camera",
-            format!(
-                "{cam_desc}; eye world ({:.3}, {:.3}, {:.3}) m, az {:.3}°, alt {:.3}°, fov {:.2}°, near {} m, far {} m",
-                cam.eye.x, cam.eye.y, cam.eye.z, cam.azimuth_deg, cam.altitude_deg, cam.fov_deg, cam.near, cam.far
-            ),
-        ),
-        (
-            "scenery3d:light",
-            format!(
-                "{} az {:.3}° alt {:.3}°; directional {:.4}, ambient {:.4}, specular {:.4}, emissive {:.3}, colour ({:.3}, {:.3}, {:.3})",
-                l.source.name(),
-                l.direction_enu[0].atan2(l.direction_enu[1]).to_degrees().rem_euclid(360.0),
-                l.direction_enu[2].clamp(-1.0, 1.0).asin().to_degrees(),
-                l.directional,
-                l.ambient,
-                l.specular,
-                l.emissive,
-                l.color[0],
-                l.color[1],
-                l.color[2]
-            ),
-        ),
-        (
-            "scenery3d:options",
-            format!(
-                "size {}x{}, samples {}, normal maps {}, parallax {}, torch {}, culling {}, shadows {}, refraction {}",
-                size.0,
-                size.1,
-                size.2,
-                !a.no_normal_maps,
-                !a.no_parallax,
-                if a.torch { format!("{} within {} m", a.torch_brightness, a.torch_range) } else { "off".into() },
-                !a.no_culling,
-                shadow_description(&view.shadows, diameter),
-                if a.model.no_refraction { "off".to_string() } else { format!("{} hPa {} °C", a.model.pressure, a.model.temperature) }
-            ),
-        ),
-        ("scenery3d:adapter", gpu.summary.to_string()),
-    ];
+    let refraction = if a.model.no_refraction {
+        "off".to_string()
+    } else {
+        format!("{} hPa {} °C", a.model.pressure, a.model.temperature)
+    };
+    let text = png_text(&Metadata {
+        scene: sc,
+        sky: &sky,
+        calendar: a.model.calendar(),
+        cam_desc,
+        camera: &cam,
+        options: options_text(size, &look, &view.shadows, light_diameter(&sky), &refraction),
+        adapter: gpu.summary.to_string(),
+    });
     write_png(out, img, &text)?;
     if let Some(aovs) = &f.aovs {
         for name in &a.aov {
@@ -417,11 +360,6 @@ fn frame(
     Ok(stats)
 }
 
-/// The apparent angular diameter of `body`, radians.
-fn diameter_of(sky: &astro::sky::Sky, body: Body) -> f64 {
-    sky.bodies.iter().find(|b| b.apparent.body == body).map_or(0.0, |b| b.illumination.angular_diameter)
-}
-
 /// What one frame is drawn with, besides the time.
 struct View<'a> {
     cam: Camera,
@@ -434,21 +372,4 @@ struct View<'a> {
 fn beside(out: &Path, suffix: &str) -> PathBuf {
     let stem = out.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "render".into());
     out.with_file_name(format!("{stem}.{suffix}"))
-}
-
-/// The shadow options as written into the PNG.
-fn shadow_description(s: &ShadowSettings, diameter: f64) -> String {
-    if !s.enabled {
-        return "off".into();
-    }
-    format!(
-        "{} (focused {}, {} splits, {} texels, λ {:.2}, distance {} m, light diameter {:.4}°)",
-        s.filter.name(),
-        s.focus,
-        if s.focus { s.splits } else { 1 },
-        s.map_size,
-        s.split_weight,
-        s.distance,
-        diameter.to_degrees()
-    )
 }

@@ -1,0 +1,188 @@
+//! What `render` and the viewer share about a frame: its light and background from the sky,
+//! the renderer's settings, and the parameter text written into PNG files.
+
+use astro::calendar::Calendar;
+use astro::ephem::Body;
+use astro::light::{Light, LightSource};
+use astro::sky::Sky;
+use astro::time::format_utc;
+use render::camera::Camera;
+use render::offscreen::{FrameLight, FrameSettings, Torch, PARALLAX_SCALE};
+use render::shadow::ShadowSettings;
+use scene::Scene;
+
+/// The background until the sky pass exists: a plain colour from the Sun's altitude (degrees),
+/// blue by day, deepening through twilight to night (linear RGB).
+pub fn background(sun_alt_deg: f64) -> [f32; 3] {
+    let day = [0.30f32, 0.50, 0.85];
+    let night = [0.004f32, 0.006, 0.015];
+    let t = ((sun_alt_deg + 12.0) / 18.0).clamp(0.0, 1.0) as f32;
+    let t = t * t * (3.0 - 2.0 * t);
+    [0, 1, 2].map(|i| night[i] + (day[i] - night[i]) * t)
+}
+
+/// The apparent angular diameter of `body` in `sky`, radians.
+pub fn diameter_of(sky: &Sky, body: Body) -> f64 {
+    sky.bodies.iter().find(|b| b.apparent.body == body).map_or(0.0, |b| b.illumination.angular_diameter)
+}
+
+/// The angular diameter of the light source of `sky`, radians (0 for Venus, a point under 1′
+/// whose shadows stay sharp, and for no light).
+pub fn light_diameter(sky: &Sky) -> f64 {
+    match sky.light.source {
+        LightSource::Sun => diameter_of(sky, Body::Sun),
+        LightSource::Moon => diameter_of(sky, Body::Moon),
+        LightSource::Venus | LightSource::None => 0.0,
+    }
+}
+
+/// The light's true azimuth (degrees from north through east, [0, 360)) and altitude (degrees).
+pub fn light_az_alt_deg(l: &Light) -> (f64, f64) {
+    (
+        l.direction_enu[0].atan2(l.direction_enu[1]).to_degrees().rem_euclid(360.0),
+        l.direction_enu[2].clamp(-1.0, 1.0).asin().to_degrees(),
+    )
+}
+
+/// The material options of a frame, besides camera, size, light and shadows.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Look {
+    /// Normal mapping on.
+    pub normal_maps: bool,
+    /// Parallax occlusion mapping (map_height) on.
+    pub parallax: bool,
+    /// The torch at the eye, if on.
+    pub torch: Option<Torch>,
+    /// Frustum culling on.
+    pub culling: bool,
+}
+
+/// The renderer's settings for a `width`×`height` pixel frame from `camera` under `sky`.
+pub fn frame_settings(
+    sky: &Sky,
+    camera: Camera,
+    (width, height): (u32, u32),
+    look: &Look,
+    shadows: ShadowSettings,
+) -> FrameSettings {
+    let sun_alt = sky.bodies[0].altitude.to_degrees();
+    FrameSettings {
+        camera,
+        width,
+        height,
+        light: FrameLight::from_astro(&sky.light, light_diameter(sky)),
+        background: background(sun_alt),
+        normal_maps: look.normal_maps,
+        culling: look.culling,
+        shadows,
+        aovs: false,
+        torch: look.torch,
+        parallax_scale: if look.parallax { PARALLAX_SCALE } else { 0.0 },
+    }
+}
+
+/// The shadow options as written into the PNG; `diameter` is the light's, radians.
+pub fn shadow_description(s: &ShadowSettings, diameter: f64) -> String {
+    if !s.enabled {
+        return "off".into();
+    }
+    format!(
+        "{} (focused {}, {} splits, {} texels, λ {:.2}, distance {} m, light diameter {:.4}°)",
+        s.filter.name(),
+        s.focus,
+        if s.focus { s.splits } else { 1 },
+        s.map_size,
+        s.split_weight,
+        s.distance,
+        diameter.to_degrees()
+    )
+}
+
+/// What a PNG's text chunks say about a frame.
+pub struct Metadata<'a> {
+    /// The scene.
+    pub scene: &'a Scene,
+    /// The sky of the frame (its time, ΔT and light).
+    pub sky: &'a Sky,
+    /// The calendar dates are written in.
+    pub calendar: Calendar,
+    /// Where the camera came from ("start view", "viewer", ...).
+    pub cam_desc: &'a str,
+    /// The camera (world frame).
+    pub camera: &'a Camera,
+    /// The options line (size, samples, maps, shadows, ...).
+    pub options: String,
+    /// The adapter.
+    pub adapter: String,
+}
+
+/// The iTXt chunks of a frame's PNG: Software, scenery3d:scene, :time, :camera, :light,
+/// :options and :adapter.
+pub fn png_text(m: &Metadata) -> Vec<(&'static str, String)> {
+    let (sc, sky, cam, l) = (m.scene, m.sky, m.camera, &m.sky.light);
+    let (az, alt) = light_az_alt_deg(l);
+    vec![
+        ("Software", format!("scenery3d {}", env!("CARGO_PKG_VERSION"))),
+        ("scenery3d:scene", format!("{} ({})", sc.info.name, sc.path)),
+        (
+            "scenery3d:time",
+            format!(
+                "{} (JD {:.6} UT, {:.6} TT, ΔT {:.1} ± {:.1} s)",
+                format_utc(sky.jd_ut, m.calendar),
+                sky.jd_ut,
+                sky.jd_tt,
+                sky.delta_t.seconds,
+                sky.delta_t.sigma_s
+            ),
+        ),
+        (
+            "scenery3d:camera",
+            format!(
+                "{}; eye world ({:.3}, {:.3}, {:.3}) m, az {:.3}°, alt {:.3}°, fov {:.2}°, near {} m, far {} m",
+                m.cam_desc, cam.eye.x, cam.eye.y, cam.eye.z, cam.azimuth_deg, cam.altitude_deg, cam.fov_deg, cam.near, cam.far
+            ),
+        ),
+        (
+            "scenery3d:light",
+            format!(
+                "{} az {az:.3}° alt {alt:.3}°; directional {:.4}, ambient {:.4}, specular {:.4}, emissive {:.3}, colour ({:.3}, {:.3}, {:.3})",
+                l.source.name(),
+                l.directional,
+                l.ambient,
+                l.specular,
+                l.emissive,
+                l.color[0],
+                l.color[1],
+                l.color[2]
+            ),
+        ),
+        ("scenery3d:options", m.options.clone()),
+        ("scenery3d:adapter", m.adapter.clone()),
+    ]
+}
+
+/// The options line of [`Metadata`]: `size WxH, samples N, normal maps B, parallax B, torch …,
+/// culling B, shadows …, refraction …` (`refraction`: "off" or "P hPa T °C").
+pub fn options_text(
+    size: (u32, u32, u32),
+    look: &Look,
+    shadows: &ShadowSettings,
+    diameter: f64,
+    refraction: &str,
+) -> String {
+    format!(
+        "size {}x{}, samples {}, normal maps {}, parallax {}, torch {}, culling {}, shadows {}, refraction {}",
+        size.0,
+        size.1,
+        size.2,
+        look.normal_maps,
+        look.parallax,
+        match look.torch {
+            Some(t) => format!("{} within {} m", t.brightness, t.range),
+            None => "off".into(),
+        },
+        look.culling,
+        shadow_description(shadows, diameter),
+        refraction
+    )
+}

@@ -1,0 +1,328 @@
+//! `scenery3d` / `scenery3d view [SCENE]`: the walkable viewer. A winit window with the
+//! renderer of `crates/render` and egui panels; the camera ([`walk`]) and the clock ([`clock`])
+//! are pure logic, the event loop here turns keys and the mouse into their inputs.
+
+pub mod clock;
+pub mod settings;
+mod state;
+pub mod surface;
+pub mod ui;
+pub mod walk;
+
+use crate::cmd::place::{instant_at, scene_observer, ModelArgs};
+use anyhow::{anyhow, Context, Result};
+use astro::events::{rise_set_transit, seasons, EventKind, EventOptions};
+use astro::topocentric::Observer;
+use scene::discover::resolve_scene_arg;
+use scene::{load_scene, LoadOptions, Scene};
+use state::{Init, Viewer};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use ui::Action;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, KeyEvent, MouseButton, MouseScrollDelta, StartCause, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::keyboard::{Key, KeyCode, ModifiersState, NamedKey, PhysicalKey};
+use winit::window::{Window, WindowId};
+
+/// Arguments of `view` (and of `scenery3d` without a subcommand).
+#[derive(Debug, clap::Args)]
+pub struct ViewArgs {
+    /// Scene folder, scenery3d.ini, .obj file or scene id (default: the built-in scene).
+    pub scene: Option<String>,
+    /// The first instant (CONVENTIONS.md formats; default: for the built-in Goseck circle the
+    /// winter-solstice sunrise of 4900 BCE through its south-east gate, else now).
+    #[arg(long, allow_hyphen_values = true)]
+    pub at: Option<String>,
+    /// The window's size WxH in physical pixels.
+    #[arg(long, default_value = "1280x720")]
+    pub size: String,
+    /// Start in fullscreen (F11 switches).
+    #[arg(long)]
+    pub fullscreen: bool,
+    /// Use the first graphics adapter whose name contains this (see `WGPU_BACKEND` too).
+    #[arg(long)]
+    pub adapter: Option<String>,
+    /// Draw frames without pause for this many seconds, print the frame rate and quit (a
+    /// measurement; the time does not run).
+    #[arg(long, hide = true)]
+    pub benchmark: Option<f64>,
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+/// Opens the viewer and runs until the window closes.
+pub fn run(a: ViewArgs) -> Result<()> {
+    let started = Instant::now();
+    let model = a.model.clone();
+    let (w, h) = crate::cmd::render::parse_size(&a.size)?;
+    let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &LoadOptions::default())?;
+    for warn in sc.warnings.to_strings() {
+        eprintln!("warning: {warn}");
+    }
+    let obs = scene_observer(&sc)?;
+    let jd_ut = match &a.at {
+        Some(s) => instant_at(s, &obs, &model)?,
+        None => start_moment(&sc, &obs, &EventOptions { atmosphere: model.atmosphere(), delta_t: model.delta_t() }),
+    };
+    let event_loop = EventLoop::new().map_err(|e| {
+        anyhow!(
+            "cannot open a window: {e} (is there a display? DISPLAY={:?})",
+            std::env::var("DISPLAY").unwrap_or_default()
+        )
+    })?;
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(
+        event_loop.owned_display_handle(),
+    )));
+    let title = format!("scenery3d: {}", sc.info.name);
+    let init = Init { scene: sc, obs, jd_ut, model, adapter: a.adapter.clone(), started };
+    let mut app = App {
+        pending: Some((init, instance)),
+        viewer: None,
+        error: None,
+        size: (w, h),
+        title,
+        fullscreen: a.fullscreen,
+        benchmark: a.benchmark,
+        cursor: None,
+        drag: false,
+        modifiers: ModifiersState::empty(),
+    };
+    event_loop.run_app(&mut app).context("the event loop")?;
+    if let Some(v) = &mut app.viewer {
+        v.save_settings();
+        if let Some(fps) = v.fps() {
+            eprintln!("{} frames, {fps:.1} frames per second", v.frames);
+        }
+    }
+    app.error.map_or(Ok(()), Err)
+}
+
+/// The moment the viewer opens at without `--at`: for the built-in Goseck circle, 20 minutes
+/// after the sunrise nearest the December solstice of −4899 (4900 BCE), when the Sun stands in
+/// the south-east gate the start view looks through; for other scenes the present moment.
+pub fn start_moment(sc: &Scene, obs: &Observer, opts: &EventOptions) -> f64 {
+    let now = clock::now_jd_ut();
+    if sc.id != "goseck" {
+        return now;
+    }
+    // 1 July −4899 (Julian calendar) and a span that holds the December solstice after it.
+    let Ok(from) = astro::calendar::Calendar::Julian.jd(astro::calendar::Date { year: -4899, month: 7, day: 1 }, 0.0)
+    else {
+        return now;
+    };
+    let Some(sol) = seasons(obs, from, from + 300.0, opts).into_iter().find(|e| e.kind == EventKind::DecemberSolstice)
+    else {
+        return now;
+    };
+    let rises: Vec<f64> = rise_set_transit(astro::ephem::Body::Sun, obs, sol.jd_ut - 1.0, sol.jd_ut + 1.0, opts)
+        .into_iter()
+        .filter(|e| e.kind == EventKind::Rise)
+        .map(|e| e.jd_ut)
+        .collect();
+    rises
+        .iter()
+        .copied()
+        .min_by(|a, b| (a - sol.jd_ut).abs().total_cmp(&(b - sol.jd_ut).abs()))
+        .map_or(now, |r| r + 20.0 / 1440.0)
+}
+
+/// The application: the window is made on the first `resumed`.
+struct App {
+    pending: Option<(Init, wgpu::Instance)>,
+    viewer: Option<Viewer>,
+    error: Option<anyhow::Error>,
+    size: (u32, u32),
+    title: String,
+    fullscreen: bool,
+    benchmark: Option<f64>,
+    cursor: Option<(f64, f64)>,
+    drag: bool,
+    modifiers: ModifiersState,
+}
+
+impl App {
+    fn fail(&mut self, event_loop: &ActiveEventLoop, e: anyhow::Error) {
+        self.error = Some(e);
+        event_loop.exit();
+    }
+
+    fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
+        let Some((init, instance)) = self.pending.take() else { return Ok(()) };
+        let mut attrs = Window::default_attributes()
+            .with_title(self.title.clone())
+            .with_inner_size(winit::dpi::PhysicalSize::new(self.size.0, self.size.1));
+        if self.fullscreen {
+            attrs = attrs.with_fullscreen(Some(winit::window::Fullscreen::Borderless(None)));
+        }
+        let window = Arc::new(event_loop.create_window(attrs).context("creating the window")?);
+        let mut v = Viewer::new(window, instance, init)?;
+        if self.benchmark.is_some() {
+            v.clock.stop();
+            v.settings.vsync = false;
+        }
+        v.window.request_redraw();
+        self.viewer = Some(v);
+        Ok(())
+    }
+}
+
+/// The action of a key press that is not a motion key (`ctrl`: Control held).
+fn key_action(key: &Key, ctrl: bool) -> Option<Action> {
+    Some(match key {
+        Key::Named(NamedKey::Escape) => Action::Quit,
+        Key::Named(NamedKey::F11) => Action::ToggleFullscreen,
+        Key::Named(NamedKey::F12) => Action::Screenshot,
+        Key::Character(c) => match (c.to_lowercase().as_str(), ctrl) {
+            ("q", true) => Action::Quit,
+            ("s", true) => Action::Screenshot,
+            (_, true) => return None,
+            ("f", _) => Action::ToggleFly,
+            ("j", _) => Action::Slower,
+            ("k", _) => Action::RealTime,
+            ("l", _) => Action::Faster,
+            ("7", _) => Action::Stop,
+            ("8", _) => Action::Now,
+            ("-", _) => Action::StepDays(-1.0),
+            ("=", _) | ("+", _) => Action::StepDays(1.0),
+            ("[", _) => Action::StepDays(-7.0),
+            ("]", _) => Action::StepDays(7.0),
+            _ => return None,
+        },
+        _ => return None,
+    })
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if let Err(e) = self.open(event_loop) {
+            self.fail(event_loop, e);
+        }
+    }
+
+    fn new_events(&mut self, _event_loop: &ActiveEventLoop, cause: StartCause) {
+        if let (StartCause::ResumeTimeReached { .. }, Some(v)) = (cause, &self.viewer) {
+            v.window.request_redraw();
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let Some(v) = self.viewer.as_mut() else { return };
+        let response = v.egui_state.on_window_event(&v.window, &event);
+        if response.repaint {
+            v.window.request_redraw();
+        }
+        let mut action = None;
+        match &event {
+            WindowEvent::CloseRequested => action = Some(Action::Quit),
+            WindowEvent::Resized(s) => {
+                v.resize(s.width, s.height);
+                v.window.request_redraw();
+            }
+            WindowEvent::ModifiersChanged(m) => {
+                self.modifiers = m.state();
+                v.held.shift = self.modifiers.shift_key();
+                v.held.alt = self.modifiers.alt_key();
+            }
+            WindowEvent::KeyboardInput { event: KeyEvent { physical_key, logical_key, state, repeat, .. }, .. } => {
+                let down = *state == ElementState::Pressed;
+                // Releases always count, so that no key sticks while a text field has focus.
+                if !response.consumed || !down {
+                    let h = &mut v.held;
+                    let motion = match physical_key {
+                        PhysicalKey::Code(KeyCode::KeyW | KeyCode::ArrowUp) => Some(&mut h.forward),
+                        PhysicalKey::Code(KeyCode::KeyS | KeyCode::ArrowDown) if !self.modifiers.control_key() => {
+                            Some(&mut h.back)
+                        }
+                        PhysicalKey::Code(KeyCode::KeyA | KeyCode::ArrowLeft) => Some(&mut h.left),
+                        PhysicalKey::Code(KeyCode::KeyD | KeyCode::ArrowRight) => Some(&mut h.right),
+                        PhysicalKey::Code(KeyCode::PageUp) => Some(&mut h.up),
+                        PhysicalKey::Code(KeyCode::PageDown) => Some(&mut h.down),
+                        _ => None,
+                    };
+                    if let Some(m) = motion {
+                        *m = down;
+                        v.window.request_redraw();
+                    } else if down && !response.consumed && !repeat {
+                        action = match logical_key {
+                            Key::Named(NamedKey::F1) => {
+                                v.ui.help ^= true;
+                                None
+                            }
+                            Key::Named(NamedKey::F3) => {
+                                v.settings.debug_overlay ^= true;
+                                None
+                            }
+                            Key::Named(NamedKey::F4) => {
+                                v.ui.settings ^= true;
+                                None
+                            }
+                            Key::Named(NamedKey::F5) => {
+                                v.ui.time ^= true;
+                                None
+                            }
+                            Key::Character(c) if c.as_str() == "," || c.as_str() == "." => {
+                                Some(Action::Jump(v.last_jump, c.as_str() == "."))
+                            }
+                            Key::Character(c) if c.eq_ignore_ascii_case("t") && !self.modifiers.control_key() => {
+                                v.settings.torch ^= true;
+                                None
+                            }
+                            k => key_action(k, self.modifiers.control_key()),
+                        };
+                        v.window.request_redraw();
+                    }
+                }
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                let p = (position.x, position.y);
+                if let (true, Some(c)) = (self.drag, self.cursor) {
+                    let width = v.window.inner_size().width as f64;
+                    v.walker.drag(p.0 - c.0, p.1 - c.1, width);
+                    v.window.request_redraw();
+                }
+                self.cursor = Some(p);
+            }
+            WindowEvent::MouseInput { state, button: MouseButton::Left, .. } => {
+                self.drag = *state == ElementState::Pressed && !response.consumed;
+            }
+            WindowEvent::MouseWheel { delta, .. } if !response.consumed => {
+                let lines = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => *y as f64,
+                    MouseScrollDelta::PixelDelta(p) => p.y / 40.0,
+                };
+                v.walker.zoom(lines);
+                v.window.request_redraw();
+            }
+            WindowEvent::RedrawRequested => match v.frame() {
+                Ok(true) => {}
+                Ok(false) => action = Some(Action::Quit),
+                Err(e) => return self.fail(event_loop, e),
+            },
+            _ => {}
+        }
+        if let Some(a) = action {
+            if !v.apply(a) {
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        let Some(v) = &self.viewer else { return };
+        if let Some(limit) = self.benchmark {
+            if v.uptime_s() > limit && v.frames > 0 {
+                event_loop.exit();
+                return;
+            }
+            v.window.request_redraw();
+            event_loop.set_control_flow(ControlFlow::Poll);
+        } else if v.animating() || self.drag {
+            v.window.request_redraw();
+            event_loop.set_control_flow(ControlFlow::Wait);
+        } else {
+            // Real time and stopped time still show the clock's seconds.
+            event_loop.set_control_flow(ControlFlow::WaitUntil(Instant::now() + Duration::from_secs(1)));
+        }
+    }
+}

@@ -1,0 +1,159 @@
+//! The viewer's render settings, kept between runs in `$XDG_CONFIG_HOME/scenery3d/viewer.json`
+//! (or `~/.config/scenery3d/viewer.json`), written atomically (a temporary file, then a rename).
+
+use crate::cmd::output::atomically;
+use crate::cmd::render::ShadowArgs;
+use anyhow::{Context, Result};
+use render::offscreen::Torch;
+use render::shadow::{ShadowFilter, ShadowSettings};
+use scene::Scene;
+use std::path::{Path, PathBuf};
+
+/// What the render settings panel sets. Unknown or missing fields take their defaults, so an
+/// older or newer file still loads.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// Shadows on.
+    pub shadows: bool,
+    /// Shadow cascades, 1 to 4.
+    pub splits: u32,
+    /// Side of each shadow map, texels (256 to 8192).
+    pub map_size: u32,
+    /// The shadow filter by its command-line name (hard, pcf, poisson16, poisson64, pcss).
+    pub filter: String,
+    /// Normal mapping on.
+    pub normal_maps: bool,
+    /// Parallax occlusion mapping on.
+    pub parallax: bool,
+    /// The torch (a point light at the eye) on.
+    pub torch: bool,
+    /// The torch's brightness (Stellarium's default 0.5).
+    pub torch_brightness: f32,
+    /// The torch's range, metres.
+    pub torch_range: f32,
+    /// Wait for the display's vertical blank.
+    pub vsync: bool,
+    /// Show the debug overlay (frame time, triangles, culling, splits).
+    pub debug_overlay: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            shadows: true,
+            splits: 4,
+            map_size: 2048,
+            filter: "pcss".into(),
+            normal_maps: true,
+            parallax: true,
+            torch: false,
+            torch_brightness: 0.5,
+            torch_range: 5.0,
+            vsync: true,
+            debug_overlay: false,
+        }
+    }
+}
+
+impl Settings {
+    /// The same with every number inside its range and a known filter.
+    pub fn sanitized(mut self) -> Settings {
+        let d = Settings::default();
+        self.splits = self.splits.clamp(1, 4);
+        self.map_size = self.map_size.clamp(256, 8192).next_power_of_two().min(8192);
+        if !ShadowFilter::ALL.iter().any(|(n, _)| *n == self.filter) {
+            self.filter = d.filter;
+        }
+        if !(self.torch_brightness.is_finite() && self.torch_brightness >= 0.0) {
+            self.torch_brightness = d.torch_brightness;
+        }
+        if !(self.torch_range.is_finite() && self.torch_range > 0.0) {
+            self.torch_range = d.torch_range;
+        }
+        self
+    }
+
+    /// The renderer's shadow settings for scene `sc` (its shadowDistance and split weight),
+    /// through the same rules as `render`'s options.
+    pub fn shadow_settings(&self, sc: &Scene) -> ShadowSettings {
+        let args = ShadowArgs {
+            no_shadows: !self.shadows,
+            shadow_splits: self.splits,
+            shadow_size: self.map_size,
+            shadow_filter: self.filter.clone(),
+            no_shadow_focus: false,
+            shadow_distance: None,
+            shadow_split_weight: None,
+            shadow_debug: None,
+        };
+        args.settings(sc).unwrap_or_else(|_| ShadowSettings { enabled: self.shadows, ..ShadowSettings::default() })
+    }
+
+    /// The torch, when on.
+    pub fn torch(&self) -> Option<Torch> {
+        self.torch.then_some(Torch { brightness: self.torch_brightness, range: self.torch_range })
+    }
+}
+
+/// `$XDG_CONFIG_HOME/scenery3d/viewer.json`, else `~/.config/scenery3d/viewer.json`; `None`
+/// without either variable.
+pub fn default_path() -> Option<PathBuf> {
+    let non_empty = |k: &str| std::env::var_os(k).filter(|v| !v.is_empty()).map(PathBuf::from);
+    let base = non_empty("XDG_CONFIG_HOME").or_else(|| non_empty("HOME").map(|h| h.join(".config")))?;
+    Some(base.join("scenery3d").join("viewer.json"))
+}
+
+/// Reads the settings at `path`: the defaults when there is no file; an unreadable or broken
+/// file gives the defaults and a warning.
+pub fn load(path: &Path) -> (Settings, Option<String>) {
+    match std::fs::read_to_string(path) {
+        Ok(text) => match serde_json::from_str::<Settings>(&text) {
+            Ok(s) => (s.sanitized(), None),
+            Err(e) => (Settings::default(), Some(format!("{}: {e}; using the default settings", path.display()))),
+        },
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => (Settings::default(), None),
+        Err(e) => (Settings::default(), Some(format!("{}: {e}; using the default settings", path.display()))),
+    }
+}
+
+/// Writes `s` to `path` atomically, making its folder if needed.
+pub fn save(path: &Path, s: &Settings) -> Result<()> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("{}", dir.display()))?;
+    }
+    let text = serde_json::to_string_pretty(s)?;
+    atomically(path, |mut f| {
+        use std::io::Write;
+        f.write_all(text.as_bytes()).with_context(|| format!("{}", path.display()))?;
+        f.sync_all().with_context(|| format!("{}", path.display()))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_defaults_and_repair() {
+        let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+        let path = dir.path().join("scenery3d").join("viewer.json");
+        assert_eq!(load(&path), (Settings::default(), None), "no file: defaults, no warning");
+        let s = Settings { shadows: false, splits: 2, filter: "poisson16".into(), torch: true, ..Settings::default() };
+        save(&path, &s).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(load(&path).0, s);
+        let leftovers: Vec<_> = std::fs::read_dir(path.parent().unwrap_or(dir.path()))
+            .unwrap_or_else(|e| panic!("{e}"))
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_name() != "viewer.json")
+            .collect();
+        assert!(leftovers.is_empty(), "no temporary file is left");
+        // Missing fields take defaults, bad values are repaired, garbage warns.
+        std::fs::write(&path, r#"{"splits": 9, "filter": "blur", "map_size": 1000}"#).unwrap_or_else(|e| panic!("{e}"));
+        let (r, w) = load(&path);
+        assert!(w.is_none() && r.splits == 4 && r.filter == "pcss" && r.map_size == 1024 && r.shadows);
+        std::fs::write(&path, "{not json").unwrap_or_else(|e| panic!("{e}"));
+        let (r, w) = load(&path);
+        assert!(r == Settings::default() && w.is_some_and(|w| w.contains("viewer.json")));
+    }
+}

@@ -1,0 +1,439 @@
+//! The open viewer: the GPU and its surface, the scene, the walker, the clock and the panels;
+//! one frame (walk, tick, sky, panels, scene pass, egui pass, present) and the screenshot.
+
+use super::clock::{find_event, now_jd_ut, Clock, Jump};
+use super::settings::{self, Settings};
+use super::surface::{Acquired, WindowSurface};
+use super::ui::{self, Action, Status, UiState};
+use super::walk::{Held, Walker};
+use crate::cmd::output::write_png;
+use crate::cmd::place::{instant_at, ModelArgs};
+use crate::frame::{frame_settings, light_az_alt_deg, light_diameter, options_text, png_text, Look, Metadata};
+use anyhow::{anyhow, Context, Result};
+use astro::events::EventOptions;
+use astro::sky::{sky_at, Sky, SkyOptions};
+use astro::time::format_utc;
+use astro::topocentric::Observer;
+use glam::DVec3;
+use render::device::Gpu;
+use render::gpu_scene::GpuScene;
+use render::offscreen::{FrameSettings, FrameStats, Renderer};
+use scene::Scene;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+use winit::window::Window;
+
+/// Everything the open window holds.
+pub struct Viewer {
+    pub window: Arc<Window>,
+    instance: wgpu::Instance,
+    gpu: Gpu,
+    surface: WindowSurface,
+    sc: Scene,
+    gs: GpuScene,
+    renderer: Renderer,
+    shot_renderer: Option<Renderer>,
+    obs: Observer,
+    model: ModelArgs,
+    /// The camera.
+    pub walker: Walker,
+    /// The motion keys held.
+    pub held: Held,
+    /// The shown instant.
+    pub clock: Clock,
+    /// The kind of the last jump (`,` and `.` repeat it).
+    pub last_jump: Jump,
+    /// The render settings.
+    pub settings: Settings,
+    settings_path: Option<PathBuf>,
+    saved: Settings,
+    egui_ctx: egui::Context,
+    /// egui's window-event state.
+    pub egui_state: egui_winit::State,
+    egui_renderer: egui_wgpu::Renderer,
+    textures: egui::TexturesDelta,
+    /// The panels.
+    pub ui: UiState,
+    sky: Sky,
+    stats: FrameStats,
+    last_frame: Instant,
+    frame_ms: f64,
+    started: Instant,
+    /// Frames presented.
+    pub frames: u64,
+    /// When the first frame was presented.
+    pub first_frame: Option<Instant>,
+    /// egui asked for another frame.
+    pub egui_repaint: bool,
+}
+
+/// What [`Viewer::new`] needs besides the window.
+pub struct Init {
+    /// The loaded scene.
+    pub scene: Scene,
+    /// Its observer.
+    pub obs: Observer,
+    /// The first instant, JD UT.
+    pub jd_ut: f64,
+    /// Time scale and atmosphere.
+    pub model: ModelArgs,
+    /// `--adapter`.
+    pub adapter: Option<String>,
+    /// When the command started.
+    pub started: Instant,
+}
+
+impl Viewer {
+    /// Opens the GPU on `window`'s surface and uploads the scene.
+    pub fn new(window: Arc<Window>, instance: wgpu::Instance, init: Init) -> Result<Viewer> {
+        let surface = instance.create_surface(window.clone()).map_err(|e| anyhow!("window surface: {e}"))?;
+        let gpu = Gpu::open_for_surface(&instance, &surface, init.adapter.as_deref())?;
+        eprintln!("adapter: {}", gpu.summary);
+        let settings_path = settings::default_path();
+        let (settings, warning) = match &settings_path {
+            Some(p) => settings::load(p),
+            None => (Settings::default(), None),
+        };
+        if let Some(w) = warning {
+            eprintln!("warning: {w}");
+        }
+        let surface = WindowSurface::new(surface, window.clone(), &gpu, settings.vsync)?;
+        let sc = init.scene;
+        let gs = GpuScene::upload(&gpu, &sc, init.jd_ut);
+        for t in &gs.downscaled {
+            eprintln!("warning: {t}: larger than the device allows; scaled down");
+        }
+        let renderer = Renderer::with_format(&gpu, &gs, 1, surface.config.format);
+        let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
+        let [fx, fy, fz] = sc.start.feet_world;
+        let walker = Walker::new(DVec3::new(fx, fy, fz), sc.start.eye_height, sc.start.az_alt_fov, ground);
+        let egui_ctx = egui::Context::default();
+        let max_side = gpu.device.limits().max_texture_dimension_2d as usize;
+        let egui_state = egui_winit::State::new(
+            egui_ctx.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(max_side),
+        );
+        let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, surface.config.format, Default::default());
+        let sky = sky_at(&init.obs, init.jd_ut, &sky_options(&init.model))?;
+        Ok(Viewer {
+            window,
+            instance,
+            gpu,
+            surface,
+            gs,
+            renderer,
+            shot_renderer: None,
+            obs: init.obs,
+            walker,
+            held: Held::default(),
+            clock: Clock::new(init.jd_ut),
+            last_jump: Jump::Sunrise,
+            saved: settings.clone(),
+            settings,
+            settings_path,
+            egui_ctx,
+            egui_state,
+            egui_renderer,
+            textures: egui::TexturesDelta::default(),
+            ui: UiState { time_entry: format_utc(init.jd_ut, init.model.calendar()), ..UiState::default() },
+            sky,
+            stats: FrameStats::default(),
+            last_frame: Instant::now(),
+            frame_ms: 0.0,
+            started: init.started,
+            frames: 0,
+            first_frame: None,
+            egui_repaint: true,
+            model: init.model,
+            sc,
+        })
+    }
+
+    /// The ground height (world z, metres) at world (x, y).
+    fn ground(&self) -> impl Fn(f64, f64) -> f64 + '_ {
+        |x, y| self.sc.heightmap.height(x as f32, y as f32) as f64
+    }
+
+    /// Whether the picture changes by itself: moving, or time running faster than real time.
+    pub fn animating(&self) -> bool {
+        self.held.moving() || self.clock.rate.abs() > 1.0 || self.egui_repaint
+    }
+
+    /// Follows a new window size (physical pixels).
+    pub fn resize(&mut self, w: u32, h: u32) {
+        self.surface.resize(&self.gpu, w, h);
+    }
+
+    /// Switches fly mode.
+    pub fn toggle_fly(&mut self) {
+        let fly = !self.walker.fly;
+        let mut w = self.walker;
+        w.set_fly(fly, self.ground());
+        self.walker = w;
+    }
+
+    /// Saves the settings if they changed since the last save.
+    pub fn save_settings(&mut self) {
+        if self.settings == self.saved {
+            return;
+        }
+        if let Some(p) = &self.settings_path {
+            match settings::save(p, &self.settings) {
+                Ok(()) => self.saved = self.settings.clone(),
+                Err(e) => {
+                    eprintln!("warning: saving the settings: {e:#}");
+                    // Do not try again every frame.
+                    self.saved = self.settings.clone();
+                }
+            }
+        }
+    }
+
+    /// Carries out `a`; returns false for Quit.
+    pub fn apply(&mut self, a: Action) -> bool {
+        match a {
+            Action::Quit => return false,
+            Action::Screenshot => match self.screenshot() {
+                Ok(p) => {
+                    eprintln!("wrote {}", p.display());
+                    self.ui.say(format!("wrote {}", p.display()));
+                }
+                Err(e) => {
+                    eprintln!("error: screenshot: {e:#}");
+                    self.ui.say(format!("screenshot failed: {e:#}"));
+                }
+            },
+            Action::ToggleFullscreen => {
+                let full = self.window.fullscreen().is_some();
+                self.window.set_fullscreen((!full).then_some(winit::window::Fullscreen::Borderless(None)));
+            }
+            Action::ToggleFly => self.toggle_fly(),
+            Action::SetTime(s) => match instant_at(&s, &self.obs, &self.model) {
+                Ok(jd) => {
+                    self.clock.set(jd);
+                    self.ui.time_error = None;
+                }
+                Err(e) => self.ui.time_error = Some(format!("{e:#}")),
+            },
+            Action::Jump(j, forward) => {
+                self.last_jump = j;
+                let opts = EventOptions { atmosphere: self.model.atmosphere(), delta_t: self.model.delta_t() };
+                match find_event(&self.obs, self.clock.jd_ut, j, forward, &opts) {
+                    Some(t) => {
+                        self.clock.set(t);
+                        self.clock.stop();
+                    }
+                    None => self.ui.say(format!(
+                        "no {} {} within 400 days",
+                        if forward { "next" } else { "previous" },
+                        j.name()
+                    )),
+                }
+            }
+            Action::Slower => self.clock.slower(),
+            Action::Faster => self.clock.faster(),
+            Action::RealTime => self.clock.toggle_real_time(),
+            Action::Stop => self.clock.stop(),
+            Action::Now => self.clock.now(now_jd_ut()),
+            Action::StepDays(d) => self.clock.step_days(d),
+            Action::ResetSettings => self.settings = Settings::default(),
+        }
+        self.egui_repaint = true;
+        true
+    }
+
+    fn look(&self) -> Look {
+        Look {
+            normal_maps: self.settings.normal_maps,
+            parallax: self.settings.parallax,
+            torch: self.settings.torch(),
+            culling: true,
+        }
+    }
+
+    fn frame_settings(&self) -> FrameSettings {
+        let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
+        frame_settings(&self.sky, cam, self.surface.size(), &self.look(), self.settings.shadow_settings(&self.sc))
+    }
+
+    fn status(&self) -> Status {
+        let cal = self.model.calendar();
+        let grid = self.sc.info.grid_frame().world_to_grid(self.walker.eye);
+        let (laz, lalt) = light_az_alt_deg(&self.sky.light);
+        let lon = self.obs.lon.to_degrees();
+        Status {
+            grid: grid.to_array(),
+            eye_height: self.walker.height_above_ground(self.ground()),
+            fly: self.walker.fly,
+            view: [self.walker.azimuth_deg, self.walker.altitude_deg, self.walker.fov_deg],
+            light: (self.sky.light.source.name().to_string(), laz, lalt),
+            delta_t: (self.sky.delta_t.seconds, self.sky.delta_t.sigma_s),
+            utc: format_utc(self.clock.jd_ut, cal),
+            lmst: format_utc(self.clock.jd_ut + lon / 360.0, cal).replace('Z', " LMST"),
+            jd_ut: self.clock.jd_ut,
+            rate: self.clock.rate_text(),
+            stats: self.stats,
+            frame_ms: self.frame_ms,
+        }
+    }
+
+    /// Draws and presents one frame; false when the user asked to quit.
+    pub fn frame(&mut self) -> Result<bool> {
+        let now = Instant::now();
+        let dt = (now - self.last_frame).as_secs_f64();
+        self.last_frame = now;
+        self.frame_ms = if self.frame_ms == 0.0 { dt * 1e3 } else { 0.9 * self.frame_ms + 0.1 * dt * 1e3 };
+        let (held, mut w) = (self.held, self.walker);
+        w.step(&held, dt, self.ground());
+        self.walker = w;
+        self.clock.tick(dt);
+        if self.clock.jd_ut != self.sky.jd_ut {
+            self.sky = sky_at(&self.obs, self.clock.jd_ut, &sky_options(&self.model))?;
+            self.gs.set_time(&self.gpu, &self.sc, self.clock.jd_ut);
+        }
+        self.surface.set_vsync(&self.gpu, self.settings.vsync);
+
+        // Panels.
+        let status = self.status();
+        let raw = self.egui_state.take_egui_input(&self.window);
+        let mut actions = Vec::new();
+        let (ui_state, settings) = (&mut self.ui, &mut self.settings);
+        let mut out = self.egui_ctx.run_ui(raw, |ui| ui::draw(ui, ui_state, settings, &status, &mut actions));
+        self.egui_state.handle_platform_output(&self.window, out.platform_output);
+        self.egui_repaint = out.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero());
+        let jobs = self.egui_ctx.tessellate(out.shapes, out.pixels_per_point);
+        // Texture changes wait for a frame that is drawn.
+        self.textures.append(std::mem::take(&mut out.textures_delta));
+        let mut keep_going = true;
+        for a in actions {
+            keep_going &= self.apply(a);
+        }
+        self.save_settings();
+
+        // The scene, then the panels over it.
+        let texture = match self.surface.acquire(&self.instance, &self.gpu)? {
+            Acquired::Frame(t) => t,
+            Acquired::Skip => return Ok(keep_going),
+        };
+        let fs = self.frame_settings();
+        self.stats = self.renderer.render_into(&self.gpu, &self.gs, &self.sc, &fs, &texture.texture)?;
+        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: [fs.width, fs.height],
+            pixels_per_point: out.pixels_per_point,
+        };
+        for (id, deltas) in self.textures.set.drain() {
+            for delta in &deltas {
+                self.egui_renderer.update_texture(device, queue, id, delta);
+            }
+        }
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("egui") });
+        let mut buffers = self.egui_renderer.update_buffers(device, queue, &mut encoder, &jobs, &screen);
+        let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        {
+            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("egui"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                })],
+                ..Default::default()
+            });
+            self.egui_renderer.render(&mut pass.forget_lifetime(), &jobs, &screen);
+        }
+        buffers.push(encoder.finish());
+        queue.submit(buffers);
+        for id in self.textures.free.drain() {
+            self.egui_renderer.free_texture(&id);
+        }
+        self.window.pre_present_notify();
+        self.gpu.queue.present(texture);
+        self.surface.after_present(&self.gpu);
+        self.frames += 1;
+        if self.first_frame.is_none() {
+            let t = Instant::now();
+            self.first_frame = Some(t);
+            eprintln!("first frame after {:.0} ms", (t - self.started).as_secs_f64() * 1e3);
+        }
+        Ok(keep_going)
+    }
+
+    /// Renders the scene (without the panels) at the window's size and writes it as PNG with
+    /// `render`'s text chunks into `$XDG_PICTURES_DIR`, else the current folder.
+    pub fn screenshot(&mut self) -> Result<PathBuf> {
+        let fs = self.frame_settings();
+        if self.shot_renderer.is_none() {
+            self.shot_renderer = Some(Renderer::new(&self.gpu, &self.gs, 1));
+        }
+        let r = self.shot_renderer.as_mut().ok_or_else(|| anyhow!("no renderer"))?;
+        let f = r.render(&self.gpu, &self.gs, &self.sc, &fs)?;
+        let refraction = if self.model.no_refraction {
+            "off".to_string()
+        } else {
+            format!("{} hPa {} °C", self.model.pressure, self.model.temperature)
+        };
+        let text = png_text(&Metadata {
+            scene: &self.sc,
+            sky: &self.sky,
+            calendar: self.model.calendar(),
+            cam_desc: if self.walker.fly { "viewer (flying)" } else { "viewer (walking)" },
+            camera: &fs.camera,
+            options: options_text(
+                (fs.width, fs.height, 1),
+                &self.look(),
+                &fs.shadows,
+                light_diameter(&self.sky),
+                &refraction,
+            ),
+            adapter: self.gpu.summary.to_string(),
+        });
+        let path = screenshot_path(&self.sc.id)?;
+        write_png(&path, &f.image, &text)?;
+        Ok(path)
+    }
+
+    /// Frames per second since the first frame.
+    pub fn fps(&self) -> Option<f64> {
+        let t = self.first_frame?.elapsed().as_secs_f64();
+        (self.frames > 1 && t > 0.0).then(|| (self.frames - 1) as f64 / t)
+    }
+
+    /// Seconds since the command started.
+    pub fn uptime_s(&self) -> f64 {
+        self.started.elapsed().as_secs_f64()
+    }
+}
+
+/// The sky options of the model arguments.
+fn sky_options(m: &ModelArgs) -> SkyOptions {
+    SkyOptions { atmosphere: m.atmosphere(), delta_t: m.delta_t() }
+}
+
+/// `scenery3d-ID-NNNN.png`, the first number not taken, in `$XDG_PICTURES_DIR` (when it is
+/// set and a folder) or the current folder.
+fn screenshot_path(id: &str) -> Result<PathBuf> {
+    let dir = std::env::var_os("XDG_PICTURES_DIR")
+        .filter(|d| !d.is_empty())
+        .map(PathBuf::from)
+        .filter(|d| d.is_dir())
+        .unwrap_or_else(|| PathBuf::from("."));
+    let safe: String = id.chars().map(|c| if c.is_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
+    (0..10_000)
+        .map(|k| dir.join(format!("scenery3d-{safe}-{k:04}.png")))
+        .find(|p| !p.exists())
+        .with_context(|| format!("{}: 10 000 screenshots already", dir.display()))
+}
+
+impl Drop for Viewer {
+    fn drop(&mut self) {
+        // egui texture changes never drawn are dropped on purpose at exit.
+        self.textures.clear();
+    }
+}

@@ -1,0 +1,290 @@
+//! The viewer's egui panels: the status line, the time panel (F5), the render settings (F4),
+//! the help (F1) and the debug overlay (F3). Panels only read the state and write actions;
+//! the event loop carries them out.
+
+use super::clock::Jump;
+use super::settings::Settings;
+use render::offscreen::FrameStats;
+use render::shadow::ShadowFilter;
+
+/// What a key or a panel asks the viewer to do.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Action {
+    /// Escape, Ctrl+Q: quit.
+    Quit,
+    /// F12, Ctrl+S: write a PNG of the scene.
+    Screenshot,
+    /// F11.
+    ToggleFullscreen,
+    /// F: fly or walk.
+    ToggleFly,
+    /// Set the time from a typed string (CONVENTIONS.md formats).
+    SetTime(String),
+    /// Jump to the previous (false) or next (true) event.
+    Jump(Jump, bool),
+    /// J.
+    Slower,
+    /// L.
+    Faster,
+    /// K.
+    RealTime,
+    /// 7.
+    Stop,
+    /// 8.
+    Now,
+    /// `-`, `=`, `[`, `]`: move by days.
+    StepDays(f64),
+    /// "Reset to defaults" in the settings panel.
+    ResetSettings,
+}
+
+/// Which panels are open and what is being typed.
+#[derive(Debug, Default)]
+pub struct UiState {
+    /// F1.
+    pub help: bool,
+    /// F5.
+    pub time: bool,
+    /// F4.
+    pub settings: bool,
+    /// The time being typed.
+    pub time_entry: String,
+    /// Why the last typed time was refused.
+    pub time_error: Option<String>,
+    /// A passing message (a screenshot written, an event not found) and when it goes.
+    pub message: Option<(String, std::time::Instant)>,
+}
+
+impl UiState {
+    /// Shows `text` in the status line for a few seconds.
+    pub fn say(&mut self, text: impl Into<String>) {
+        self.message = Some((text.into(), std::time::Instant::now() + std::time::Duration::from_secs(5)));
+    }
+}
+
+/// What the status line and the overlays show, already formatted or in display units.
+pub struct Status {
+    /// Eye in grid E, N, H, metres.
+    pub grid: [f64; 3],
+    /// Eye height above the ground, metres.
+    pub eye_height: f64,
+    /// Flying.
+    pub fly: bool,
+    /// View azimuth, altitude and FOV, degrees.
+    pub view: [f64; 3],
+    /// The light source's name, azimuth and altitude (degrees).
+    pub light: (String, f64, f64),
+    /// ΔT and its 1-σ uncertainty, seconds.
+    pub delta_t: (f64, f64),
+    /// The instant in UT (ISO 8601).
+    pub utc: String,
+    /// The instant in local mean solar time (` LMST`).
+    pub lmst: String,
+    /// The Julian date, UT.
+    pub jd_ut: f64,
+    /// The clock's rate, as text.
+    pub rate: String,
+    /// What the last frame drew.
+    pub stats: FrameStats,
+    /// Frame time, milliseconds (smoothed), and frames per second.
+    pub frame_ms: f64,
+}
+
+/// The keys, as the help panel lists them.
+pub const KEYS: &[(&str, &str)] = &[
+    ("W A S D, arrow keys", "walk forward, left, back, right"),
+    ("drag with the left button", "look around"),
+    ("mouse wheel", "field of view"),
+    ("Page Up / Page Down", "eye height (flying: climb / descend)"),
+    ("Shift / Alt / both", "move ×10 / ×5 / ×50"),
+    ("F", "fly (leave the ground) / walk"),
+    ("J / K / L", "time slower (into reverse) / real time or stop / faster"),
+    ("7 / 8", "stop time / now"),
+    ("- / =   [ / ]", "one day back / on, one week back / on"),
+    (", / .", "previous / next event of the kind last jumped to (first: sunrise)"),
+    ("T", "torch on / off"),
+    ("F1", "this help"),
+    ("F3", "debug overlay"),
+    ("F4", "render settings"),
+    ("F5", "date and time"),
+    ("F11", "fullscreen"),
+    ("F12 or Ctrl+S", "screenshot (PNG in $XDG_PICTURES_DIR, else the current folder)"),
+    ("Escape or Ctrl+Q", "quit"),
+];
+
+/// Draws every panel into `ui` and adds what the user asked for to `actions`; the render
+/// settings are edited in place.
+pub fn draw(ui: &mut egui::Ui, st: &mut UiState, s: &mut Settings, status: &Status, actions: &mut Vec<Action>) {
+    status_line(ui, st, status);
+    let ctx = ui.ctx().clone();
+    if st.time {
+        let mut open = true;
+        egui::Window::new("Date and time")
+            .open(&mut open)
+            .default_pos([10.0, 10.0])
+            .resizable(false)
+            .show(&ctx, |ui| time_panel(ui, st, status, actions));
+        st.time &= open;
+    }
+    if st.settings {
+        let mut open = true;
+        egui::Window::new("Render settings")
+            .open(&mut open)
+            .default_pos([10.0, 330.0])
+            .resizable(false)
+            .show(&ctx, |ui| settings_panel(ui, s, actions));
+        st.settings &= open;
+    }
+    if st.help {
+        let mut open = true;
+        egui::Window::new("Keys").open(&mut open).default_pos([380.0, 10.0]).resizable(false).show(&ctx, |ui| {
+            egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
+                for (k, what) in KEYS {
+                    ui.monospace(*k);
+                    ui.label(*what);
+                    ui.end_row();
+                }
+            });
+        });
+        st.help &= open;
+    }
+    if s.debug_overlay {
+        egui::Area::new(egui::Id::unique("scenery3d debug overlay")).anchor(egui::Align2::RIGHT_TOP, [-8.0, 8.0]).show(
+            &ctx,
+            |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    let f = &status.stats;
+                    ui.monospace(format!(
+                        "frame    {:7.1} ms ({:.1} fps)",
+                        status.frame_ms,
+                        1000.0 / status.frame_ms.max(1e-3)
+                    ));
+                    ui.monospace(format!("triangles {:>10}", f.triangles));
+                    ui.monospace(format!("groups   {} drawn, {} culled", f.groups_drawn, f.groups_culled));
+                    ui.monospace(format!(
+                        "shadows  {} splits, {} casters drawn, {} culled, {} triangles",
+                        f.shadow.splits, f.shadow.casters_drawn, f.shadow.casters_culled, f.shadow.triangles
+                    ));
+                });
+            },
+        );
+    }
+}
+
+fn status_line(ui: &mut egui::Ui, st: &mut UiState, s: &Status) {
+    egui::Panel::bottom("status").resizable(false).show(ui, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            let [e, n, h] = s.grid;
+            ui.monospace(format!(
+                "E {e:.2} N {n:.2} H {h:.2} m  eye {:.2} m{}",
+                s.eye_height,
+                if s.fly { " (flying)" } else { "" }
+            ));
+            ui.separator();
+            let [az, alt, fov] = s.view;
+            ui.monospace(format!("az {az:.1}° alt {alt:.1}° fov {fov:.1}°"));
+            ui.separator();
+            let (name, laz, lalt) = &s.light;
+            ui.monospace(format!("{name} az {laz:.2}° alt {lalt:.2}°"));
+            ui.separator();
+            ui.monospace(format!("{}  ΔT {:.0} ± {:.0} s  {}", s.utc, s.delta_t.0, s.delta_t.1, s.rate));
+            if let Some((m, until)) = &st.message {
+                if std::time::Instant::now() < *until {
+                    ui.separator();
+                    ui.label(m.as_str());
+                }
+            }
+        });
+    });
+}
+
+fn time_panel(ui: &mut egui::Ui, st: &mut UiState, s: &Status, actions: &mut Vec<Action>) {
+    egui::Grid::new("time").num_columns(2).show(ui, |ui| {
+        ui.label("UT");
+        ui.monospace(&s.utc);
+        ui.end_row();
+        ui.label("local mean time");
+        ui.monospace(&s.lmst);
+        ui.end_row();
+        ui.label("JD (UT)");
+        ui.monospace(format!("{:.6}", s.jd_ut));
+        ui.end_row();
+        ui.label("ΔT");
+        ui.monospace(format!("{:.1} s ± {:.1} s (1σ)", s.delta_t.0, s.delta_t.1));
+        ui.end_row();
+        ui.label("rate");
+        ui.monospace(&s.rate);
+        ui.end_row();
+    });
+    ui.horizontal(|ui| {
+        for (label, a, tip) in [
+            ("<< J", Action::Slower, "slower, into reverse"),
+            ("> K", Action::RealTime, "real time / stop"),
+            (">> L", Action::Faster, "faster"),
+            ("stop 7", Action::Stop, "stop"),
+            ("now 8", Action::Now, "the present moment"),
+        ] {
+            if ui.button(label).on_hover_text(tip).clicked() {
+                actions.push(a);
+            }
+        }
+    });
+    ui.separator();
+    ui.label("Go to (ISO 8601 UT, ±HH:MM, or … LMST / LAST; astronomical years):");
+    ui.horizontal(|ui| {
+        let edit = ui.add(
+            egui::TextEdit::singleline(&mut st.time_entry).hint_text("-4899-12-21T07:45:00Z").desired_width(220.0),
+        );
+        let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        if ui.button("Set").clicked() || enter {
+            actions.push(Action::SetTime(st.time_entry.clone()));
+        }
+    });
+    if let Some(e) = &st.time_error {
+        ui.colored_label(egui::Color32::LIGHT_RED, e.as_str());
+    }
+    ui.separator();
+    egui::Grid::new("jumps").num_columns(3).show(ui, |ui| {
+        for j in Jump::ALL {
+            if ui.button("< previous").clicked() {
+                actions.push(Action::Jump(j, false));
+            }
+            ui.label(j.name());
+            if ui.button("next >").clicked() {
+                actions.push(Action::Jump(j, true));
+            }
+            ui.end_row();
+        }
+    });
+}
+
+fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>) {
+    ui.checkbox(&mut s.shadows, "shadows");
+    ui.add_enabled_ui(s.shadows, |ui| {
+        ui.add(egui::Slider::new(&mut s.splits, 1..=4).text("splits"));
+        egui::ComboBox::from_label("map size").selected_text(s.map_size.to_string()).show_ui(ui, |ui| {
+            for size in [256u32, 512, 1024, 2048, 4096, 8192] {
+                ui.selectable_value(&mut s.map_size, size, size.to_string());
+            }
+        });
+        egui::ComboBox::from_label("filter (pcss: soft, from the light's size)")
+            .selected_text(s.filter.clone())
+            .show_ui(ui, |ui| {
+                for (name, _) in ShadowFilter::ALL {
+                    ui.selectable_value(&mut s.filter, name.to_string(), name);
+                }
+            });
+    });
+    ui.checkbox(&mut s.normal_maps, "normal mapping");
+    ui.checkbox(&mut s.parallax, "parallax mapping");
+    ui.checkbox(&mut s.torch, "torch (T)");
+    ui.add_enabled_ui(s.torch, |ui| {
+        ui.add(egui::Slider::new(&mut s.torch_brightness, 0.0..=2.0).text("strength"));
+        ui.add(egui::Slider::new(&mut s.torch_range, 0.5..=50.0).logarithmic(true).text("range, m"));
+    });
+    ui.checkbox(&mut s.vsync, "vsync");
+    ui.checkbox(&mut s.debug_overlay, "debug overlay (F3)");
+    if ui.button("Reset to defaults").clicked() {
+        actions.push(Action::ResetSettings);
+    }
+}

@@ -1,0 +1,170 @@
+//! End to end: the viewer on the built-in scene under a virtual X display (Xvfb), driven by
+//! xdotool: walk, open the time panel, speed the clock up, take the viewer's own F12
+//! screenshot, check it is a picture and not a blank, and quit with Escape. It fails (never
+//! skips) when Xvfb, xdotool or a graphics adapter is missing.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// A child process killed when dropped.
+struct Killed(Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn need(tool: &str) {
+    let found =
+        std::env::var_os("PATH").map(|p| std::env::split_paths(&p).any(|d| d.join(tool).is_file())).unwrap_or(false);
+    assert!(found, "{tool} is missing: install it (Debian: apt-get install -y xvfb xdotool); this test does not skip");
+}
+
+/// Starts Xvfb on the first free display from :91 and waits for its socket.
+fn xvfb() -> (Killed, String) {
+    for n in 91..140 {
+        if Path::new(&format!("/tmp/.X{n}-lock")).exists() || Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
+            continue;
+        }
+        let child = Command::new("Xvfb")
+            .args([&format!(":{n}"), "-screen", "0", "1280x800x24", "-nolisten", "tcp"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("starting Xvfb");
+        let mut x = Killed(child);
+        let t = Instant::now();
+        while t.elapsed() < Duration::from_secs(20) {
+            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
+                return (x, format!(":{n}"));
+            }
+            if let Ok(Some(status)) = x.0.try_wait() {
+                panic!("Xvfb :{n} exited with {status}");
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        let _ = x.0.kill();
+        panic!("Xvfb :{n} did not start in 20 s");
+    }
+    panic!("no free X display number");
+}
+
+fn xdotool(display: &str, args: &[&str]) -> String {
+    let out = Command::new("xdotool").env("DISPLAY", display).args(args).output().expect("running xdotool");
+    assert!(out.status.success(), "xdotool {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Waits until `f` gives something, or fails with `what` and the viewer's log.
+fn wait_for<T>(what: &str, log: &Path, secs: u64, mut f: impl FnMut() -> Option<T>) -> T {
+    let t = Instant::now();
+    while t.elapsed() < Duration::from_secs(secs) {
+        if let Some(v) = f() {
+            return v;
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    panic!("{what} within {secs} s; the viewer said:\n{}", std::fs::read_to_string(log).unwrap_or_default());
+}
+
+fn pngs(dir: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|r| {
+            r.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.extension().is_some_and(|x| x == "png")).collect()
+        })
+        .unwrap_or_default();
+    v.sort();
+    v
+}
+
+#[test]
+fn walk_screenshot_and_quit_under_xvfb() {
+    need("Xvfb");
+    need("xdotool");
+    let (_x, display) = xvfb();
+    let dir = tempfile::tempdir().unwrap();
+    let (config, pictures) = (dir.path().join("config"), dir.path().join("pictures"));
+    std::fs::create_dir_all(&pictures).unwrap();
+    let log = dir.path().join("viewer.log");
+    let viewer = Command::new(env!("CARGO_BIN_EXE_scenery3d"))
+        .args(["--size", "640x360"])
+        .env("DISPLAY", &display)
+        .env_remove("WAYLAND_DISPLAY")
+        .env("XDG_CONFIG_HOME", &config)
+        .env("XDG_PICTURES_DIR", &pictures)
+        .current_dir(dir.path())
+        .stdout(Stdio::null())
+        .stderr(std::fs::File::create(&log).unwrap())
+        .spawn()
+        .expect("starting the viewer");
+    let mut viewer = Killed(viewer);
+    let said = || std::fs::read_to_string(&log).unwrap_or_default();
+    wait_for("the first frame", &log, 240, || {
+        if let Ok(Some(s)) = viewer.0.try_wait() {
+            panic!("the viewer exited with {s} before its first frame:\n{}", said());
+        }
+        said().contains("first frame after").then_some(())
+    });
+    let id = wait_for("the window", &log, 30, || {
+        let out =
+            Command::new("xdotool").env("DISPLAY", &display).args(["search", "--name", "scenery3d"]).output().ok()?;
+        String::from_utf8_lossy(&out.stdout).lines().next().map(str::to_string)
+    });
+    xdotool(&display, &["windowfocus", "--sync", &id]);
+    // Walk forward half a second with Shift (×10), turn by dragging, open the time panel and
+    // the debug overlay, speed the clock up, then take the screenshot.
+    xdotool(&display, &["keydown", "shift+w"]);
+    std::thread::sleep(Duration::from_millis(500));
+    xdotool(&display, &["keyup", "shift+w"]);
+    xdotool(&display, &["mousemove", "--window", &id, "320", "150", "mousedown", "1"]);
+    xdotool(&display, &["mousemove", "--window", &id, "300", "160", "mouseup", "1"]);
+    xdotool(&display, &["key", "F5", "F3", "l", "l"]);
+    std::thread::sleep(Duration::from_millis(500));
+    xdotool(&display, &["key", "F12"]);
+    let shot = wait_for("a screenshot in $XDG_PICTURES_DIR", &log, 120, || pngs(&pictures).into_iter().next());
+
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&shot).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let texts: Vec<String> = reader.info().utf8_text.iter().map(|t| t.keyword.clone()).collect();
+    for k in [
+        "Software",
+        "scenery3d:scene",
+        "scenery3d:time",
+        "scenery3d:camera",
+        "scenery3d:light",
+        "scenery3d:options",
+        "scenery3d:adapter",
+    ] {
+        assert!(texts.iter().any(|t| t == k), "{}: no {k} text chunk (has {texts:?})", shot.display());
+    }
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.width, info.height), (640, 360), "the screenshot has the window's size");
+    let px = &buf[..info.buffer_size()];
+    let lum: Vec<f64> =
+        px.chunks(4).map(|p| 0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64).collect();
+    let mean = lum.iter().sum::<f64>() / lum.len() as f64;
+    let sd = (lum.iter().map(|l| (l - mean).powi(2)).sum::<f64>() / lum.len() as f64).sqrt();
+    let colours: std::collections::HashSet<&[u8]> = px.chunks(4).collect();
+    assert!(
+        mean > 5.0 && sd > 5.0 && colours.len() > 200,
+        "a blank screenshot: mean {mean:.1}, sd {sd:.1}, {} colours",
+        colours.len()
+    );
+
+    // The settings panel's state went to $XDG_CONFIG_HOME (F3 switched the overlay on).
+    xdotool(&display, &["key", "Escape"]);
+    let status = wait_for("the viewer to quit on Escape", &log, 30, || viewer.0.try_wait().ok().flatten());
+    assert!(status.success(), "the viewer exited with {status}:\n{}", said());
+    let settings = std::fs::read_to_string(config.join("scenery3d").join("viewer.json")).unwrap_or_default();
+    assert!(settings.contains("\"debug_overlay\": true"), "settings not saved: {settings}");
+    assert!(said().contains("frames per second"), "{}", said());
+    // Keep a copy for a person to look at.
+    if let Ok(keep) = std::env::var("SCENERY3D_SMOKE_KEEP") {
+        let _ = std::fs::copy(&shot, keep);
+    }
+}
