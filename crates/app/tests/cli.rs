@@ -77,8 +77,13 @@ fn bad_input_exits_1_with_a_located_error() {
 fn bad_usage_exits_2() {
     let out = bin().args(["info", "--no-such-flag"]).output().expect("runs");
     assert_eq!(out.status.code(), Some(2));
-    let out = bin().arg("frobnicate").output().expect("runs");
+    let out = bin().arg("--frobnicate").output().expect("runs");
     assert_eq!(out.status.code(), Some(2));
+    // `scenery3d [view] [SCENE]` (CONVENTIONS.md): a word that is no subcommand is a scene for
+    // the viewer, and an unknown scene is bad input (exit 1), found before any window opens.
+    let out = bin().arg("frobnicate").env("SCENERY3D_PATH", "/nonexistent").output().expect("runs");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("frobnicate"));
 }
 
 #[test]

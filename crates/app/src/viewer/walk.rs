@@ -211,8 +211,8 @@ mod tests {
         assert!(near(w.eye.y, -0.14, 1e-12), "walking ignores the view altitude");
         // Diagonal is not faster than straight.
         let mut d = Walker::new(DVec3::ZERO, 1.65, [0.0, 0.0, 60.0], |_, _| 0.0);
-        d.step(&Held { forward: true, right: true, ..Held::default() }, 1.0, |_, _| 0.0);
-        assert!(near(d.eye.truncate().length(), WALK_SPEED, 1e-12));
+        d.step(&Held { forward: true, right: true, ..Held::default() }, 0.25, |_, _| 0.0);
+        assert!(near(d.eye.truncate().length(), WALK_SPEED * MAX_STEP_S, 1e-12));
     }
 
     #[test]
