@@ -101,9 +101,9 @@ impl Clock {
     /// The rate as shown: "real time", "stopped", "×100", "−×10" (simulated per real second).
     pub fn rate_text(&self) -> String {
         match self.rate {
-            r if r == 0.0 => "stopped".into(),
-            r if r == 1.0 => "real time".into(),
-            r if r == -1.0 => "reverse real time".into(),
+            0.0 => "stopped".into(),
+            1.0 => "real time".into(),
+            -1.0 => "reverse real time".into(),
             r if r < 0.0 => format!("reverse ×{}", -r),
             r => format!("×{r}"),
         }

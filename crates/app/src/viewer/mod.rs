@@ -98,7 +98,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
     app.error.map_or(Ok(()), Err)
 }
 
-/// The moment the viewer opens at without `--at`: for the built-in Goseck circle, 20 minutes
+/// The moment the viewer opens at without `--at`: for the built-in Goseck circle, 5 minutes
 /// after the sunrise nearest the December solstice of −4899 (4900 BCE), when the Sun stands in
 /// the south-east gate the start view looks through; for other scenes the present moment.
 pub fn start_moment(sc: &Scene, obs: &Observer, opts: &EventOptions) -> f64 {
@@ -124,7 +124,7 @@ pub fn start_moment(sc: &Scene, obs: &Observer, opts: &EventOptions) -> f64 {
         .iter()
         .copied()
         .min_by(|a, b| (a - sol.jd_ut).abs().total_cmp(&(b - sol.jd_ut).abs()))
-        .map_or(now, |r| r + 20.0 / 1440.0)
+        .map_or(now, |r| r + 5.0 / 1440.0)
 }
 
 /// The application: the window is made on the first `resumed`.
