@@ -41,6 +41,54 @@ pub fn logical_lines(text: &str) -> impl Iterator<Item = (u32, Cow<'_, str>)> {
     })
 }
 
+/// The readable text of a scene's HTML description (description.<lang>.utf8, viewpoints'
+/// descriptions): line breaks for `<br>`, `</p>`, `</li>` and `</h1…6>`, other tags dropped, the
+/// common entities decoded, runs of blank lines collapsed. Not an HTML parser: enough for the
+/// simple markup Stellarium's scenes use.
+pub fn html_to_text(html: &str) -> String {
+    let mut out = String::with_capacity(html.len());
+    let mut rest = html;
+    while let Some(i) = rest.find('<') {
+        out.push_str(&rest[..i]);
+        let Some(j) = rest[i..].find('>') else {
+            out.push_str(&rest[i..]);
+            rest = "";
+            break;
+        };
+        let tag = rest[i + 1..i + j].trim().to_ascii_lowercase();
+        let name = tag.trim_start_matches('/').split(|c: char| c.is_whitespace() || c == '/').next().unwrap_or("");
+        if matches!(name, "br" | "p" | "li" | "tr" | "div" | "h1" | "h2" | "h3" | "h4" | "h5" | "h6")
+            && (name == "br" || tag.starts_with('/'))
+        {
+            out.push('\n');
+        }
+        rest = &rest[i + j + 1..];
+    }
+    out.push_str(rest);
+    let decoded = out
+        .replace("&nbsp;", " ")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&#39;", "'")
+        .replace("&deg;", "°")
+        .replace("&amp;", "&");
+    let mut text = String::new();
+    let mut blank = 0;
+    for line in decoded.lines().map(str::trim) {
+        if line.is_empty() {
+            blank += 1;
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(if blank > 0 { "\n\n" } else { "\n" });
+        }
+        text.push_str(line);
+        blank = 0;
+    }
+    text
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,5 +97,11 @@ mod tests {
     fn line_ends_and_continuations() {
         let v: Vec<(u32, String)> = logical_lines("a\r\nb \\\r\nc\rd\n\ne").map(|(n, l)| (n, l.into_owned())).collect();
         assert_eq!(v, vec![(1, "a".into()), (2, "b  c".into()), (4, "d".into()), (5, "".into()), (6, "e".into())]);
+    }
+
+    #[test]
+    fn html_descriptions_become_readable_text() {
+        let t = super::html_to_text("<p>From the centre toward the <b>south-east</b> gate &amp; the sunrise (129.4&deg;).</p><p>Grid: 1<br/>2</p>");
+        assert_eq!(t, "From the centre toward the south-east gate & the sunrise (129.4°).\nGrid: 1\n2");
     }
 }

@@ -261,6 +261,10 @@ impl ApplicationHandler for App {
                                 v.ui.time ^= true;
                                 None
                             }
+                            Key::Named(NamedKey::F6) => {
+                                v.ui.viewpoints ^= true;
+                                None
+                            }
                             Key::Character(c) if c.as_str() == "," || c.as_str() == "." => {
                                 Some(Action::Jump(v.last_jump, c.as_str() == "."))
                             }

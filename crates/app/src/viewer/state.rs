@@ -242,6 +242,11 @@ impl Viewer {
             Action::Now => self.clock.now(now_jd_ut()),
             Action::StepDays(d) => self.clock.step_days(d),
             Action::ResetSettings => self.settings = Settings::default(),
+            Action::GoToViewpoint(k) => {
+                if let Some(label) = self.go_to_viewpoint(k) {
+                    self.ui.say(format!("at viewpoint {label}"));
+                }
+            }
         }
         self.egui_repaint = true;
         true
@@ -279,7 +284,22 @@ impl Viewer {
             rate: self.clock.rate_text(),
             stats: self.stats,
             frame_ms: self.frame_ms,
+            viewpoints: self
+                .sc
+                .viewpoints
+                .iter()
+                .map(|v| (v.label.clone(), scene::text::html_to_text(&v.description)))
+                .collect(),
         }
+    }
+
+    /// Stands at the scene's viewpoint `k`: its grid position on the ground, its eye height and
+    /// view (walking; the clock is left alone).
+    pub fn go_to_viewpoint(&mut self, k: usize) -> Option<String> {
+        let vp = self.sc.viewpoints.get(k)?;
+        let feet = self.sc.info.grid_frame().grid_to_world(DVec3::from_array(vp.grid_position));
+        self.walker = Walker::new(feet, vp.eye_height, vp.az_alt_fov, self.ground());
+        Some(vp.label.clone())
     }
 
     /// Draws and presents one frame; false when the user asked to quit.

@@ -36,6 +36,8 @@ pub enum Action {
     StepDays(f64),
     /// "Reset to defaults" in the settings panel.
     ResetSettings,
+    /// Go to the scene's viewpoint with this index (viewpoints.ini order).
+    GoToViewpoint(usize),
 }
 
 /// Which panels are open and what is being typed.
@@ -47,6 +49,8 @@ pub struct UiState {
     pub time: bool,
     /// F4.
     pub settings: bool,
+    /// F6.
+    pub viewpoints: bool,
     /// The time being typed.
     pub time_entry: String,
     /// Why the last typed time was refused.
@@ -88,6 +92,8 @@ pub struct Status {
     pub stats: FrameStats,
     /// Frame time, milliseconds (smoothed), and frames per second.
     pub frame_ms: f64,
+    /// The scene's viewpoints (viewpoints.ini): label and description as text.
+    pub viewpoints: Vec<(String, String)>,
 }
 
 /// The keys, as the help panel lists them.
@@ -107,6 +113,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("F3", "debug overlay"),
     ("F4", "render settings"),
     ("F5", "date and time"),
+    ("F6", "the scene's viewpoints"),
     ("F11", "fullscreen"),
     ("F12 or Ctrl+S", "screenshot (PNG in $XDG_PICTURES_DIR, else the current folder)"),
     ("Escape or Ctrl+Q", "quit"),
@@ -134,6 +141,20 @@ pub fn draw(ui: &mut egui::Ui, st: &mut UiState, s: &mut Settings, status: &Stat
             .resizable(false)
             .show(&ctx, |ui| settings_panel(ui, s, actions));
         st.settings &= open;
+    }
+    if st.viewpoints {
+        let mut open = true;
+        egui::Window::new("Viewpoints").open(&mut open).default_pos([380.0, 330.0]).resizable(false).show(&ctx, |ui| {
+            if status.viewpoints.is_empty() {
+                ui.label("This scene has no viewpoints.ini.");
+            }
+            for (k, (label, text)) in status.viewpoints.iter().enumerate() {
+                if ui.button(format!("{} {label}", k + 1)).on_hover_text(text.as_str()).clicked() {
+                    actions.push(Action::GoToViewpoint(k));
+                }
+            }
+        });
+        st.viewpoints &= open;
     }
     if st.help {
         let mut open = true;
