@@ -11,7 +11,7 @@ use scene::{load_scene, LoadOptions};
 use std::path::PathBuf;
 
 mod common;
-use common::{encode, gpu, load_model};
+use common::{base_settings, encode, gpu, grey_light, load_model};
 
 fn decode(path: &std::path::Path) -> Image {
     let f = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -71,31 +71,26 @@ fn goseck_overview_matches_the_reference() {
         [(alt.cos() * az.sin()) as f32, (alt.cos() * az.cos()) as f32, alt.sin() as f32]
     };
     let settings = FrameSettings {
-        camera: Camera {
-            eye: DVec3::new(-26.0, -76.0, 35.0),
-            azimuth_deg: 20.0,
-            altitude_deg: -23.6,
-            fov_deg: 70.0,
-            near: 0.3,
-            far: 3000.0,
-        },
-        width: 192,
-        height: 108,
-        light: FrameLight {
-            direction: sun_dir,
-            directional: [0.6, 0.55, 0.45],
-            ambient: [0.3; 3],
-            specular: 0.5,
-            emissive: 0.0,
-            angular_radius: 0.2666f32.to_radians(),
-        },
         background: [0.3, 0.5, 0.85],
-        normal_maps: true,
-        culling: true,
-        shadows: ShadowSettings::default(),
-        aovs: false,
-        torch: None,
-        parallax_scale: render::offscreen::PARALLAX_SCALE,
+        ..base_settings(
+            Camera {
+                eye: DVec3::new(-26.0, -76.0, 35.0),
+                azimuth_deg: 20.0,
+                altitude_deg: -23.6,
+                fov_deg: 70.0,
+                near: 0.3,
+                far: 3000.0,
+            },
+            (192, 108),
+            FrameLight {
+                direction: sun_dir,
+                directional: [0.6, 0.55, 0.45],
+                ambient: [0.3; 3],
+                specular: 0.5,
+                emissive: 0.0,
+                angular_radius: 0.2666f32.to_radians(),
+            },
+        )
     };
     let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
     let (img, stats) = (f.image, f.stats);
@@ -127,26 +122,11 @@ fn lit_quad_has_the_colour_worked_out_by_hand() {
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     let mut r = Renderer::new(&gpu, &gs, 1);
     let (s, c) = 60f32.to_radians().sin_cos();
-    let settings = FrameSettings {
-        camera: Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
-        width: 32,
-        height: 32,
-        light: FrameLight {
-            direction: [s, -c, 0.0],
-            directional: [1.0; 3],
-            ambient: [0.1; 3],
-            specular: 0.0,
-            emissive: 0.0,
-            angular_radius: 0.0,
-        },
-        background: [0.0; 3],
-        normal_maps: true,
-        culling: true,
-        shadows: ShadowSettings::default(),
-        aovs: false,
-        torch: None,
-        parallax_scale: render::offscreen::PARALLAX_SCALE,
-    };
+    let settings = base_settings(
+        Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
+        (32, 32),
+        grey_light([s, -c, 0.0], 1.0, 0.1, 0.0),
+    );
     let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
     let (img, _) = (f.image, f.stats);
     let px = &img.rgba[(16 * 32 + 16) * 4..(16 * 32 + 16) * 4 + 4];
@@ -264,24 +244,13 @@ fn torch_lights_by_stellarium_attenuation() {
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     let mut r = Renderer::new(&gpu, &gs, 1);
     let settings = FrameSettings {
-        camera: Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
-        width: 32,
-        height: 32,
-        light: FrameLight {
-            direction: [0.0, 0.0, 1.0],
-            directional: [0.0; 3],
-            ambient: [0.0; 3],
-            specular: 0.0,
-            emissive: 0.0,
-            angular_radius: 0.0,
-        },
-        background: [0.0; 3],
-        normal_maps: true,
-        culling: true,
-        shadows: ShadowSettings::default(),
-        aovs: false,
         torch: Some(render::offscreen::Torch::default()),
         parallax_scale: 0.0,
+        ..base_settings(
+            Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
+            (32, 32),
+            grey_light([0.0, 0.0, 1.0], 0.0, 0.0, 0.0),
+        )
     };
     let img = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}")).image;
     let px = &img.rgba[(16 * 32 + 16) * 4..(16 * 32 + 16) * 4 + 3];
@@ -324,31 +293,21 @@ fn parallax_mapping_shifts_a_sunken_texture_along_the_view() {
     let mut r = Renderer::new(&gpu, &gs, 1);
     let boundary = |scale: f32, r: &mut Renderer| {
         let settings = FrameSettings {
-            camera: Camera {
-                eye: DVec3::new(-20.0 * 0.5f64.sqrt(), 0.0, 20.0 * 0.5f64.sqrt()),
-                azimuth_deg: 90.0,
-                altitude_deg: -45.0,
-                fov_deg: 10.0,
-                near: 0.3,
-                far: 100.0,
-            },
-            width: 64,
-            height: 256,
-            light: FrameLight {
-                direction: [0.0, 0.0, 1.0],
-                directional: [0.0; 3],
-                ambient: [1.0; 3],
-                specular: 0.0,
-                emissive: 0.0,
-                angular_radius: 0.0,
-            },
-            background: [0.0; 3],
-            normal_maps: true,
-            culling: true,
             shadows: ShadowSettings { enabled: false, ..Default::default() },
             aovs: true,
-            torch: None,
             parallax_scale: scale,
+            ..base_settings(
+                Camera {
+                    eye: DVec3::new(-20.0 * 0.5f64.sqrt(), 0.0, 20.0 * 0.5f64.sqrt()),
+                    azimuth_deg: 90.0,
+                    altitude_deg: -45.0,
+                    fov_deg: 10.0,
+                    near: 0.3,
+                    far: 100.0,
+                },
+                (64, 256),
+                grey_light([0.0, 0.0, 1.0], 0.0, 1.0, 0.0),
+            )
         };
         let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
         let a = f.aovs.unwrap_or_else(|| panic!("no AOVs"));
@@ -381,31 +340,28 @@ fn tiled_renders_match_one_piece() {
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     let mut r = Renderer::new(&gpu, &gs, 1);
     let settings = FrameSettings {
-        camera: Camera {
-            eye: DVec3::new(-26.0, -76.0, 35.0),
-            azimuth_deg: 20.0,
-            altitude_deg: -23.6,
-            fov_deg: 70.0,
-            near: 0.3,
-            far: 3000.0,
-        },
-        width: 200,
-        height: 120,
-        light: FrameLight {
-            direction: [0.5, -0.5, 0.707],
-            directional: [0.7; 3],
-            ambient: [0.3; 3],
-            specular: 0.5,
-            emissive: 0.0,
-            angular_radius: 0.0,
-        },
         background: [0.3, 0.5, 0.85],
-        normal_maps: true,
-        culling: true,
         shadows: ShadowSettings { filter: render::shadow::ShadowFilter::Pcf, ..Default::default() },
         aovs: true,
-        torch: None,
-        parallax_scale: render::offscreen::PARALLAX_SCALE,
+        ..base_settings(
+            Camera {
+                eye: DVec3::new(-26.0, -76.0, 35.0),
+                azimuth_deg: 20.0,
+                altitude_deg: -23.6,
+                fov_deg: 70.0,
+                near: 0.3,
+                far: 3000.0,
+            },
+            (200, 120),
+            FrameLight {
+                direction: [0.5, -0.5, 0.707],
+                directional: [0.7; 3],
+                ambient: [0.3; 3],
+                specular: 0.5,
+                emissive: 0.0,
+                angular_radius: 0.0,
+            },
+        )
     };
     let whole = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
     r.set_max_tile(64);
@@ -447,24 +403,12 @@ fn a_known_normal_map_turns_the_lit_normal() {
     let mut r = Renderer::new(&gpu, &gs, 1);
     let (s, c) = 60f32.to_radians().sin_cos();
     let settings = FrameSettings {
-        camera: Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
-        width: 32,
-        height: 32,
-        light: FrameLight {
-            direction: [s, -c, 0.0],
-            directional: [1.0; 3],
-            ambient: [0.1; 3],
-            specular: 0.0,
-            emissive: 0.0,
-            angular_radius: 0.0,
-        },
-        background: [0.0; 3],
-        normal_maps: true,
-        culling: true,
-        shadows: ShadowSettings::default(),
-        aovs: false,
-        torch: None,
         parallax_scale: 0.0,
+        ..base_settings(
+            Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
+            (32, 32),
+            grey_light([s, -c, 0.0], 1.0, 0.1, 0.0),
+        )
     };
     let centre = |img: &Image| img.rgba[(16 * 32 + 16) * 4..(16 * 32 + 16) * 4 + 3].to_vec();
     let mapped = centre(&r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}")).image);

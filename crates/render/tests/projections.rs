@@ -6,13 +6,13 @@
 use glam::DVec3;
 use render::camera::Camera;
 use render::gpu_scene::GpuScene;
-use render::offscreen::{FrameLight, FrameSettings, Renderer};
+use render::offscreen::{FrameSettings, Renderer};
 use render::projection::Projection;
 use render::shadow::ShadowSettings;
 use std::f64::consts::PI;
 
 mod common;
-use common::{gpu, load_model};
+use common::{base_settings, gpu, grey_light, load_model};
 
 const ALT: f64 = 20.0;
 
@@ -129,31 +129,14 @@ fn projections_put_the_ring_where_their_formulas_do() {
         (Projection::Domemaster, 384, 384, 0.0),
     ] {
         let settings = FrameSettings {
-            camera: Camera {
-                eye: DVec3::ZERO,
-                azimuth_deg: 0.0,
-                altitude_deg: 0.0,
-                fov_deg: fov,
-                near: 0.3,
-                far: 100.0,
-            },
-            width: w,
-            height: h,
-            light: FrameLight {
-                direction: [0.0, 0.0, 1.0],
-                directional: [0.0; 3],
-                ambient: [1.0; 3],
-                specular: 0.0,
-                emissive: 0.0,
-                angular_radius: 0.0,
-            },
-            background: [0.0; 3],
             normal_maps: false,
-            culling: true,
             shadows: ShadowSettings { enabled: false, ..Default::default() },
-            aovs: false,
-            torch: None,
             parallax_scale: 0.0,
+            ..base_settings(
+                Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: fov, near: 0.3, far: 100.0 },
+                (w, h),
+                grey_light([0.0, 0.0, 1.0], 0.0, 1.0, 0.0),
+            )
         };
         let f = r.render_projected(&gpu, &gs, &sc, &settings, p, None).unwrap_or_else(|e| panic!("{e}"));
         let got = centroids(&f.image);

@@ -10,7 +10,7 @@ use render::shadow::{ShadowFilter, ShadowSettings};
 use scene::Scene;
 
 mod common;
-use common::{gpu, load_model};
+use common::{base_settings, gpu, load_model};
 
 /// The Sun's mean angular radius, radians (959.6″; Meeus, Astronomical Algorithms, ch. 55).
 const SUN_RADIUS: f32 = 959.63 / 3600.0 * std::f32::consts::PI / 180.0;
@@ -278,17 +278,11 @@ fn shadow_maps_agree_with_ray_casting() {
             let gs = GpuScene::upload(&gpu, sc, 2_451_545.0);
             let mut r = Renderer::new(&gpu, &gs, 1);
             let settings = FrameSettings {
-                camera: cam,
-                width: 256,
-                height: 192,
-                light: light(dir, 0.0),
                 background: [0.3, 0.5, 0.85],
                 normal_maps: false,
-                culling: true,
                 shadows: ShadowSettings { distance: sc.info.shadow_distance, ..s },
                 aovs: true,
-                torch: None,
-                parallax_scale: render::offscreen::PARALLAX_SCALE,
+                ..base_settings(cam, (256, 192), light(dir, 0.0))
             };
             let f = r.render(&gpu, &gs, sc, &settings).unwrap_or_else(|e| panic!("{e}"));
             let aovs = f.aovs.as_ref().unwrap_or_else(|| panic!());

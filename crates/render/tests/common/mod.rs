@@ -1,7 +1,9 @@
 //! Helpers shared by the render tests.
 
+use render::camera::Camera;
 use render::device::Gpu;
-use render::offscreen::Image;
+use render::offscreen::{FrameLight, FrameSettings, Image, PARALLAX_SCALE};
+use render::shadow::ShadowSettings;
 use scene::{load_scene, LoadOptions, Scene, SceneSource};
 
 /// The machine's adapter; without one the test fails (it never passes silently).
@@ -35,4 +37,37 @@ pub fn encode(path: &std::path::Path, img: &Image) {
     e.set_depth(png::BitDepth::Eight);
     let mut w = e.write_header().unwrap_or_else(|e| panic!("{e}"));
     w.write_image_data(&img.rgba).unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// The frame the tests start from: `camera`, `size`, `light`, a black background, normal maps
+/// and culling on, default shadows, no AOVs, no torch, Stellarium's parallax scale.
+#[allow(dead_code)]
+pub fn base_settings(camera: Camera, (width, height): (u32, u32), light: FrameLight) -> FrameSettings {
+    FrameSettings {
+        camera,
+        width,
+        height,
+        light,
+        background: [0.0; 3],
+        normal_maps: true,
+        culling: true,
+        shadows: ShadowSettings::default(),
+        aovs: false,
+        torch: None,
+        parallax_scale: PARALLAX_SCALE,
+    }
+}
+
+/// A white light toward the unit vector `direction` (world) with grey `directional` and
+/// `ambient` intensities, no specular or emission, of angular radius `angular_radius` (radians).
+#[allow(dead_code)]
+pub fn grey_light(direction: [f32; 3], directional: f32, ambient: f32, angular_radius: f32) -> FrameLight {
+    FrameLight {
+        direction,
+        directional: [directional; 3],
+        ambient: [ambient; 3],
+        specular: 0.0,
+        emissive: 0.0,
+        angular_radius,
+    }
 }
