@@ -6,6 +6,7 @@
 //! is already in `tests/data` and `data/` (see `tools/astro-reference`, `tools/hipparcos`,
 //! `tools/ephemeris-data`).
 
+pub mod atmosphere;
 pub mod calendar;
 pub mod chebyshev;
 pub mod delta_t;

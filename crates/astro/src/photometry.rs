@@ -42,6 +42,14 @@ fn latitude_deg(v: [f64; 3], pole: [f64; 3]) -> f64 {
     (dot(e, pole) / norm(e)).clamp(-1.0, 1.0).asin().to_degrees()
 }
 
+/// Illuminance at the observer (lux, on a surface facing the source, outside the atmosphere)
+/// of a point source of apparent visual magnitude `v`: E = 10^(−0.4 (V + 13.99)) lx, i.e.
+/// 2.54 × 10⁻⁶ lx for V = 0 (Allen's Astrophysical Quantities, 4th ed., §15.1; V = −26.74
+/// gives the Sun's 127 klx).
+pub fn illuminance_lux(v: f64) -> f64 {
+    10f64.powf(-0.4 * (v + 13.99))
+}
+
 /// Illumination of the body of `a`, an apparent place computed at Julian epoch `year` (TT).
 pub fn illumination(a: &Apparent, year: f64) -> Illumination {
     let d_km = a.distance_km;
