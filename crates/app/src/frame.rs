@@ -5,10 +5,13 @@ use astro::calendar::Calendar;
 use astro::ephem::Body;
 use astro::light::{Light, LightSource};
 use astro::sky::Sky;
+use astro::topocentric::Atmosphere;
 use astro::time::format_utc;
 use render::camera::Camera;
 use render::offscreen::{FrameLight, FrameSettings, Torch, PARALLAX_SCALE};
 use render::shadow::ShadowSettings;
+use render::sky::compose::compose;
+use render::sky::SkyFrame;
 use scene::Scene;
 
 /// The background until the sky pass exists: a plain colour from the Sun's altitude (degrees),
@@ -78,6 +81,78 @@ pub fn frame_settings(
         aovs: false,
         torch: look.torch,
         parallax_scale: if look.parallax { PARALLAX_SCALE } else { 0.0 },
+        sky: false,
+        tone_map: false,
+    }
+}
+
+/// How a frame's sky and light are made (`--sky`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SkyMode {
+    /// The physically based sky of [`render::sky`]: the atmosphere, Sun, Moon, planets and
+    /// stars, with the scene lit in the same physical units, exposed and tone-mapped.
+    #[default]
+    Atmosphere,
+    /// Stellarium's light model over a plain background colour (what Scenery3d shows).
+    Stellarium,
+}
+
+impl SkyMode {
+    /// Every mode by its command-line name.
+    pub const ALL: [(&'static str, SkyMode); 2] = [("atmosphere", SkyMode::Atmosphere), ("stellarium", SkyMode::Stellarium)];
+
+    /// The mode of a command-line name (`None` if unknown).
+    pub fn from_name(name: &str) -> Option<SkyMode> {
+        Self::ALL.iter().find(|(n, _)| *n == name).map(|(_, m)| *m)
+    }
+
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        Self::ALL.iter().find(|(_, m)| *m == self).map_or("atmosphere", |(n, _)| n)
+    }
+}
+
+/// A frame's settings with its sky.
+pub struct LitFrame {
+    /// The renderer's settings.
+    pub settings: FrameSettings,
+    /// The sky to upload with [`render::offscreen::Renderer::set_sky`] (`None`: Stellarium's
+    /// plain background).
+    pub sky: Option<SkyFrame>,
+    /// What the options line of the PNG says about the sky and the light.
+    pub description: String,
+}
+
+/// The settings and the sky of a `width`×`height` frame from `camera` under `sky`, with the
+/// sky and light of `mode`; `refraction` places the stars.
+pub fn lit_frame(
+    sky: &Sky,
+    refraction: &Atmosphere,
+    camera: Camera,
+    size: (u32, u32),
+    look: &Look,
+    shadows: ShadowSettings,
+    mode: SkyMode,
+) -> LitFrame {
+    let base = frame_settings(sky, camera, size, look, shadows);
+    match mode {
+        SkyMode::Stellarium => {
+            LitFrame { settings: base, sky: None, description: "sky stellarium (Stellarium's light model)".into() }
+        }
+        SkyMode::Atmosphere => {
+            let c = compose(sky, refraction, true);
+            LitFrame {
+                settings: FrameSettings { light: c.light, sky: true, tone_map: true, ..base },
+                description: format!(
+                    "sky atmosphere (light {}, horizontal illuminance {:.4e} lx, exposure {:.4e} per cd/m², {} stars and planets)",
+                    c.source.name(),
+                    c.horizontal_lux,
+                    c.exposure,
+                    c.sky.points.len()
+                ),
+                sky: Some(c.sky),
+            }
+        }
     }
 }
 

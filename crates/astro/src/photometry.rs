@@ -194,3 +194,89 @@ mod tests {
         assert!(n > 300, "{n} magnitudes compared");
     }
 }
+
+/// Effective temperature (K) of a star of colour index `b_v` (B − V), Ballesteros (2012),
+/// "New insights into black bodies", EPL 97, 34008, eq. 14:
+/// T = 4600 (1/(0.92 (B−V) + 1.7) + 1/(0.92 (B−V) + 0.62)). Valid for −0.4 ≲ B−V ≲ 2.
+pub fn temperature_of_bv(b_v: f64) -> f64 {
+    let x = 0.92 * b_v.clamp(-0.4, 2.5);
+    4600.0 * (1.0 / (x + 1.7) + 1.0 / (x + 0.62))
+}
+
+/// CIE 1931 2° colour-matching functions (x̄, ȳ, z̄) at `lambda_nm`, the multi-lobe fit of
+/// Wyman, Sloan & Shirley (2013), "Simple Analytic Approximations to the CIE XYZ Color Matching
+/// Functions", JCGT 2(2), eqs. 2–4.
+pub fn cie_xyz_bar(lambda_nm: f64) -> [f64; 3] {
+    let g = |l: f64, mu: f64, s1: f64, s2: f64| {
+        let t = (l - mu) / if l < mu { s1 } else { s2 };
+        (-0.5 * t * t).exp()
+    };
+    let l = lambda_nm;
+    [
+        1.056 * g(l, 599.8, 37.9, 31.0) + 0.362 * g(l, 442.0, 16.0, 26.7) - 0.065 * g(l, 501.1, 20.4, 26.2),
+        0.821 * g(l, 568.8, 46.9, 40.5) + 0.286 * g(l, 530.9, 16.3, 31.1),
+        1.217 * g(l, 437.0, 11.8, 36.0) + 0.681 * g(l, 459.0, 26.0, 13.8),
+    ]
+}
+
+/// CIE XYZ of a black body at `kelvin`, Planck's law integrated against [`cie_xyz_bar`] from
+/// 380 to 780 nm in 5 nm steps, scaled to Y = 1.
+pub fn blackbody_xyz(kelvin: f64) -> [f64; 3] {
+    let (c2, t) = (1.438_776_877e7, kelvin.max(500.0)); // nm·K
+    let mut xyz = [0.0f64; 3];
+    let mut l = 380.0f64;
+    while l <= 780.0 {
+        let planck = l.powi(-5) / ((c2 / (l * t)).exp() - 1.0);
+        let cmf = cie_xyz_bar(l);
+        for c in 0..3 {
+            xyz[c] += planck * cmf[c];
+        }
+        l += 5.0;
+    }
+    let y = xyz[1].max(f64::MIN_POSITIVE);
+    xyz.map(|v| v / y)
+}
+
+/// Linear sRGB (IEC 61966-2-1 primaries, D65 white) of CIE XYZ.
+pub fn xyz_to_linear_srgb(xyz: [f64; 3]) -> [f64; 3] {
+    let [x, y, z] = xyz;
+    [
+        3.2406 * x - 1.5372 * y - 0.4986 * z,
+        -0.9689 * x + 1.8758 * y + 0.0415 * z,
+        0.0557 * x - 0.2040 * y + 1.0570 * z,
+    ]
+}
+
+/// The colour of a star of index `b_v` as linear sRGB with luminance 1 (Y = 1; negative
+/// channels of colours outside the sRGB gamut clipped to 0).
+pub fn colour_of_bv(b_v: f64) -> [f64; 3] {
+    xyz_to_linear_srgb(blackbody_xyz(temperature_of_bv(b_v))).map(|c| c.max(0.0))
+}
+
+#[cfg(test)]
+mod colour_tests {
+    use super::*;
+
+    #[test]
+    fn the_suns_colour_index_gives_its_temperature() {
+        // B − V = 0.65 for the Sun (Ramírez et al. 2012); IAU 2015 B3 nominal T_eff = 5772 K.
+        assert!((temperature_of_bv(0.65) - 5772.0).abs() < 0.02 * 5772.0, "{}", temperature_of_bv(0.65));
+    }
+
+    #[test]
+    fn planckian_chromaticity_at_6500_k() {
+        // Wyszecki & Stiles (1982), table 1(3.11): the Planckian locus at 6500 K is (x, y) =
+        // (0.3135, 0.3236).
+        let [x, y, z] = blackbody_xyz(6500.0);
+        let s = x + y + z;
+        assert!((x / s - 0.3135).abs() < 0.003 && (y / s - 0.3236).abs() < 0.003, "{} {}", x / s, y / s);
+    }
+
+    #[test]
+    fn red_giants_are_red_and_hot_stars_blue() {
+        let betelgeuse = colour_of_bv(1.85);
+        let rigel = colour_of_bv(-0.03);
+        assert!(betelgeuse[0] > betelgeuse[1] && betelgeuse[1] > betelgeuse[2], "{betelgeuse:?}");
+        assert!(rigel[2] > rigel[0], "{rigel:?}");
+    }
+}

@@ -119,6 +119,8 @@ fn main() {
                 aovs: false,
                 torch: None,
                 parallax_scale: render::offscreen::PARALLAX_SCALE,
+                sky: false,
+                tone_map: false,
             };
             let _ = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
             let mut times = Vec::new();

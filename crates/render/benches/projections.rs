@@ -66,6 +66,8 @@ fn main() {
             aovs: false,
             torch: None,
             parallax_scale: PARALLAX_SCALE,
+            sky: false,
+            tone_map: false,
         };
         let _ = r.render_projected(&gpu, &gs, &sc, &s, p, None).unwrap_or_else(|e| panic!("{e}"));
         let mut t: Vec<f64> = (0..frames)

@@ -14,6 +14,7 @@ pub mod offscreen;
 pub mod projection;
 pub mod readback;
 pub mod shadow;
+pub mod sky;
 
 /// Errors of the renderer.
 #[derive(Debug, thiserror::Error)]

@@ -31,6 +31,7 @@ pub struct MainPipelines {
 /// The WGSL source of the main pass.
 fn source() -> String {
     [
+        include_str!("shaders/tonemap.wgsl"),
         include_str!("shaders/material.wgsl"),
         include_str!("shaders/shadow_sample.wgsl"),
         include_str!("shaders/main.wgsl"),

@@ -143,9 +143,9 @@ impl MeshBuffers {
 
     /// Records the draws of group `gi` into `pass`, binding a chunk's buffers when it changes
     /// (`bound` remembers the chunk bound last; `tangents` binds slot 1 too).
-    pub fn draw_group<'a>(
-        &'a self,
-        pass: &mut wgpu::RenderPass<'a>,
+    pub fn draw_group(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
         gi: usize,
         bound: &mut Option<usize>,
         tangents: bool,

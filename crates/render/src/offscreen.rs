@@ -12,6 +12,8 @@ use crate::main_pass::{MainPipelines, AOV_FORMATS, COLOR, DEPTH};
 use crate::readback;
 use crate::shadow::pass::{ShadowMaps, ShadowPass, ShadowStats};
 use crate::shadow::{self, ShadowPlan, ShadowSettings};
+use crate::sky::pass::{SkyPass, SkyView};
+use crate::sky::SkyFrame;
 use crate::RenderError;
 use glam::{DVec3, Mat4};
 use scene::Scene;
@@ -79,6 +81,12 @@ pub struct FrameSettings {
     /// Parallax occlusion mapping of materials with map_height: the depth of the height field in
     /// texture units (Stellarium's parallaxScale, [`PARALLAX_SCALE`]); 0 = off.
     pub parallax_scale: f32,
+    /// Draw the sky of [`Renderer::set_sky`] where no geometry is (else the background colour).
+    pub sky: bool,
+    /// The light is in display units (luminance × exposure, [`crate::sky::compose`]): tone-map
+    /// the frame ([`crate::sky`]'s ACES curve). Off for Stellarium's light model, whose values
+    /// are already in [0, 1].
+    pub tone_map: bool,
 }
 
 /// Stellarium's default parallax scale (texture units per unit of height).
@@ -174,6 +182,7 @@ pub struct Renderer {
     maps: Option<ShadowMaps>,
     compare_sampler: wgpu::Sampler,
     max_tile: u32,
+    sky: SkyPass,
 }
 
 /// The largest image `render` makes, pixels (a 400-megapixel RGBA image is 1.6 GB).
@@ -230,7 +239,14 @@ impl Renderer {
             maps: None,
             compare_sampler,
             max_tile: u32::MAX,
+            sky: SkyPass::new(gpu, samples, format, DEPTH),
         }
+    }
+
+    /// Uploads the sky that frames with [`FrameSettings::sky`] draw (kept until the next call;
+    /// `None` forgets it, and such frames show their background colour).
+    pub fn set_sky(&mut self, gpu: &Gpu, sky: Option<&SkyFrame>) {
+        self.sky.upload(gpu, sky);
     }
 
     /// The colour format the renderer draws.
@@ -397,6 +413,19 @@ impl Renderer {
                 _ => [0.0; 4],
             },
         };
+        let mut u = u;
+        u.torch[2] = s.tone_map as u8 as f32;
+        let sky_bg = if s.sky {
+            let rot = camera_rotation_vp(&s.camera, aspect);
+            let rot_vp = match tile {
+                Some(t) => t.clip_matrix(s.width, s.height) * rot,
+                None => rot,
+            };
+            let px = 2.0 * (s.camera.fov_deg.clamp(0.1, 179.0).to_radians() / 2.0).tan() / s.width as f64;
+            self.sky.bind_group(gpu, &SkyView { rot_vp, size: (tw, th), pixel_solid_angle: (px * px) as f32 })
+        } else {
+            None
+        };
         let su = shadow_uniform(&s.camera, plan.as_ref(), &shadows, &s.light, size);
         let buffer = |label, contents: &[u8]| {
             d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -501,20 +530,27 @@ impl Renderer {
             });
             pass.set_bind_group(0, &frame_bg, &[]);
             let mut bound = None;
-            let mut draw = |gi: usize, blend: bool| {
+            let main = &self.main;
+            let mut draw = |pass: &mut wgpu::RenderPass<'_>, bound: &mut Option<usize>, gi: usize, blend: bool| {
                 let g = &scene.mesh.groups[gi];
                 let m = &gs.materials[g.material];
-                pass.set_pipeline(&self.main.color[m.two_sided as usize | if blend { 2 } else { 0 }]);
+                pass.set_pipeline(&main.color[m.two_sided as usize | if blend { 2 } else { 0 }]);
                 pass.set_bind_group(1, &m.bind_group, &[]);
-                gs.mesh.draw_group(&mut pass, gi, &mut bound, true);
+                gs.mesh.draw_group(pass, gi, bound, true);
                 stats.groups_drawn += 1;
                 stats.triangles += g.triangles as u64;
             };
             for &gi in &opaque {
-                draw(gi, false);
+                draw(&mut pass, &mut bound, gi, false);
+            }
+            // The sky where nothing opaque was drawn, before the blended groups that show it.
+            if let Some(bg) = &sky_bg {
+                self.sky.draw(&mut pass, bg);
+                pass.set_bind_group(0, &frame_bg, &[]);
+                bound = None;
             }
             for &(gi, _) in &blended {
-                draw(gi, true);
+                draw(&mut pass, &mut bound, gi, true);
             }
         }
         let image_copy = own.as_ref().map(|t| readback::copy(gpu, &mut enc, t, 0, (tw, th), 4));
@@ -582,6 +618,12 @@ impl Renderer {
         };
         Ok(Frame { image: Image { width: tw, height: th, rgba }, aovs, stats, shadow_plan: plan })
     }
+}
+
+/// The camera's world-direction → clip matrix: its view and projection about the eye, without
+/// the translation.
+fn camera_rotation_vp(cam: &Camera, aspect: f64) -> Mat4 {
+    Camera { eye: DVec3::ZERO, ..*cam }.view_proj(aspect)
 }
 
 /// The shadow uniform of a frame (all zero splits when there are no shadows).

@@ -203,6 +203,8 @@ fn alpha_tested_fence_and_transparent_pane() {
         aovs: false,
         torch: None,
         parallax_scale: render::offscreen::PARALLAX_SCALE,
+        sky: false,
+        tone_map: false,
     };
     let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
     let (img, _) = (f.image, f.stats);
@@ -246,6 +248,8 @@ fn torch_lights_by_stellarium_attenuation() {
     let settings = FrameSettings {
         torch: Some(render::offscreen::Torch::default()),
         parallax_scale: 0.0,
+        sky: false,
+        tone_map: false,
         ..base_settings(
             Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
             (32, 32),
@@ -296,6 +300,8 @@ fn parallax_mapping_shifts_a_sunken_texture_along_the_view() {
             shadows: ShadowSettings { enabled: false, ..Default::default() },
             aovs: true,
             parallax_scale: scale,
+            sky: false,
+            tone_map: false,
             ..base_settings(
                 Camera {
                     eye: DVec3::new(-20.0 * 0.5f64.sqrt(), 0.0, 20.0 * 0.5f64.sqrt()),
@@ -404,6 +410,8 @@ fn a_known_normal_map_turns_the_lit_normal() {
     let (s, c) = 60f32.to_radians().sin_cos();
     let settings = FrameSettings {
         parallax_scale: 0.0,
+        sky: false,
+        tone_map: false,
         ..base_settings(
             Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 },
             (32, 32),

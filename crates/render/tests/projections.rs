@@ -132,6 +132,8 @@ fn projections_put_the_ring_where_their_formulas_do() {
             normal_maps: false,
             shadows: ShadowSettings { enabled: false, ..Default::default() },
             parallax_scale: 0.0,
+            sky: false,
+            tone_map: false,
             ..base_settings(
                 Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: fov, near: 0.3, far: 100.0 },
                 (w, h),

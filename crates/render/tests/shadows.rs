@@ -35,6 +35,8 @@ fn render(sc: &Scene, camera: Camera, size: (u32, u32), light: FrameLight, shado
         aovs: true,
         torch: None,
         parallax_scale: render::offscreen::PARALLAX_SCALE,
+        sky: false,
+        tone_map: false,
     };
     r.render(&gpu, &gs, sc, &s).unwrap_or_else(|e| panic!("{e}"))
 }

@@ -3,7 +3,7 @@
 
 use super::output::{write_exr, write_png};
 use super::place::{find_viewpoint, instant_at, scene_observer, InstantArgs, ModelArgs};
-use crate::frame::{frame_settings, light_diameter, options_text, png_text, Look, Metadata};
+use crate::frame::{light_diameter, lit_frame, options_text, png_text, Look, Metadata, SkyMode};
 use anyhow::{anyhow, bail, Context, Result};
 use astro::sky::{sky_at, SkyOptions};
 use astro::topocentric::Observer;
@@ -85,6 +85,11 @@ pub struct RenderArgs {
     /// depth, position, normal, albedo, shadow.
     #[arg(long, value_delimiter = ',')]
     pub aov: Vec<String>,
+    /// The sky and the light: `atmosphere` (a physically based sky with the Sun, the Moon,
+    /// the planets and the stars, the scene lit in the same units, exposed and tone-mapped) or
+    /// `stellarium` (Stellarium's light model over a plain background).
+    #[arg(long, default_value = "atmosphere", value_parser = ["atmosphere", "stellarium"])]
+    pub sky: String,
     #[command(flatten)]
     pub shadows: ShadowArgs,
     #[command(flatten)]
@@ -340,8 +345,10 @@ fn frame(
         torch: a.torch.then_some(Torch { brightness: a.torch_brightness, range: a.torch_range }),
         culling: !a.no_culling,
     };
-    let settings =
-        FrameSettings { aovs: !a.aov.is_empty(), ..frame_settings(&sky, cam, (size.0, size.1), &look, view.shadows) };
+    let mode = SkyMode::from_name(&a.sky).unwrap_or_default();
+    let lit = lit_frame(&sky, &a.model.atmosphere(), cam, (size.0, size.1), &look, view.shadows, mode);
+    renderer.set_sky(gpu, lit.sky.as_ref());
+    let settings = FrameSettings { aovs: !a.aov.is_empty(), ..lit.settings };
     let projection =
         Projection::ALL.iter().find(|(n, _)| *n == a.projection).map_or(Projection::Perspective, |(_, p)| *p);
     let f = renderer.render_projected(gpu, gs, sc, &settings, projection, a.face_size)?;
@@ -358,9 +365,10 @@ fn frame(
         cam_desc,
         camera: &cam,
         options: format!(
-            "projection {}, {}",
+            "projection {}, {}, {}",
             a.projection,
-            options_text(size, &look, &view.shadows, light_diameter(&sky), &refraction)
+            options_text(size, &look, &view.shadows, light_diameter(&sky), &refraction),
+            lit.description
         ),
         adapter: gpu.summary.to_string(),
     });

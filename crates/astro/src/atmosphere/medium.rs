@@ -1,11 +1,13 @@
 //! The scattering and absorbing constituents of a clear, spherical atmosphere, per RGB channel
-//! (wavelengths 680, 550 and 440 nm), after Bruneton (2017) and Hillaire (2020, Table 1):
+//! at the dominant wavelengths of the sRGB primaries (611, 549 and 464 nm; Bruneton's 680 and
+//! 440 nm miss the ozone's Chappuis band, which peaks at 602 nm and turns the twilight sky
+//! blue, and give a purple dusk), after Bruneton (2017) and Hillaire (2020, Table 1):
 //! Rayleigh scattering of the air with an 8 km scale height, aerosols (Mie) with a 1.2 km scale
 //! height and a Cornette–Shanks phase function, and ozone absorbing in a tent profile between 10
 //! and 40 km. Lengths in metres, coefficients per metre.
 
-/// Wavelengths of the R, G and B channels, nm.
-pub const WAVELENGTHS_NM: [f64; 3] = [680.0, 550.0, 440.0];
+/// Wavelengths of the R, G and B channels, nm: the dominant wavelengths of the sRGB primaries.
+pub const WAVELENGTHS_NM: [f64; 3] = [611.0, 549.0, 464.0];
 
 /// A spherical atmosphere.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,8 +31,10 @@ pub struct Medium {
     pub mie_scale_height: f64,
     /// Aerosol phase-function asymmetry g.
     pub mie_g: f64,
-    /// Ozone absorption coefficient at the peak of its profile, m⁻¹ (Bruneton 2017: 0.650,
-    /// 1.881, 0.085 × 10⁻⁶).
+    /// Ozone absorption coefficient at the peak of its profile, m⁻¹: Bruneton's 1.881 × 10⁻⁶
+    /// at 550 nm (a column of 300 DU), scaled to the other channels by the ratio of the ozone
+    /// cross sections (Serdyuchenko et al. 2014, Atmos. Meas. Tech. 7, 625, at 293 K: about
+    /// 4.9, 3.3 and 0.5 × 10⁻²¹ cm² at 611, 549 and 464 nm).
     pub ozone_absorption: [f64; 3],
     /// Altitude of the ozone peak, m.
     pub ozone_center: f64,
@@ -63,7 +67,7 @@ impl Medium {
             mie_extinction,
             mie_scale_height: h_m,
             mie_g: 0.8,
-            ozone_absorption: [0.650e-6, 1.881e-6, 0.085e-6],
+            ozone_absorption: [2.79e-6, 1.881e-6, 0.285e-6],
             ozone_center: 25_000.0,
             ozone_half_width: 15_000.0,
             ground_albedo: [0.2, 0.2, 0.2],
@@ -130,14 +134,19 @@ mod tests {
 
     #[test]
     fn zenith_optical_depths() {
-        // Bucholtz (1995, Appl. Opt. 34, 2765, table 3; US standard atmosphere, independent of
-        // Hansen & Travis' fit): 0.0973 at 550 nm, 0.2361 at 440 nm, 0.0418 at 680 nm.
+        // Bucholtz (1995, Appl. Opt. 34, 2765; US standard atmosphere, independent of Hansen &
+        // Travis' fit): 0.0973 at 550 nm, and a wavelength dependence close to λ^−4.05 in the
+        // visible.
         let m = Medium::earth(DEFAULT_AOD_550);
-        for (c, published) in [0.0418, 0.0973, 0.2361].into_iter().enumerate() {
-            let tau = m.rayleigh_scattering[c] * m.rayleigh_scale_height;
-            assert!((tau - published).abs() / published < 0.03, "channel {c}: {tau} vs {published}");
+        let tau = m.rayleigh_scattering.map(|b| b * m.rayleigh_scale_height);
+        let at_550 = tau[1] * (549.0f64 / 550.0).powf(4.05);
+        assert!((at_550 - 0.0973).abs() / 0.0973 < 0.02, "{at_550}");
+        for c in [0, 2] {
+            let expected = tau[1] * (WAVELENGTHS_NM[1] / WAVELENGTHS_NM[c]).powf(4.05);
+            assert!((tau[c] - expected).abs() / expected < 0.03, "channel {c}: {} vs {expected}", tau[c]);
         }
-        // The aerosol depth is the one asked for.
-        assert!((m.mie_extinction[1] * m.mie_scale_height - 0.1).abs() < 1e-12);
+        // The aerosol depth is the one asked for (at 550 nm; the channel is at 549 nm).
+        let aod = m.mie_extinction[1] * m.mie_scale_height * (549.0f64 / 550.0).powf(ANGSTROM_EXPONENT);
+        assert!((aod - 0.1).abs() < 1e-9, "{aod}");
     }
 }

@@ -4,7 +4,7 @@
 // the output is linear too. `fs_aov` writes the arbitrary output variables of CONVENTIONS.md
 // from the same inputs.
 //
-// Prefixed at build time with material.wgsl and shadow_sample.wgsl.
+// Prefixed at build time with tonemap.wgsl, material.wgsl and shadow_sample.wgsl.
 
 struct Frame {
     view_proj: mat4x4<f32>,
@@ -14,7 +14,7 @@ struct Frame {
     ambient: vec4<f32>,      // ambient intensity (rgb)
     factors: vec4<f32>,      // x: specular factor, y: emissive factor, z: normal maps on (1/0),
                              // w: parallax scale (texture units per unit of height; 0 = off)
-    torch: vec4<f32>,        // x: brightness (0 = off), y: 1 / range²
+    torch: vec4<f32>,        // x: brightness (0 = off), y: 1 / range²; z: tone map (1/0)
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -151,6 +151,9 @@ fn fs_main(i: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f3
         + emit * frame.factors.y;
     if (shadow.params2.x > 0.5) {
         c = c * split_tint(i.world);
+    }
+    if (frame.torch.z > 0.5) {
+        c = tone_map(c);
     }
     let out_alpha = select(1.0, s.albedo.a, mat.flags2.z > 0.5);
     return vec4<f32>(c, out_alpha);

@@ -55,6 +55,8 @@ pub fn base_settings(camera: Camera, (width, height): (u32, u32), light: FrameLi
         aovs: false,
         torch: None,
         parallax_scale: PARALLAX_SCALE,
+        sky: false,
+        tone_map: false,
     }
 }
 

@@ -1,0 +1,268 @@
+//! The sky's GPU side: two pipelines drawn inside the main pass after the opaque geometry (the
+//! background with the discs, then the stars and planets added), the sky-view tables as one
+//! Rgba16Float texture (the Sun's rows, then the Moon's), and the uploaded [`SkyFrame`] kept
+//! until the next upload, so the six faces of a cubemap or a viewer's frames share it.
+
+use super::{SkyFrame, SkyPoint, VIEW_HEIGHT, VIEW_WIDTH};
+use crate::device::Gpu;
+use crate::fullscreen::UNIFORM;
+use glam::Mat4;
+use wgpu::util::DeviceExt;
+
+/// Matches `SkyCamera` in sky.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct CameraUniform {
+    rot_vp: [[f32; 4]; 4],
+    inv_rot_vp: [[f32; 4]; 4],
+    viewport: [f32; 4],
+}
+
+/// Matches `SkyLights` in sky.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct LightsUniform {
+    sun_dir: [f32; 4],
+    sun_radiance: [f32; 4],
+    sun_limb: [f32; 4],
+    moon_dir: [f32; 4],
+    moon_radiance: [f32; 4],
+    moon_sun: [f32; 4],
+    earthshine: [f32; 4],
+}
+
+fn v4(v: [f32; 3], w: f32) -> [f32; 4] {
+    [v[0], v[1], v[2], w]
+}
+
+/// The uploaded sky of one instant.
+struct Uploaded {
+    lights: wgpu::Buffer,
+    table: wgpu::TextureView,
+    points: Option<wgpu::Buffer>,
+    n_points: u32,
+}
+
+/// The sky pipelines and the uploaded sky.
+pub struct SkyPass {
+    layout: wgpu::BindGroupLayout,
+    background: wgpu::RenderPipeline,
+    points: wgpu::RenderPipeline,
+    sampler: wgpu::Sampler,
+    uploaded: Option<Uploaded>,
+}
+
+/// The camera of one draw: the world-direction → clip matrix and the target's size.
+#[derive(Debug, Clone, Copy)]
+pub struct SkyView {
+    /// The camera's rotation and projection (no translation), with any tile's clip transform.
+    pub rot_vp: Mat4,
+    /// Target width and height, pixels.
+    pub size: (u32, u32),
+    /// Solid angle of one pixel at the centre of the full image, sr.
+    pub pixel_solid_angle: f32,
+}
+
+impl SkyPass {
+    /// Builds the pipelines for `samples` and a colour target of `format` (those of the main
+    /// pass it is drawn in), with the depth format `depth`.
+    pub fn new(gpu: &Gpu, samples: u32, format: wgpu::TextureFormat, depth: wgpu::TextureFormat) -> SkyPass {
+        let d = &gpu.device;
+        let src = [include_str!("../shaders/tonemap.wgsl"), include_str!("../shaders/sky.wgsl")].join("\n");
+        let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("sky"),
+            source: wgpu::ShaderSource::Wgsl(src.into()),
+        });
+        let entry = |binding, visibility, ty| wgpu::BindGroupLayoutEntry { binding, visibility, ty, count: None };
+        let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
+        let layout = d.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("sky"),
+            entries: &[
+                entry(0, vf, UNIFORM),
+                entry(1, wgpu::ShaderStages::FRAGMENT, UNIFORM),
+                entry(
+                    2,
+                    wgpu::ShaderStages::FRAGMENT,
+                    wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                ),
+                entry(3, wgpu::ShaderStages::FRAGMENT, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
+            ],
+        });
+        let pl = d.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("sky"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+        let instance = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<SkyPoint>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &attrs,
+        })];
+        let make = |vs: &str, fs: &str, buffers: &[Option<wgpu::VertexBufferLayout>], additive: bool| {
+            d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("sky"),
+                layout: Some(&pl),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers,
+                },
+                primitive: Default::default(),
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: depth,
+                    depth_write_enabled: Some(false),
+                    depth_compare: Some(wgpu::CompareFunction::GreaterEqual),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: additive.then_some(wgpu::BlendState {
+                            color: wgpu::BlendComponent {
+                                src_factor: wgpu::BlendFactor::One,
+                                dst_factor: wgpu::BlendFactor::One,
+                                operation: wgpu::BlendOperation::Add,
+                            },
+                            alpha: wgpu::BlendComponent::REPLACE,
+                        }),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let background = make("vs_sky", "fs_sky", &[], false);
+        let points = make("vs_point", "fs_point", &instance, true);
+        let sampler = d.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("sky table"),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        SkyPass { layout, background, points, sampler, uploaded: None }
+    }
+
+    /// Whether a sky has been uploaded.
+    pub fn has_sky(&self) -> bool {
+        self.uploaded.is_some()
+    }
+
+    /// Uploads `sky` (replacing the previous one), or forgets it with `None`.
+    pub fn upload(&mut self, gpu: &Gpu, sky: Option<&SkyFrame>) {
+        let Some(s) = sky else {
+            self.uploaded = None;
+            return;
+        };
+        let d = &gpu.device;
+        let lights = LightsUniform {
+            sun_dir: v4(s.sun.direction, s.sun.angular_radius),
+            sun_radiance: v4(s.sun.radiance, s.sun_azimuth),
+            sun_limb: v4(s.sun.extra, s.horizon_dip),
+            moon_dir: v4(s.moon.direction, s.moon.angular_radius),
+            moon_radiance: v4(s.moon.radiance, s.moon_azimuth),
+            moon_sun: v4(s.moon.sun_from_body, 0.0),
+            earthshine: v4(s.moon.extra, 0.0),
+        };
+        let lights = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("sky lights"),
+            contents: bytemuck::bytes_of(&lights),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        // Both tables as half floats, the Sun's rows first; missing texels are black.
+        let n = VIEW_WIDTH * VIEW_HEIGHT;
+        let mut texels: Vec<u16> = Vec::with_capacity(2 * n * 4);
+        for table in [&s.sun_view, &s.moon_view] {
+            for k in 0..n {
+                let c = table.get(k).copied().unwrap_or([0.0; 3]);
+                texels.extend(c.iter().map(|&x| half::f16::from_f32(x.clamp(0.0, 65_000.0)).to_bits()));
+                texels.push(half::f16::ONE.to_bits());
+            }
+        }
+        let texture = d.create_texture_with_data(
+            &gpu.queue,
+            &wgpu::TextureDescriptor {
+                label: Some("sky view"),
+                size: wgpu::Extent3d {
+                    width: VIEW_WIDTH as u32,
+                    height: 2 * VIEW_HEIGHT as u32,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba16Float,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            },
+            wgpu::util::TextureDataOrder::LayerMajor,
+            bytemuck::cast_slice(&texels),
+        );
+        let points = (!s.points.is_empty()).then(|| {
+            d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("sky points"),
+                contents: bytemuck::cast_slice(&s.points),
+                usage: wgpu::BufferUsages::VERTEX,
+            })
+        });
+        self.uploaded = Some(Uploaded {
+            lights,
+            table: texture.create_view(&Default::default()),
+            points,
+            n_points: s.points.len() as u32,
+        });
+    }
+
+    /// The bind group of one draw from `view` (`None` without an uploaded sky).
+    pub fn bind_group(&self, gpu: &Gpu, view: &SkyView) -> Option<wgpu::BindGroup> {
+        let u = self.uploaded.as_ref()?;
+        let cam = CameraUniform {
+            rot_vp: view.rot_vp.to_cols_array_2d(),
+            inv_rot_vp: view.rot_vp.inverse().to_cols_array_2d(),
+            viewport: [view.size.0 as f32, view.size.1 as f32, view.pixel_solid_angle.max(1e-12), 0.0],
+        };
+        let cam = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("sky camera"),
+            contents: bytemuck::bytes_of(&cam),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        Some(gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("sky"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: cam.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: u.lights.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&u.table) },
+                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+            ],
+        }))
+    }
+
+    /// Records the sky into `pass` (a main pass with its depth buffer) with `bind_group` from
+    /// [`SkyPass::bind_group`].
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, bind_group: &wgpu::BindGroup) {
+        let Some(u) = self.uploaded.as_ref() else { return };
+        pass.set_pipeline(&self.background);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.draw(0..3, 0..1);
+        if let Some(b) = &u.points {
+            pass.set_pipeline(&self.points);
+            pass.set_bind_group(0, bind_group, &[]);
+            pass.set_vertex_buffer(0, b.slice(..));
+            pass.draw(0..6, 0..u.n_points);
+        }
+    }
+}
