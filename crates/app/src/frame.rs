@@ -5,8 +5,8 @@ use astro::calendar::Calendar;
 use astro::ephem::Body;
 use astro::light::{Light, LightSource};
 use astro::sky::Sky;
-use astro::topocentric::Atmosphere;
 use astro::time::format_utc;
+use astro::topocentric::Atmosphere;
 use render::camera::Camera;
 use render::offscreen::{FrameLight, FrameSettings, Torch, PARALLAX_SCALE};
 use render::shadow::ShadowSettings;
@@ -99,7 +99,8 @@ pub enum SkyMode {
 
 impl SkyMode {
     /// Every mode by its command-line name.
-    pub const ALL: [(&'static str, SkyMode); 2] = [("atmosphere", SkyMode::Atmosphere), ("stellarium", SkyMode::Stellarium)];
+    pub const ALL: [(&'static str, SkyMode); 2] =
+        [("atmosphere", SkyMode::Atmosphere), ("stellarium", SkyMode::Stellarium)];
 
     /// The mode of a command-line name (`None` if unknown).
     pub fn from_name(name: &str) -> Option<SkyMode> {

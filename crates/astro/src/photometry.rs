@@ -240,11 +240,7 @@ pub fn blackbody_xyz(kelvin: f64) -> [f64; 3] {
 /// Linear sRGB (IEC 61966-2-1 primaries, D65 white) of CIE XYZ.
 pub fn xyz_to_linear_srgb(xyz: [f64; 3]) -> [f64; 3] {
     let [x, y, z] = xyz;
-    [
-        3.2406 * x - 1.5372 * y - 0.4986 * z,
-        -0.9689 * x + 1.8758 * y + 0.0415 * z,
-        0.0557 * x - 0.2040 * y + 1.0570 * z,
-    ]
+    [3.2406 * x - 1.5372 * y - 0.4986 * z, -0.9689 * x + 1.8758 * y + 0.0415 * z, 0.0557 * x - 0.2040 * y + 1.0570 * z]
 }
 
 /// The colour of a star of index `b_v` as linear sRGB with luminance 1 (Y = 1; negative

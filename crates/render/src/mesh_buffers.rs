@@ -143,13 +143,7 @@ impl MeshBuffers {
 
     /// Records the draws of group `gi` into `pass`, binding a chunk's buffers when it changes
     /// (`bound` remembers the chunk bound last; `tangents` binds slot 1 too).
-    pub fn draw_group(
-        &self,
-        pass: &mut wgpu::RenderPass<'_>,
-        gi: usize,
-        bound: &mut Option<usize>,
-        tangents: bool,
-    ) {
+    pub fn draw_group(&self, pass: &mut wgpu::RenderPass<'_>, gi: usize, bound: &mut Option<usize>, tangents: bool) {
         for (k, r) in self.draws.get(gi).into_iter().flatten() {
             let Some(c) = self.chunks.get(*k) else { continue };
             if *bound != Some(*k) {

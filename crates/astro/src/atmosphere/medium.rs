@@ -84,9 +84,7 @@ impl Medium {
     /// Extinction coefficient at `height`, m⁻¹ per channel.
     pub fn extinction(&self, height: f64) -> [f64; 3] {
         let (r, m, o) = self.densities(height);
-        [0, 1, 2].map(|c| {
-            r * self.rayleigh_scattering[c] + m * self.mie_extinction[c] + o * self.ozone_absorption[c]
-        })
+        [0, 1, 2].map(|c| r * self.rayleigh_scattering[c] + m * self.mie_extinction[c] + o * self.ozone_absorption[c])
     }
 
     /// Scattering coefficients at `height` (Rayleigh, Mie), m⁻¹ per channel.
@@ -123,7 +121,8 @@ mod tests {
     fn integrate_phase(f: impl Fn(f64) -> f64) -> f64 {
         // ∫ p dΩ = 2π ∫ p(μ) dμ, midpoint rule.
         let n = 20_000;
-        (0..n).map(|k| f(-1.0 + (k as f64 + 0.5) * 2.0 / n as f64) * 2.0 / n as f64).sum::<f64>() * std::f64::consts::TAU
+        (0..n).map(|k| f(-1.0 + (k as f64 + 0.5) * 2.0 / n as f64) * 2.0 / n as f64).sum::<f64>()
+            * std::f64::consts::TAU
     }
 
     #[test]

@@ -42,6 +42,12 @@ pub const SUN_LIMB_DARKENING: [f64; 3] = [0.48, 0.60, 0.73];
 /// 3.5; Goode et al. 2001, GRL 28, 1671, measure the Earth's albedo behind it).
 pub const EARTHSHINE_AT_NEW_MOON: f64 = 4e-4;
 
+/// Display value of the full Moon's surface when the scene's exposure would make it brighter.
+pub const MOON_DISC_DISPLAY: f64 = 2.0;
+
+/// The largest display value of the earthshine.
+pub const EARTHSHINE_DISPLAY: f64 = 0.12;
+
 /// Mean B − V of the planets (Mallama 2017 and the Astronomical Almanac), for their colour.
 fn planet_bv(b: Body) -> f64 {
     match b {
@@ -149,7 +155,8 @@ pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
     let exposure = exposure_for(horizontal_lux);
 
     // The light that casts shadows: the brightest direct light above the horizon.
-    let candidates = [(LightSource::Sun, sun, d_sun), (LightSource::Moon, moon, d_moon), (LightSource::Venus, venus, d_venus)];
+    let candidates =
+        [(LightSource::Sun, sun, d_sun), (LightSource::Moon, moon, d_moon), (LightSource::Venus, venus, d_venus)];
     let best = candidates
         .iter()
         .filter(|(_, b, d)| b.altitude > 0.0 && luminance(*d) > 0.0)
@@ -185,8 +192,7 @@ pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
     };
 
     // The sky-view tables, with the night sky's glow (azimuth-independent) in the Sun's.
-    let mut sun_view =
-        model.sky_view(h, sun.altitude_airless, e_sun * exposure, VIEW_WIDTH, VIEW_HEIGHT).texels;
+    let mut sun_view = model.sky_view(h, sun.altitude_airless, e_sun * exposure, VIEW_WIDTH, VIEW_HEIGHT).texels;
     for (j, row) in sun_view.chunks_mut(VIEW_WIDTH).enumerate() {
         let (_, alt) = astro::atmosphere::sky_view::sky_view_direction(0.0, (j as f64 + 0.5) / VIEW_HEIGHT as f64);
         if model.meets_ground(h, alt.sin()) {
@@ -226,11 +232,16 @@ pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
     let t_moon = model.direct(h, moon.altitude);
     let full = illuminance_lux(-12.73) / moon_omega;
     let earthshine = EARTHSHINE_AT_NEW_MOON * full * (1.0 - phase.cos()) / 2.0;
+    // The eye adapts to the Moon's disc when it looks at it: its exposure is capped so the full
+    // Moon's surface reaches MOON_DISC_DISPLAY (details, phase and terminator stay visible
+    // against a landscape exposed for moonlight), and the earthshine is shown with the scene's
+    // exposure up to EARTHSHINE_DISPLAY (the ashen light of a crescent in twilight).
+    let disc_exposure = exposure.min(MOON_DISC_DISPLAY / full);
     let moon_disc = Disc {
         direction: to_f32(moon.direction_enu()),
         angular_radius: (moon.illumination.angular_diameter / 2.0) as f32,
-        radiance: [0, 1, 2].map(|c| (d_moon[c] * exposure / (moon_omega * mean)) as f32),
-        extra: [0, 1, 2].map(|c| (earthshine * t_moon[c] * exposure) as f32),
+        radiance: [0, 1, 2].map(|c| (d_moon[c] * disc_exposure / (moon_omega * mean)) as f32),
+        extra: [0, 1, 2].map(|c| (earthshine * t_moon[c] * exposure).min(EARTHSHINE_DISPLAY) as f32),
         sun_from_body: to_f32(d.map(|x| x / dn)),
     };
 

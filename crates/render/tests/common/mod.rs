@@ -5,6 +5,7 @@ use render::device::Gpu;
 use render::offscreen::{FrameLight, FrameSettings, Image, PARALLAX_SCALE};
 use render::shadow::ShadowSettings;
 use scene::{load_scene, LoadOptions, Scene, SceneSource};
+use std::path::PathBuf;
 
 /// The machine's adapter; without one the test fails (it never passes silently).
 pub fn gpu() -> Gpu {
@@ -71,5 +72,53 @@ pub fn grey_light(direction: [f32; 3], directional: f32, ambient: f32, angular_r
         specular: 0.0,
         emissive: 0.0,
         angular_radius,
+    }
+}
+
+/// Reads an RGBA PNG.
+#[allow(dead_code)]
+pub fn decode(path: &std::path::Path) -> Image {
+    let f = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut r = png::Decoder::new(std::io::BufReader::new(f)).read_info().unwrap_or_else(|e| panic!("{e}"));
+    let mut buf = vec![0; r.output_buffer_size().unwrap_or(0)];
+    let info = r.next_frame(&mut buf).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(info.color_type, png::ColorType::Rgba);
+    buf.truncate(info.buffer_size());
+    Image { width: info.width, height: info.height, rgba: buf }
+}
+
+#[allow(dead_code)]
+/// Compares with the reference `tests/golden/NAME.png` (SCENERY3D_BLESS=1 writes it); on failure writes the image and a difference image under
+/// target/golden-diff/. The tolerance lets rasteriser rounding through (a few levels on edges)
+/// but not a moved shadow, a lost texture or a wrong colour space.
+pub fn check(name: &str, img: &Image) {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let reference = dir.join("tests/golden").join(format!("{name}.png"));
+    if std::env::var_os("SCENERY3D_BLESS").is_some() {
+        encode(&reference, img);
+    }
+    let want = decode(&reference);
+    assert_eq!((want.width, want.height), (img.width, img.height), "{name}: size");
+    let mut bad = 0usize;
+    let mut sum = 0u64;
+    let mut diff = vec![0u8; img.rgba.len()];
+    for (i, (a, b)) in img.rgba.iter().zip(&want.rgba).enumerate() {
+        let d = a.abs_diff(*b);
+        sum += d as u64;
+        diff[i] = if i % 4 == 3 { 255 } else { d.saturating_mul(8) };
+    }
+    for (pa, pb) in img.rgba.chunks(4).zip(want.rgba.chunks(4)) {
+        if pa.iter().zip(pb).take(3).any(|(a, b)| a.abs_diff(*b) > 24) {
+            bad += 1;
+        }
+    }
+    let pixels = (img.width * img.height) as usize;
+    let mean = sum as f64 / img.rgba.len() as f64;
+    if bad * 200 > pixels || mean > 2.0 {
+        let out = dir.join("../../target/golden-diff");
+        let _ = std::fs::create_dir_all(&out);
+        encode(&out.join(format!("{name}.png")), img);
+        encode(&out.join(format!("{name}.diff.png")), &Image { width: img.width, height: img.height, rgba: diff });
+        panic!("{name}: {bad} of {pixels} pixels differ by more than 24 levels, mean difference {mean:.2}; see target/golden-diff/");
     }
 }

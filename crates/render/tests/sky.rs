@@ -1,0 +1,307 @@
+//! The sky pass on the machine's adapter: noon, sunset, civil twilight and a moonlit night
+//! over a grey ground plane, and the stars of Orion's belt and the Pleiades, at Goseck
+//! (51.198° N, 11.863° E, 150 m). Each frame is checked against golden images that were looked
+//! at, and against facts that do not come from the sky code: where the camera's projection puts
+//! the Sun, the Moon and the stars (the astronomy engine's places, tested against skyfield in
+//! crates/astro), the colours of the clear sky (blue zenith at noon, red toward the setting
+//! Sun, blue twilight zenith from ozone absorption, Hulburt 1953), and the Moon's phase and
+//! bright limb. Without an adapter these tests fail.
+
+use astro::sky::{sky_at, Sky, SkyOptions};
+use astro::topocentric::{Atmosphere, Observer};
+use glam::DVec3;
+use render::camera::Camera;
+use render::gpu_scene::GpuScene;
+use render::offscreen::{FrameSettings, Image, Renderer};
+use render::shadow::ShadowSettings;
+use render::sky::compose::{compose, Composed};
+
+mod common;
+use common::{base_settings, check, gpu, load_model};
+
+const SIZE: u32 = 256;
+
+fn goseck_sky(jd_ut: f64) -> Sky {
+    let obs = Observer::from_degrees(51.198, 11.863, 150.0).unwrap_or_else(|e| panic!("{e}"));
+    sky_at(&obs, jd_ut, &SkyOptions::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A 400 m grey ground square at z = 0.
+fn ground() -> (tempfile::TempDir, scene::Scene) {
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("g.mtl"), "newmtl grey\nKa 0.3 0.3 0.3\nKd 0.3 0.3 0.3\n")
+        .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        d.path().join("g.obj"),
+        "mtllib g.mtl\nv -200 -200 0\nv 200 -200 0\nv 200 200 0\nv -200 200 0\nvn 0 0 1\nusemtl grey\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let s = load_model(d.path(), "g.obj");
+    (d, s)
+}
+
+fn camera(az: f64, alt: f64, fov: f64) -> Camera {
+    Camera { eye: DVec3::new(0.0, 0.0, 1.7), azimuth_deg: az, altitude_deg: alt, fov_deg: fov, near: 0.3, far: 2000.0 }
+}
+
+/// Renders the physically lit frame of `sky` from `cam`.
+fn render_sky(sky: &Sky, cam: Camera) -> (Image, Composed) {
+    let g = gpu();
+    let (_dir, sc) = ground();
+    let gs = GpuScene::upload(&g, &sc, sky.jd_ut);
+    let mut r = Renderer::new(&g, &gs, 1);
+    let c = compose(sky, &Atmosphere::default(), true);
+    r.set_sky(&g, Some(&c.sky));
+    let s = FrameSettings {
+        sky: true,
+        tone_map: true,
+        shadows: ShadowSettings { enabled: false, ..ShadowSettings::default() },
+        ..base_settings(cam, (SIZE, SIZE), c.light)
+    };
+    let f = r.render(&g, &gs, &sc, &s).unwrap_or_else(|e| panic!("{e}"));
+    (f.image, c)
+}
+
+/// Pixel (x right, y down, continuous: pixel centres at k + ½) of the world direction `d`, by
+/// the pinhole formula with the camera's axes; `None` behind the camera.
+fn pixel_of(cam: &Camera, d: DVec3) -> Option<(f64, f64)> {
+    let (r, u, f) = cam.basis();
+    let z = d.dot(f);
+    if z <= 0.0 {
+        return None;
+    }
+    let t = (cam.fov_deg.to_radians() / 2.0).tan(); // square image: the same both ways
+    let s = SIZE as f64 / 2.0;
+    Some((s * (1.0 + d.dot(r) / z / t), s * (1.0 - d.dot(u) / z / t)))
+}
+
+fn enu(az_deg: f64, alt_deg: f64) -> DVec3 {
+    DVec3::from_array(Observer::enu(az_deg.to_radians(), alt_deg.to_radians()))
+}
+
+fn rgb(img: &Image, x: f64, y: f64) -> [f64; 3] {
+    let (x, y) = ((x as u32).min(img.width - 1), (y as u32).min(img.height - 1));
+    let i = ((y * img.width + x) * 4) as usize;
+    [0, 1, 2].map(|c| img.rgba[i + c] as f64)
+}
+
+fn lum(c: [f64; 3]) -> f64 {
+    0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]
+}
+
+/// The brightest pixel within `radius` pixels of (x, y).
+fn brightest_near(img: &Image, x: f64, y: f64, radius: f64) -> (f64, f64, f64) {
+    let mut best = (x, y, -1.0);
+    for py in 0..img.height {
+        for px in 0..img.width {
+            let (cx, cy) = (px as f64 + 0.5, py as f64 + 0.5);
+            if (cx - x).hypot(cy - y) > radius {
+                continue;
+            }
+            let l = lum(rgb(img, cx, cy));
+            if l > best.2 {
+                best = (cx, cy, l);
+            }
+        }
+    }
+    best
+}
+
+/// The centroid of the light above the local minimum within `radius` pixels of (x, y), and the
+/// brightest luminance there.
+fn centroid_near(img: &Image, x: f64, y: f64, radius: f64) -> (f64, f64, f64) {
+    let mut px = Vec::new();
+    for py in 0..img.height {
+        for pxi in 0..img.width {
+            let (cx, cy) = (pxi as f64 + 0.5, py as f64 + 0.5);
+            if (cx - x).hypot(cy - y) <= radius {
+                px.push((cx, cy, lum(rgb(img, cx, cy))));
+            }
+        }
+    }
+    let floor = px.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
+    let top = px.iter().map(|p| p.2).fold(0.0, f64::max);
+    let (mut w, mut sx, mut sy) = (0.0, 0.0, 0.0);
+    for (cx, cy, l) in px {
+        let k = l - floor;
+        w += k;
+        sx += k * cx;
+        sy += k * cy;
+    }
+    (sx / w.max(1e-9), sy / w.max(1e-9), top)
+}
+
+fn body_dir(sky: &Sky, k: usize) -> DVec3 {
+    DVec3::from_array(sky.bodies[k].direction_enu())
+}
+
+#[test]
+fn noon_sky_is_blue_with_the_sun_where_it_is() {
+    let sky = goseck_sky(2460482.965277778); // 2024-06-21 11:10 UT, Sun at 62°
+    let cam = camera(177.8, 45.0, 100.0);
+    let (img, _) = render_sky(&sky, cam);
+    check("sky_noon", &img);
+    // The zenith: blue over green over red.
+    let (zx, zy) = pixel_of(&cam, enu(0.0, 89.9)).unwrap_or((128.0, 0.0));
+    let z = rgb(&img, zx, zy + 2.0);
+    assert!(z[2] > z[1] && z[1] > z[0], "zenith {z:?}");
+    // The ground is grey, lit by Sun and sky (neither black nor white).
+    let g = rgb(&img, 128.0, 250.0);
+    assert!(lum(g) > 40.0 && lum(g) < 240.0, "ground {g:?}");
+}
+
+#[test]
+fn the_suns_disc_is_where_and_as_large_as_the_engine_says() {
+    let sky = goseck_sky(2460482.965277778);
+    let sun = &sky.bodies[0];
+    let cam = camera(sun.azimuth.to_degrees() + 0.3, sun.altitude.to_degrees() - 0.2, 4.0);
+    let (img, _) = render_sky(&sky, cam);
+    let (sx, sy) = pixel_of(&cam, body_dir(&sky, 0)).unwrap_or_else(|| panic!("the Sun is in view"));
+    // The saturated disc: its centroid and its area.
+    let (mut n, mut cx, mut cy) = (0.0f64, 0.0f64, 0.0f64);
+    for py in 0..SIZE {
+        for px in 0..SIZE {
+            let (x, y) = (px as f64 + 0.5, py as f64 + 0.5);
+            if lum(rgb(&img, x, y)) >= 254.0 {
+                n += 1.0;
+                cx += x;
+                cy += y;
+            }
+        }
+    }
+    let (cx, cy) = (cx / n.max(1.0), cy / n.max(1.0));
+    assert!((cx - sx).hypot(cy - sy) < 1.0, "disc centred at ({cx:.2}, {cy:.2}), the Sun at ({sx:.2}, {sy:.2})");
+    let px_per_rad = SIZE as f64 / 2.0 / 2f64.to_radians().tan();
+    let r_px = sun.illumination.angular_diameter / 2.0 * px_per_rad;
+    let r_img = (n / std::f64::consts::PI).sqrt();
+    assert!((r_img - r_px).abs() < 1.0, "disc radius {r_img:.2} px, expected {r_px:.2} px");
+}
+
+#[test]
+fn sunset_glow_is_red_toward_the_sun() {
+    let sky = goseck_sky(2460483.298611111); // 19:10 UT, Sun at +2.1°, azimuth 306°
+    let cam = camera(306.5, 8.0, 90.0);
+    let (img, _) = render_sky(&sky, cam);
+    check("sky_sunset", &img);
+    // Just above the Sun's disc (its glow) red exceeds blue; 10° higher the sky is bluer.
+    let (sx, sy) = pixel_of(&cam, enu(306.5, 4.0)).unwrap_or((128.0, 128.0));
+    let glow = rgb(&img, sx, sy);
+    let (hx, hy) = pixel_of(&cam, enu(306.5, 40.0)).unwrap_or((128.0, 0.0));
+    let high = rgb(&img, hx, hy);
+    assert!(glow[0] > glow[2], "glow {glow:?}");
+    assert!(high[2] / high[0].max(1.0) > glow[2] / glow[0].max(1.0), "high {high:?} vs glow {glow:?}");
+}
+
+#[test]
+fn civil_twilight_zenith_is_blue_and_the_west_brighter() {
+    let sky = goseck_sky(2460483.326388889); // 19:50 UT, Sun at −2.6°
+    let cam = camera(314.3, 30.0, 90.0);
+    let (img, c) = render_sky(&sky, cam);
+    check("sky_civil_twilight", &img);
+    // The Sun is down: it lights nothing directly (Venus, low in the west, may).
+    assert_ne!(c.source, astro::light::LightSource::Sun);
+    let (tx, ty) = pixel_of(&cam, enu(0.0, 80.0)).unwrap_or((128.0, 10.0));
+    let top = rgb(&img, tx, ty);
+    assert!(top[2] > top[0], "twilight sky high up {top:?}");
+    // Toward the Sun's azimuth the low sky is brighter than 40° to the side.
+    let (ax, ay) = pixel_of(&cam, enu(314.3, 5.0)).unwrap_or((128.0, 120.0));
+    let (bx, by) = pixel_of(&cam, enu(274.3, 5.0)).unwrap_or((0.0, 120.0));
+    assert!(lum(rgb(&img, ax, ay)) > lum(rgb(&img, bx, by)), "{:?} vs {:?}", rgb(&img, ax, ay), rgb(&img, bx, by));
+}
+
+#[test]
+fn moonlit_night_shows_the_phase_and_the_bright_limb() {
+    let sky = goseck_sky(2460329.25); // 2024-01-19 18:00 UT, Moon 67 % lit at 58°
+    let moon = &sky.bodies[1];
+    let m = body_dir(&sky, 1);
+    let (az, alt) = (moon.azimuth.to_degrees(), moon.altitude.to_degrees());
+    let cam = camera(az, alt, 1.5);
+    let (img, c) = render_sky(&sky, cam);
+    check("sky_moon", &img);
+    assert_eq!(c.source, astro::light::LightSource::Moon);
+    let (mx, my) = pixel_of(&cam, m).unwrap_or((128.0, 128.0));
+    let radius_px = (moon.illumination.angular_diameter / 2.0).tan() / (0.75f64.to_radians().tan()) * SIZE as f64 / 2.0;
+    // Lit pixels on the disc (above the midpoint of the disc's brightest pixel and the sky just
+    // outside it) over all disc pixels.
+    let (_, _, top) = brightest_near(&img, mx, my, radius_px);
+    let outside = lum(rgb(&img, mx + radius_px * 1.3, my));
+    let threshold = 0.5 * (top + outside);
+    let (mut lit, mut all, mut cx, mut cy) = (0.0, 0.0, 0.0, 0.0);
+    for py in 0..SIZE {
+        for px in 0..SIZE {
+            let (x, y) = (px as f64 + 0.5, py as f64 + 0.5);
+            if (x - mx).hypot(y - my) > radius_px - 1.0 {
+                continue;
+            }
+            all += 1.0;
+            if lum(rgb(&img, x, y)) > threshold {
+                lit += 1.0;
+                cx += x - mx;
+                cy += y - my;
+            }
+        }
+    }
+    let frac = lit / all;
+    let want = moon.illumination.illuminated_fraction;
+    assert!((frac - want).abs() < 0.06, "lit fraction on the image {frac:.3}, the engine's {want:.3}");
+    // The bright limb faces the Sun: the lit pixels' centroid lies toward the Sun's direction
+    // on the image plane.
+    let (r, u, _) = cam.basis();
+    let s = body_dir(&sky, 0);
+    let t = s - m * s.dot(m);
+    let toward = (t.dot(r), -t.dot(u));
+    let angle = (cy.atan2(cx) - toward.1.atan2(toward.0)).rem_euclid(std::f64::consts::TAU);
+    let angle = angle.min(std::f64::consts::TAU - angle).to_degrees();
+    assert!(angle < 10.0, "bright limb {angle:.1}° from the Sun's direction");
+}
+
+/// Stars of `hips` must be local maxima within 1.5 px of their places for the date.
+fn stars_where_the_catalogue_puts_them(name: &str, hips: &[u32], jd_ut: f64, fov: f64) {
+    let sky = goseck_sky(jd_ut);
+    let e = astro::ephem::Epoch::at(sky.jd_tt);
+    let gast = e.orientation.gast(sky.jd_ut);
+    let atm = Atmosphere::default();
+    let place = |hip: u32| {
+        let s = astro::stars::catalogue().iter().find(|s| s.hip == hip).unwrap_or_else(|| panic!("HIP {hip}"));
+        let (az, alt0) = sky.observer.az_alt(s.apparent_direction(&e), gast);
+        let alt = alt0 + atm.refraction_from_true(alt0);
+        DVec3::from_array(Observer::enu(az, alt))
+    };
+    let dirs: Vec<DVec3> = hips.iter().map(|&h| place(h)).collect();
+    let mean = dirs.iter().fold(DVec3::ZERO, |a, d| a + *d).normalize();
+    let cam = camera(mean.x.atan2(mean.y).to_degrees(), mean.z.asin().to_degrees(), fov);
+    let (img, _) = render_sky(&sky, cam);
+    check(name, &img);
+    for (h, d) in hips.iter().zip(&dirs) {
+        let (x, y) = pixel_of(&cam, *d).unwrap_or_else(|| panic!("HIP {h} in view"));
+        let (bx, by, bl) = centroid_near(&img, x, y, 4.0);
+        // The sky: the median of a ring 10 px out.
+        let mut ring: Vec<f64> = (0..32)
+            .map(|k| {
+                let a = k as f64 / 32.0 * std::f64::consts::TAU;
+                lum(rgb(&img, x + 10.0 * a.cos(), y + 10.0 * a.sin()))
+            })
+            .collect();
+        ring.sort_by(f64::total_cmp);
+        let sky_l = ring[16];
+        assert!((bx - x).hypot(by - y) <= 1.0, "HIP {h}: expected at ({x:.1}, {y:.1}), imaged at ({bx:.2}, {by:.2})");
+        assert!(bl > sky_l + 40.0, "HIP {h}: {bl} against the sky's {sky_l}");
+    }
+}
+
+#[test]
+fn orions_belt_where_the_catalogue_puts_it() {
+    // 2024-01-15 20:00 UT: Alnitak, Alnilam, Mintaka.
+    stars_where_the_catalogue_puts_them("sky_orion_belt", &[26727, 26311, 25930], 2460325.3333333335, 12.0);
+}
+
+#[test]
+fn the_pleiades_where_the_catalogue_puts_them() {
+    // 2024-01-15 20:00 UT: Alcyone, Atlas, Electra, Maia, Merope, Taygeta.
+    stars_where_the_catalogue_puts_them(
+        "sky_pleiades",
+        &[17702, 17847, 17499, 17573, 17608, 17531],
+        2460325.3333333335,
+        6.0,
+    );
+}
