@@ -15,6 +15,7 @@ use astro::light::LightSource;
 use astro::photometry::{colour_of_bv, illuminance_lux};
 use astro::sky::{BodySky, Sky};
 use astro::topocentric::{Atmosphere, Observer};
+use rayon::prelude::*;
 use std::f64::consts::PI;
 
 /// The sky of one instant in display units, and the scene's light to match.
@@ -191,8 +192,12 @@ pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
         ),
     };
 
-    // The sky-view tables, with the night sky's glow (azimuth-independent) in the Sun's.
-    let mut sun_view = model.sky_view(h, sun.altitude_airless, e_sun * exposure, VIEW_WIDTH, VIEW_HEIGHT).texels;
+    // The sky-view tables (in parallel), with the night sky's glow (azimuth-independent) in
+    // the Sun's.
+    let (mut sun_view, moon_view) = rayon::join(
+        || model.sky_view(h, sun.altitude_airless, e_sun * exposure, VIEW_WIDTH, VIEW_HEIGHT).texels,
+        || model.sky_view(h, moon.altitude_airless, e_moon * exposure, VIEW_WIDTH, VIEW_HEIGHT).texels,
+    );
     for (j, row) in sun_view.chunks_mut(VIEW_WIDTH).enumerate() {
         let (_, alt) = astro::atmosphere::sky_view::sky_view_direction(0.0, (j as f64 + 0.5) / VIEW_HEIGHT as f64);
         if model.meets_ground(h, alt.sin()) {
@@ -206,7 +211,6 @@ pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
             }
         }
     }
-    let moon_view = model.sky_view(h, moon.altitude_airless, e_moon * exposure, VIEW_WIDTH, VIEW_HEIGHT).texels;
 
     // The discs: radiance = transmitted illuminance / (solid angle × mean profile).
     let disc_solid_angle = |b: &BodySky| {
@@ -245,29 +249,34 @@ pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
         sun_from_body: to_f32(d.map(|x| x / dn)),
     };
 
-    // Planets and stars.
-    let mut points = Vec::new();
-    let mut point = |dir: [f64; 3], alt: f64, v_mag: f64, bv: f64| {
+    // Planets and stars (those above the horizon).
+    let point = |dir: [f64; 3], alt: f64, v_mag: f64, bv: f64| {
         if alt < -0.02 {
-            return;
+            return None;
         }
         let t = model.direct(h, alt.max(0.0));
         let e = illuminance_lux(v_mag) * exposure;
         let c = colour_of_bv(bv);
-        points.push(SkyPoint { direction: to_f32(dir), flux: [0, 1, 2].map(|k| (e * c[k] * t[k]) as f32) });
+        Some(SkyPoint { direction: to_f32(dir), flux: [0, 1, 2].map(|k| (e * c[k] * t[k]) as f32) })
     };
-    for b in sky.bodies.iter().skip(2) {
-        point(b.direction_enu(), b.altitude, b.illumination.magnitude, planet_bv(b.apparent.body));
-    }
+    let mut points: Vec<SkyPoint> = sky
+        .bodies
+        .iter()
+        .skip(2)
+        .filter_map(|b| point(b.direction_enu(), b.altitude, b.illumination.magnitude, planet_bv(b.apparent.body)))
+        .collect();
     if stars {
         let e = Epoch::at(sky.jd_tt);
         let gast = e.orientation.gast(sky.jd_ut);
-        for s in astro::stars::catalogue() {
-            let v = s.apparent_direction(&e);
-            let (az, alt0) = sky.observer.az_alt(v, gast);
-            let alt = alt0 + refraction.refraction_from_true(alt0);
-            point(Observer::enu(az, alt), alt, s.v_mag as f64, s.b_v as f64);
-        }
+        let star_points: Vec<SkyPoint> = astro::stars::catalogue()
+            .par_iter()
+            .filter_map(|s| {
+                let (az, alt0) = sky.observer.az_alt(s.apparent_direction(&e), gast);
+                let alt = alt0 + refraction.refraction_from_true(alt0);
+                point(Observer::enu(az, alt), alt, s.v_mag as f64, s.b_v as f64)
+            })
+            .collect();
+        points.extend(star_points);
     }
     let r = model.medium.ground_radius;
     Composed {
