@@ -2,7 +2,11 @@
 //! renderer of `crates/render` and egui panels; the camera ([`walk`]) and the clock ([`clock`])
 //! are pure logic, the event loop here turns keys and the mouse into their inputs.
 
+pub mod background;
 pub mod clock;
+pub mod lit;
+pub mod lit_panel;
+pub mod pick;
 pub mod settings;
 mod state;
 pub mod surface;
@@ -178,6 +182,7 @@ fn key_action(key: &Key, ctrl: bool) -> Option<Action> {
             ("s", true) => Action::Screenshot,
             (_, true) => return None,
             ("f", _) => Action::ToggleFly,
+            ("i", _) => Action::TogglePickMode,
             ("j", _) => Action::Slower,
             ("k", _) => Action::RealTime,
             ("l", _) => Action::Faster,
@@ -265,6 +270,10 @@ impl ApplicationHandler for App {
                                 v.ui.viewpoints ^= true;
                                 None
                             }
+                            Key::Named(NamedKey::F7) => {
+                                v.ui.lit ^= true;
+                                None
+                            }
                             Key::Character(c) if c.as_str() == "," || c.as_str() == "." => {
                                 Some(Action::Jump(v.last_jump, c.as_str() == "."))
                             }
@@ -288,7 +297,12 @@ impl ApplicationHandler for App {
                 self.cursor = Some(p);
             }
             WindowEvent::MouseInput { state, button: MouseButton::Left, .. } => {
-                self.drag = *state == ElementState::Pressed && !response.consumed;
+                let press = *state == ElementState::Pressed && !response.consumed;
+                let picking = v.lit.pick_mode || self.modifiers.control_key();
+                self.drag = press && !picking;
+                if let (true, true, Some((x, y))) = (press, picking, self.cursor) {
+                    action = Some(Action::Pick(x, y));
+                }
             }
             WindowEvent::MouseWheel { delta, .. } if !response.consumed => {
                 let lines = match delta {

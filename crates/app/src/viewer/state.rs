@@ -1,7 +1,10 @@
 //! The open viewer: the GPU and its surface, the scene, the walker, the clock and the panels;
 //! one frame (walk, tick, sky, panels, scene pass, egui pass, present) and the screenshot.
 
+use super::background::{Background, Poll};
 use super::clock::{find_event, now_jd_ut, Clock, Jump};
+use super::lit::{self, LitQuery, LitState, LitTarget};
+use super::pick;
 use super::settings::{self, Settings};
 use super::surface::{Acquired, WindowSurface};
 use super::ui::{self, Action, Status, UiState};
@@ -9,6 +12,7 @@ use super::walk::{Held, Walker};
 use crate::cmd::output::write_png;
 use crate::cmd::place::{instant_at, ModelArgs};
 use crate::frame::{frame_settings, light_az_alt_deg, light_diameter, options_text, png_text, Look, Metadata};
+use analysis::Geometry;
 use anyhow::{anyhow, Context, Result};
 use astro::events::EventOptions;
 use astro::sky::{sky_at, Sky, SkyOptions};
@@ -30,7 +34,12 @@ pub struct Viewer {
     instance: wgpu::Instance,
     gpu: Gpu,
     surface: WindowSurface,
-    sc: Scene,
+    sc: Arc<Scene>,
+    /// The scene's ray caster (its shadow casters' BVH), once built in the background.
+    geometry: Option<Arc<Geometry>>,
+    geometry_job: Option<Background<Geometry>>,
+    /// "When is this lit?".
+    pub lit: LitState,
     gs: GpuScene,
     renderer: Renderer,
     shot_renderer: Option<Renderer>,
@@ -120,7 +129,12 @@ impl Viewer {
         );
         let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, surface.config.format, Default::default());
         let sky = sky_at(&init.obs, init.jd_ut, &sky_options(&init.model))?;
+        let sc = Arc::new(sc);
+        let geometry_job = geometry_job(&sc, init.jd_ut, &window);
         Ok(Viewer {
+            geometry: None,
+            geometry_job,
+            lit: LitState::default(),
             window,
             instance,
             gpu,
@@ -157,6 +171,62 @@ impl Viewer {
     /// The ground height (world z, metres) at world (x, y).
     fn ground(&self) -> impl Fn(f64, f64) -> f64 + '_ {
         |x, y| self.sc.heightmap.height(x as f32, y as f32) as f64
+    }
+
+    /// Takes in what the background jobs finished.
+    fn poll_jobs(&mut self) {
+        if let Some(j) = &self.geometry_job {
+            match j.poll() {
+                Poll::Pending => {}
+                Poll::Ready(g) => {
+                    eprintln!("ray caster built in {:.0} ms", j.elapsed_s() * 1e3);
+                    self.geometry = Some(Arc::new(g));
+                    self.geometry_job = None;
+                }
+                Poll::Lost => {
+                    self.ui.say("building the ray caster failed: picking is off");
+                    self.geometry_job = None;
+                }
+            }
+        }
+        self.lit.poll();
+        let day = lit::day_start(self.clock.jd_ut, lit::lmt_offset_days(&self.obs));
+        if self.lit.needs_day(day) {
+            self.compute_lit();
+        }
+    }
+
+    /// Picks the surface under window pixel (`px`, `py`) as the light panel's target and
+    /// starts its analysis.
+    fn pick(&mut self, px: f64, py: f64) {
+        let Some(g) = &self.geometry else {
+            self.ui.say("the ray caster is still being built; try again in a moment");
+            return;
+        };
+        let (w, h) = self.surface.size();
+        let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
+        match pick::pick(&cam, px, py, w, h, g.occluder().bvh(), &self.sc.mesh) {
+            None => self.ui.say("nothing there to pick (the sky, or a surface that casts no shadow)"),
+            Some(p) => {
+                let grid = self.sc.info.grid_frame().world_to_grid(p.world);
+                self.lit.target = Some(LitTarget { picked: p, grid });
+                self.ui.lit = true;
+                self.compute_lit();
+            }
+        }
+    }
+
+    /// Starts the light analysis of the target from the local midnight of the clock's day.
+    fn compute_lit(&mut self) {
+        let (Some(target), Some(g)) = (self.lit.target, &self.geometry) else { return };
+        let q = LitQuery {
+            target,
+            body: self.lit.body,
+            from_jd_ut: lit::day_start(self.clock.jd_ut, lit::lmt_offset_days(&self.obs)),
+            days: lit::SPANS.get(self.lit.span).map_or(1.0, |s| s.1),
+        };
+        let m = lit::Model { atmosphere: self.model.atmosphere(), delta_t: self.model.delta_t() };
+        self.lit.start(q, g.clone(), self.obs, m, Some(self.window.clone()));
     }
 
     /// Whether the picture changes by itself: moving, or time running faster than real time.
@@ -247,6 +317,20 @@ impl Viewer {
                     self.ui.say(format!("at viewpoint {label}"));
                 }
             }
+            Action::TogglePickMode => {
+                self.lit.pick_mode ^= true;
+                self.ui.say(if self.lit.pick_mode {
+                    "pick mode: click a surface (I ends it)"
+                } else {
+                    "pick mode off: dragging turns the view"
+                });
+            }
+            Action::Pick(x, y) => self.pick(x, y),
+            Action::ComputeLit => self.compute_lit(),
+            Action::SetJd(jd) => {
+                self.clock.set(jd);
+                self.clock.stop();
+            }
         }
         self.egui_repaint = true;
         true
@@ -290,6 +374,13 @@ impl Viewer {
                 .iter()
                 .map(|v| (v.label.clone(), scene::text::html_to_text(&v.description)))
                 .collect(),
+            lmt_offset_days: lit::lmt_offset_days(&self.obs),
+            calendar: cal,
+            marker: self.lit.target.and_then(|t| {
+                let (w, h) = self.surface.size();
+                let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
+                pick::project(&cam, t.picked.world, w, h).map(|(x, y)| [x, y])
+            }),
         }
     }
 
@@ -317,13 +408,14 @@ impl Viewer {
             self.gs.set_time(&self.gpu, &self.sc, self.clock.jd_ut);
         }
         self.surface.set_vsync(&self.gpu, self.settings.vsync);
+        self.poll_jobs();
 
         // Panels.
         let status = self.status();
         let raw = self.egui_state.take_egui_input(&self.window);
         let mut actions = Vec::new();
-        let (ui_state, settings) = (&mut self.ui, &mut self.settings);
-        let mut out = self.egui_ctx.run_ui(raw, |ui| ui::draw(ui, ui_state, settings, &status, &mut actions));
+        let (ui_state, settings, lit) = (&mut self.ui, &mut self.settings, &mut self.lit);
+        let mut out = self.egui_ctx.run_ui(raw, |ui| ui::draw(ui, ui_state, settings, lit, &status, &mut actions));
         self.egui_state.handle_platform_output(&self.window, out.platform_output);
         self.egui_repaint = out.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero());
         let jobs = self.egui_ctx.tessellate(out.shapes, out.pixels_per_point);
@@ -429,6 +521,15 @@ impl Viewer {
     pub fn uptime_s(&self) -> f64 {
         self.started.elapsed().as_secs_f64()
     }
+}
+
+/// Builds the ray caster of `sc` at `jd_ut` in the background (None, with a message, if no
+/// thread could be started).
+fn geometry_job(sc: &Arc<Scene>, jd_ut: f64, window: &Arc<Window>) -> Option<Background<Geometry>> {
+    let s = sc.clone();
+    Background::spawn("ray caster", Some(window.clone()), move || Geometry::from_scene(&s, jd_ut))
+        .map_err(|e| eprintln!("warning: {e:#}; picking is off"))
+        .ok()
 }
 
 /// The sky options of the model arguments.

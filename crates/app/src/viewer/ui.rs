@@ -3,6 +3,8 @@
 //! the event loop carries them out.
 
 use super::clock::Jump;
+use super::lit::LitState;
+use super::lit_panel;
 use super::settings::Settings;
 use render::offscreen::FrameStats;
 use render::shadow::ShadowFilter;
@@ -38,6 +40,15 @@ pub enum Action {
     ResetSettings,
     /// Go to the scene's viewpoint with this index (viewpoints.ini order).
     GoToViewpoint(usize),
+    /// I: switch the pick mode (a click picks a target instead of turning the view).
+    TogglePickMode,
+    /// Pick the surface under this window pixel (physical pixels from the top-left corner) as
+    /// the light panel's target.
+    Pick(f64, f64),
+    /// Start the light analysis of the picked target.
+    ComputeLit,
+    /// Set the clock to this Julian date (UT) and stop it.
+    SetJd(f64),
 }
 
 /// Which panels are open and what is being typed.
@@ -51,6 +62,8 @@ pub struct UiState {
     pub settings: bool,
     /// F6.
     pub viewpoints: bool,
+    /// F7: "When is this lit?".
+    pub lit: bool,
     /// The time being typed.
     pub time_entry: String,
     /// Why the last typed time was refused.
@@ -94,6 +107,12 @@ pub struct Status {
     pub frame_ms: f64,
     /// The scene's viewpoints (viewpoints.ini): label and description as text.
     pub viewpoints: Vec<(String, String)>,
+    /// The local-mean-time offset of the scene, days (longitude / 360°).
+    pub lmt_offset_days: f64,
+    /// The calendar of the time strings.
+    pub calendar: astro::calendar::Calendar,
+    /// Where the light panel's target is drawn, window physical pixels, if it is in view.
+    pub marker: Option<[f64; 2]>,
 }
 
 /// The keys, as the help panel lists them.
@@ -109,11 +128,14 @@ pub const KEYS: &[(&str, &str)] = &[
     ("- / =   [ / ]", "one day back / on, one week back / on"),
     (", / .", "previous / next event of the kind last jumped to (first: sunrise)"),
     ("T", "torch on / off"),
+    ("I", "pick mode: a click picks the point for \"When is this lit?\""),
+    ("Ctrl+click", "pick the point under the pointer (any mode)"),
     ("F1", "this help"),
     ("F3", "debug overlay"),
     ("F4", "render settings"),
     ("F5", "date and time"),
     ("F6", "the scene's viewpoints"),
+    ("F7", "When is this lit? (the picked point's lit intervals, time bar)"),
     ("F11", "fullscreen"),
     ("F12 or Ctrl+S", "screenshot (PNG in $XDG_PICTURES_DIR, else the current folder)"),
     ("Escape or Ctrl+Q", "quit"),
@@ -121,9 +143,29 @@ pub const KEYS: &[(&str, &str)] = &[
 
 /// Draws every panel into `ui` and adds what the user asked for to `actions`; the render
 /// settings are edited in place.
-pub fn draw(ui: &mut egui::Ui, st: &mut UiState, s: &mut Settings, status: &Status, actions: &mut Vec<Action>) {
+pub fn draw(
+    ui: &mut egui::Ui,
+    st: &mut UiState,
+    s: &mut Settings,
+    lit: &mut LitState,
+    status: &Status,
+    actions: &mut Vec<Action>,
+) {
     status_line(ui, st, status);
+    if lit.time_bar {
+        lit_panel::time_bar(ui, lit, status, actions);
+    }
     let ctx = ui.ctx().clone();
+    lit_panel::marker(&ctx, status.marker, lit.current().and_then(|r| super::lit::lit_at(r, status.jd_ut)));
+    if st.lit {
+        let mut open = true;
+        egui::Window::new("When is this lit?")
+            .open(&mut open)
+            .default_pos([700.0, 10.0])
+            .resizable(false)
+            .show(&ctx, |ui| lit_panel::lit_panel(ui, lit, status, actions));
+        st.lit &= open;
+    }
     if st.time {
         let mut open = true;
         egui::Window::new("Date and time")
