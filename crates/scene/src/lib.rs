@@ -36,4 +36,4 @@ pub mod texture;
 pub mod viewpoints;
 
 pub use diag::{Diagnostic, Error, Result, Warnings};
-pub use scene::{load_info, load_scene, LoadOptions, Scene, SceneSource};
+pub use scene::{load_description, load_info, load_scene, LoadOptions, Scene, SceneSource};

@@ -114,6 +114,20 @@ pub fn load_info(source: SceneSource, opts: &LoadOptions) -> Result<(SceneInfo, 
     Ok((info, warnings))
 }
 
+/// The description a scene shows (HTML), without loading its model: `description.<lang>.utf8`,
+/// else `description.en.utf8`, else scenery3d.ini's `description` (as [`Scene::description_html`];
+/// empty for a bare model file). For scene lists.
+pub fn load_description(source: SceneSource, opts: &LoadOptions) -> Result<String> {
+    match source {
+        SceneSource::Folder(root) => {
+            let resolver = Resolver::new(root);
+            let info = read_ini(&resolver, opts, &mut Warnings::default())?;
+            Ok(description(&resolver, &info, opts))
+        }
+        SceneSource::ModelFile(..) => Ok(String::new()),
+    }
+}
+
 /// Reads and interprets the root's scenery3d.ini.
 fn read_ini(resolver: &Resolver, opts: &LoadOptions, warnings: &mut Warnings) -> Result<SceneInfo> {
     let ini_loc = resolver.find("", "scenery3d.ini").ok_or_else(|| {

@@ -80,6 +80,16 @@ fn mini_scene_loads_as_written() {
 fn description_follows_the_language() {
     assert_eq!(load(Some("de_AT.UTF-8")).description_html.trim(), "<p>Deutsche Beschreibung</p>");
     assert_eq!(load(Some("fr")).description_html.trim(), "<p>English description</p>", "falls back to English");
+    // The same without loading the model (the viewer's scene list).
+    let only = |lang: &str| {
+        let opts = LoadOptions { language: Some(lang.to_string()), ..Default::default() };
+        scene::load_description(SceneSource::Folder(SceneRoot::Dir(dir())), &opts).unwrap_or_else(|e| panic!("{e}"))
+    };
+    assert_eq!(only("de").trim(), "<p>Deutsche Beschreibung</p>");
+    assert_eq!(only("fr").trim(), "<p>English description</p>");
+    let none =
+        scene::load_description(SceneSource::Folder(SceneRoot::Dir(dir().join("models"))), &LoadOptions::default());
+    assert!(none.is_err_and(|e| e.to_string().contains("scenery3d.ini")), "a folder without scenery3d.ini");
 }
 
 #[test]

@@ -7,6 +7,7 @@ pub mod clock;
 pub mod lit;
 pub mod lit_panel;
 pub mod pick;
+pub mod scenes;
 pub mod settings;
 mod state;
 pub mod surface;
@@ -273,6 +274,10 @@ impl ApplicationHandler for App {
                             Key::Named(NamedKey::F7) => {
                                 v.ui.lit ^= true;
                                 None
+                            }
+                            Key::Named(NamedKey::F8) => {
+                                v.ui.scenes ^= true;
+                                v.ui.scenes.then_some(Action::RescanScenes)
                             }
                             Key::Character(c) if c.as_str() == "," || c.as_str() == "." => {
                                 Some(Action::Jump(v.last_jump, c.as_str() == "."))

@@ -5,6 +5,7 @@ use super::background::{Background, Poll};
 use super::clock::{find_event, now_jd_ut, Clock, Jump};
 use super::lit::{self, LitQuery, LitState, LitTarget};
 use super::pick;
+use super::scenes::{Loaded, SceneLoader};
 use super::settings::{self, Settings};
 use super::surface::{Acquired, WindowSurface};
 use super::ui::{self, Action, Status, UiState};
@@ -40,6 +41,8 @@ pub struct Viewer {
     geometry_job: Option<Background<Geometry>>,
     /// "When is this lit?".
     pub lit: LitState,
+    /// The scenes panel's list and load.
+    pub scenes: SceneLoader,
     gs: GpuScene,
     renderer: Renderer,
     shot_renderer: Option<Renderer>,
@@ -135,6 +138,7 @@ impl Viewer {
             geometry: None,
             geometry_job,
             lit: LitState::default(),
+            scenes: SceneLoader::default(),
             window,
             instance,
             gpu,
@@ -189,11 +193,50 @@ impl Viewer {
                 }
             }
         }
+        if let Some(l) = self.scenes.poll() {
+            self.replace_scene(l);
+        }
         self.lit.poll();
         let day = lit::day_start(self.clock.jd_ut, lit::lmt_offset_days(&self.obs));
         if self.lit.needs_day(day) {
             self.compute_lit();
         }
+    }
+
+    /// Shows a scene loaded in the background in place of the current one: uploads it, stands
+    /// at its start view and forgets the light panel's target; the clock is kept.
+    fn replace_scene(&mut self, l: Loaded) {
+        for w in l.scene.warnings.to_strings() {
+            eprintln!("warning: {w}");
+        }
+        let sc = Arc::new(l.scene);
+        self.gs = GpuScene::upload(&self.gpu, &sc, self.clock.jd_ut);
+        for t in &self.gs.downscaled {
+            eprintln!("warning: {t}: larger than the device allows; scaled down");
+        }
+        self.renderer = Renderer::with_format(&self.gpu, &self.gs, 1, self.surface.config.format);
+        self.shot_renderer = None;
+        let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
+        let [fx, fy, fz] = sc.start.feet_world;
+        self.walker = Walker::new(DVec3::new(fx, fy, fz), sc.start.eye_height, sc.start.az_alt_fov, ground);
+        self.obs = l.obs;
+        match sky_at(&self.obs, self.clock.jd_ut, &sky_options(&self.model)) {
+            Ok(sky) => self.sky = sky,
+            Err(e) => self.ui.say(format!("the sky of the new scene: {e:#}")),
+        }
+        self.geometry = Some(Arc::new(l.geometry));
+        self.geometry_job = None;
+        self.lit =
+            LitState { body: self.lit.body, span: self.lit.span, time_bar: self.lit.time_bar, ..LitState::default() };
+        self.window.set_title(&format!("scenery3d: {}", sc.info.name));
+        let n = sc.warnings.to_strings().len();
+        self.ui.say(format!(
+            "{} loaded{}",
+            sc.info.name,
+            if n > 0 { format!(" with {n} warnings (see the terminal)") } else { String::new() }
+        ));
+        eprintln!("loaded {} ({})", sc.info.name, sc.path);
+        self.sc = sc;
     }
 
     /// Picks the surface under window pixel (`px`, `py`) as the light panel's target and
@@ -331,6 +374,10 @@ impl Viewer {
                 self.clock.set(jd);
                 self.clock.stop();
             }
+            Action::RescanScenes => self.scenes.rescan(Some(self.window.clone())),
+            Action::LoadScene(name, path) => {
+                self.scenes.start(&name, &path, self.clock.jd_ut, Some(self.window.clone()))
+            }
         }
         self.egui_repaint = true;
         true
@@ -376,6 +423,7 @@ impl Viewer {
                 .collect(),
             lmt_offset_days: lit::lmt_offset_days(&self.obs),
             calendar: cal,
+            scene_id: self.sc.id.clone(),
             marker: self.lit.target.and_then(|t| {
                 let (w, h) = self.surface.size();
                 let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
@@ -414,8 +462,10 @@ impl Viewer {
         let status = self.status();
         let raw = self.egui_state.take_egui_input(&self.window);
         let mut actions = Vec::new();
-        let (ui_state, settings, lit) = (&mut self.ui, &mut self.settings, &mut self.lit);
-        let mut out = self.egui_ctx.run_ui(raw, |ui| ui::draw(ui, ui_state, settings, lit, &status, &mut actions));
+        let (ui_state, settings) = (&mut self.ui, &mut self.settings);
+        let mut panels = ui::Panels { lit: &mut self.lit, scenes: &self.scenes };
+        let mut out =
+            self.egui_ctx.run_ui(raw, |ui| ui::draw(ui, ui_state, settings, &mut panels, &status, &mut actions));
         self.egui_state.handle_platform_output(&self.window, out.platform_output);
         self.egui_repaint = out.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero());
         let jobs = self.egui_ctx.tessellate(out.shapes, out.pixels_per_point);

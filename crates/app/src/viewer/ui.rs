@@ -5,6 +5,7 @@
 use super::clock::Jump;
 use super::lit::LitState;
 use super::lit_panel;
+use super::scenes::{self, SceneLoader};
 use super::settings::Settings;
 use render::offscreen::FrameStats;
 use render::shadow::ShadowFilter;
@@ -49,6 +50,10 @@ pub enum Action {
     ComputeLit,
     /// Set the clock to this Julian date (UT) and stop it.
     SetJd(f64),
+    /// List the scenes of the search path again.
+    RescanScenes,
+    /// Load the scene (name, path or `builtin:ID`) in the background.
+    LoadScene(String, String),
 }
 
 /// Which panels are open and what is being typed.
@@ -64,6 +69,8 @@ pub struct UiState {
     pub viewpoints: bool,
     /// F7: "When is this lit?".
     pub lit: bool,
+    /// F8: the scenes.
+    pub scenes: bool,
     /// The time being typed.
     pub time_entry: String,
     /// Why the last typed time was refused.
@@ -113,6 +120,16 @@ pub struct Status {
     pub calendar: astro::calendar::Calendar,
     /// Where the light panel's target is drawn, window physical pixels, if it is in view.
     pub marker: Option<[f64; 2]>,
+    /// The id of the scene shown.
+    pub scene_id: String,
+}
+
+/// The state of the panels that is not the render settings: edited in place (choices) or read.
+pub struct Panels<'a> {
+    /// "When is this lit?".
+    pub lit: &'a mut LitState,
+    /// The scenes list and the load under way.
+    pub scenes: &'a SceneLoader,
 }
 
 /// The keys, as the help panel lists them.
@@ -136,6 +153,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("F5", "date and time"),
     ("F6", "the scene's viewpoints"),
     ("F7", "When is this lit? (the picked point's lit intervals, time bar)"),
+    ("F8", "scenes: choose one to load"),
     ("F11", "fullscreen"),
     ("F12 or Ctrl+S", "screenshot (PNG in $XDG_PICTURES_DIR, else the current folder)"),
     ("Escape or Ctrl+Q", "quit"),
@@ -147,10 +165,11 @@ pub fn draw(
     ui: &mut egui::Ui,
     st: &mut UiState,
     s: &mut Settings,
-    lit: &mut LitState,
+    p: &mut Panels,
     status: &Status,
     actions: &mut Vec<Action>,
 ) {
+    let lit = &mut *p.lit;
     status_line(ui, st, status);
     if lit.time_bar {
         lit_panel::time_bar(ui, lit, status, actions);
@@ -165,6 +184,19 @@ pub fn draw(
             .resizable(false)
             .show(&ctx, |ui| lit_panel::lit_panel(ui, lit, status, actions));
         st.lit &= open;
+    }
+    if st.scenes {
+        let mut open = true;
+        let mut choose = None;
+        egui::Window::new("Scenes").open(&mut open).default_pos([700.0, 330.0]).default_width(360.0).show(&ctx, |ui| {
+            if scenes::scenes_panel(ui, p.scenes, &status.scene_id, &mut choose) {
+                actions.push(Action::RescanScenes);
+            }
+        });
+        if let Some((name, path)) = choose {
+            actions.push(Action::LoadScene(name, path));
+        }
+        st.scenes &= open;
     }
     if st.time {
         let mut open = true;
