@@ -12,6 +12,7 @@ pub mod settings;
 mod state;
 pub mod surface;
 pub mod ui;
+pub mod user_views;
 pub mod walk;
 
 use crate::cmd::place::{instant_at, scene_observer, ModelArgs};

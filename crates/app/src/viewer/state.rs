@@ -9,6 +9,7 @@ use super::scenes::{Loaded, SceneLoader};
 use super::settings::{self, Settings};
 use super::surface::{Acquired, WindowSurface};
 use super::ui::{self, Action, Status, UiState};
+use super::user_views::UserViews;
 use super::walk::{Held, Walker};
 use crate::cmd::output::write_png;
 use crate::cmd::place::{instant_at, ModelArgs};
@@ -43,6 +44,8 @@ pub struct Viewer {
     pub lit: LitState,
     /// The scenes panel's list and load.
     pub scenes: SceneLoader,
+    /// The user's viewpoints of the scene.
+    pub user_views: UserViews,
     gs: GpuScene,
     renderer: Renderer,
     shot_renderer: Option<Renderer>,
@@ -133,12 +136,14 @@ impl Viewer {
         let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, surface.config.format, Default::default());
         let sky = sky_at(&init.obs, init.jd_ut, &sky_options(&init.model))?;
         let sc = Arc::new(sc);
+        let user_views = user_views_of(&sc.id);
         let geometry_job = geometry_job(&sc, init.jd_ut, &window);
         Ok(Viewer {
             geometry: None,
             geometry_job,
             lit: LitState::default(),
             scenes: SceneLoader::default(),
+            user_views,
             window,
             instance,
             gpu,
@@ -229,6 +234,7 @@ impl Viewer {
         self.lit =
             LitState { body: self.lit.body, span: self.lit.span, time_bar: self.lit.time_bar, ..LitState::default() };
         self.window.set_title(&format!("scenery3d: {}", sc.info.name));
+        self.user_views = user_views_of(&sc.id);
         let n = sc.warnings.to_strings().len();
         self.ui.say(format!(
             "{} loaded{}",
@@ -374,6 +380,18 @@ impl Viewer {
                 self.clock.set(jd);
                 self.clock.stop();
             }
+            Action::SaveView(label, with_time) => self.save_view(label, with_time),
+            Action::GoToUserView(k) => {
+                if let Some(label) = self.go_to_user_view(k) {
+                    self.ui.say(format!("at your viewpoint {label}"));
+                }
+            }
+            Action::DeleteUserView(k) => {
+                if let Err(e) = self.user_views.delete(k) {
+                    eprintln!("error: deleting a viewpoint: {e:#}");
+                    self.ui.say(format!("deleting failed: {e:#}"));
+                }
+            }
             Action::RescanScenes => self.scenes.rescan(Some(self.window.clone())),
             Action::LoadScene(name, path) => {
                 self.scenes.start(&name, &path, self.clock.jd_ut, Some(self.window.clone()))
@@ -424,6 +442,17 @@ impl Viewer {
             lmt_offset_days: lit::lmt_offset_days(&self.obs),
             calendar: cal,
             scene_id: self.sc.id.clone(),
+            user_views: self
+                .user_views
+                .views
+                .iter()
+                .map(|v| {
+                    let [e, n, h] = v.grid_position;
+                    let when = v.jd.map(|jd| format!("{}, ", format_utc(jd, cal))).unwrap_or_default();
+                    (v.label.clone(), format!("{when}E {e:.2} N {n:.2} H {h:.2} m, az {:.1}°", v.az_alt_fov[0]))
+                })
+                .collect(),
+            user_views_file: self.user_views.path.as_ref().map(|p| p.display().to_string()),
             marker: self.lit.target.and_then(|t| {
                 let (w, h) = self.surface.size();
                 let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
@@ -439,6 +468,47 @@ impl Viewer {
         let feet = self.sc.info.grid_frame().grid_to_world(DVec3::from_array(vp.grid_position));
         self.walker = Walker::new(feet, vp.eye_height, vp.az_alt_fov, self.ground());
         Some(vp.label.clone())
+    }
+
+    /// Saves the current view (feet in grid coordinates, eye height, view, and the clock's
+    /// instant when `with_time`) among the user's viewpoints.
+    fn save_view(&mut self, label: String, with_time: bool) {
+        let w = &self.walker;
+        let feet = self.sc.info.grid_frame().world_to_grid(w.eye - DVec3::Z * w.eye_height);
+        let v = scene::viewpoints::Viewpoint {
+            label: label.clone(),
+            description: String::new(),
+            grid_position: feet.to_array(),
+            eye_height: w.eye_height,
+            az_alt_fov: [w.azimuth_deg, w.altitude_deg, w.fov_deg],
+            jd: with_time.then_some(self.clock.jd_ut),
+        };
+        match self.user_views.add(v) {
+            Ok(()) => self.ui.say(format!("saved the view {label}")),
+            Err(e) => {
+                eprintln!("error: saving a viewpoint: {e:#}");
+                self.ui.say(format!("saving failed: {e:#}"));
+            }
+        }
+    }
+
+    /// Stands at the user's viewpoint `k` exactly as saved: walking when its feet are on the
+    /// ground, else flying with the eye where it was; its date and time when it has one.
+    pub fn go_to_user_view(&mut self, k: usize) -> Option<String> {
+        let vp = self.user_views.views.get(k)?.clone();
+        let feet = self.sc.info.grid_frame().grid_to_world(DVec3::from_array(vp.grid_position));
+        let mut w = Walker::new(feet, vp.eye_height, vp.az_alt_fov, self.ground());
+        let ground_z = (self.ground())(feet.x, feet.y);
+        if (feet.z - ground_z).abs() > 0.05 {
+            w.fly = true;
+            w.eye = feet + DVec3::Z * w.eye_height;
+        }
+        self.walker = w;
+        if let Some(jd) = vp.jd {
+            self.clock.set(jd);
+            self.clock.stop();
+        }
+        Some(vp.label)
     }
 
     /// Draws and presents one frame; false when the user asked to quit.
@@ -571,6 +641,15 @@ impl Viewer {
     pub fn uptime_s(&self) -> f64 {
         self.started.elapsed().as_secs_f64()
     }
+}
+
+/// The user's viewpoints of scene `id`; problems go to the terminal.
+fn user_views_of(id: &str) -> UserViews {
+    let (u, warnings) = UserViews::for_scene(id);
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
+    u
 }
 
 /// Builds the ray caster of `sc` at `jd_ut` in the background (None, with a message, if no

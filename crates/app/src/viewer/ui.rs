@@ -54,6 +54,13 @@ pub enum Action {
     RescanScenes,
     /// Load the scene (name, path or `builtin:ID`) in the background.
     LoadScene(String, String),
+    /// Save the current view under this label among the user's viewpoints, with the clock's
+    /// date and time when the flag is set.
+    SaveView(String, bool),
+    /// Go to the user's viewpoint with this index.
+    GoToUserView(usize),
+    /// Delete the user's viewpoint with this index.
+    DeleteUserView(usize),
 }
 
 /// Which panels are open and what is being typed.
@@ -71,6 +78,10 @@ pub struct UiState {
     pub lit: bool,
     /// F8: the scenes.
     pub scenes: bool,
+    /// The label of the view to save (F6).
+    pub view_label: String,
+    /// Save the view with the clock's date and time.
+    pub view_with_time: bool,
     /// The time being typed.
     pub time_entry: String,
     /// Why the last typed time was refused.
@@ -122,6 +133,10 @@ pub struct Status {
     pub marker: Option<[f64; 2]>,
     /// The id of the scene shown.
     pub scene_id: String,
+    /// The user's viewpoints of the scene: label and a line about it (date, position).
+    pub user_views: Vec<(String, String)>,
+    /// Where the user's viewpoints are kept, if anywhere.
+    pub user_views_file: Option<String>,
 }
 
 /// The state of the panels that is not the render settings: edited in place (choices) or read.
@@ -151,7 +166,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("F3", "debug overlay"),
     ("F4", "render settings"),
     ("F5", "date and time"),
-    ("F6", "the scene's viewpoints"),
+    ("F6", "viewpoints: the scene's and your own (save, go to, delete)"),
     ("F7", "When is this lit? (the picked point's lit intervals, time bar)"),
     ("F8", "scenes: choose one to load"),
     ("F11", "fullscreen"),
@@ -219,6 +234,7 @@ pub fn draw(
     if st.viewpoints {
         let mut open = true;
         egui::Window::new("Viewpoints").open(&mut open).default_pos([380.0, 330.0]).resizable(false).show(&ctx, |ui| {
+            ui.strong("The scene's");
             if status.viewpoints.is_empty() {
                 ui.label("This scene has no viewpoints.ini.");
             }
@@ -227,6 +243,8 @@ pub fn draw(
                     actions.push(Action::GoToViewpoint(k));
                 }
             }
+            ui.separator();
+            user_views_panel(ui, st, status, actions);
         });
         st.viewpoints &= open;
     }
@@ -263,6 +281,41 @@ pub fn draw(
                 });
             },
         );
+    }
+}
+
+fn user_views_panel(ui: &mut egui::Ui, st: &mut UiState, status: &Status, actions: &mut Vec<Action>) {
+    ui.strong("Yours");
+    if status.user_views.is_empty() {
+        ui.label("None saved yet.");
+    }
+    for (k, (label, about)) in status.user_views.iter().enumerate() {
+        ui.horizontal(|ui| {
+            if ui.button(label.as_str()).on_hover_text(about.as_str()).clicked() {
+                actions.push(Action::GoToUserView(k));
+            }
+            if ui.small_button("delete").on_hover_text("remove it from your viewpoints").clicked() {
+                actions.push(Action::DeleteUserView(k));
+            }
+        });
+    }
+    ui.horizontal(|ui| {
+        ui.add(egui::TextEdit::singleline(&mut st.view_label).hint_text("name of this view").desired_width(160.0));
+        ui.checkbox(&mut st.view_with_time, "with date and time");
+    });
+    let save = ui.add_enabled(status.user_views_file.is_some(), egui::Button::new("Save the current view"));
+    let save = match &status.user_views_file {
+        Some(f) => save.on_hover_text(format!("into {f}")),
+        None => save.on_disabled_hover_text("no data folder: set XDG_DATA_HOME or HOME"),
+    };
+    if save.clicked() {
+        let label = if st.view_label.trim().is_empty() {
+            format!("View {}", status.user_views.len() + 1)
+        } else {
+            st.view_label.trim().to_string()
+        };
+        actions.push(Action::SaveView(label, st.view_with_time));
+        st.view_label.clear();
     }
 }
 
