@@ -4,6 +4,7 @@
 
 pub mod background;
 pub mod clock;
+pub mod collide;
 pub mod lit;
 pub mod lit_panel;
 pub mod pick;
@@ -184,6 +185,7 @@ fn key_action(key: &Key, ctrl: bool) -> Option<Action> {
             ("s", true) => Action::Screenshot,
             (_, true) => return None,
             ("f", _) => Action::ToggleFly,
+            ("c", _) => Action::ToggleCollision,
             ("i", _) => Action::TogglePickMode,
             ("j", _) => Action::Slower,
             ("k", _) => Action::RealTime,

@@ -36,6 +36,8 @@ pub struct Settings {
     pub vsync: bool,
     /// Show the debug overlay (frame time, triangles, culling, splits).
     pub debug_overlay: bool,
+    /// Walls stop the walker (the scene's shadow-casting surfaces, by ray casting).
+    pub collision: bool,
 }
 
 impl Default for Settings {
@@ -52,6 +54,7 @@ impl Default for Settings {
             torch_range: 5.0,
             vsync: true,
             debug_overlay: false,
+            collision: false,
         }
     }
 }
@@ -139,7 +142,14 @@ mod tests {
         let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
         let path = dir.path().join("scenery3d").join("viewer.json");
         assert_eq!(load(&path), (Settings::default(), None), "no file: defaults, no warning");
-        let s = Settings { shadows: false, splits: 2, filter: "poisson16".into(), torch: true, ..Settings::default() };
+        let s = Settings {
+            shadows: false,
+            splits: 2,
+            filter: "poisson16".into(),
+            torch: true,
+            collision: true,
+            ..Settings::default()
+        };
         save(&path, &s).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(load(&path).0, s);
         let leftovers: Vec<_> = std::fs::read_dir(path.parent().unwrap_or(dir.path()))
@@ -152,6 +162,7 @@ mod tests {
         std::fs::write(&path, r#"{"splits": 9, "filter": "blur", "map_size": 1000}"#).unwrap_or_else(|e| panic!("{e}"));
         let (r, w) = load(&path);
         assert!(w.is_none() && r.splits == 4 && r.filter == "pcss" && r.map_size == 1024 && r.shadows);
+        assert!(!r.collision, "an older file without the field: collision off");
         std::fs::write(&path, "{not json").unwrap_or_else(|e| panic!("{e}"));
         let (r, w) = load(&path);
         assert!(r == Settings::default() && w.is_some_and(|w| w.contains("viewer.json")));

@@ -3,6 +3,7 @@
 
 use super::background::{Background, Poll};
 use super::clock::{find_event, now_jd_ut, Clock, Jump};
+use super::collide::{BvhWalls, Walls};
 use super::lit::{self, LitQuery, LitState, LitTarget};
 use super::pick;
 use super::scenes::{Loaded, SceneLoader};
@@ -332,6 +333,10 @@ impl Viewer {
                 self.window.set_fullscreen((!full).then_some(winit::window::Fullscreen::Borderless(None)));
             }
             Action::ToggleFly => self.toggle_fly(),
+            Action::ToggleCollision => {
+                self.settings.collision ^= true;
+                self.ui.say(if self.settings.collision { "walls stop you" } else { "walking through walls" });
+            }
             Action::SetTime(s) => match instant_at(&s, &self.obs, &self.model) {
                 Ok(jd) => {
                     self.clock.set(jd);
@@ -518,7 +523,11 @@ impl Viewer {
         self.last_frame = now;
         self.frame_ms = if self.frame_ms == 0.0 { dt * 1e3 } else { 0.9 * self.frame_ms + 0.1 * dt * 1e3 };
         let (held, mut w) = (self.held, self.walker);
-        w.step(&held, dt, self.ground());
+        let walls = match (&self.geometry, self.settings.collision) {
+            (Some(g), true) => Some(BvhWalls { bvh: g.occluder().bvh(), mesh: &self.sc.mesh }),
+            _ => None,
+        };
+        w.step_colliding(&held, dt, self.ground(), walls.as_ref().map(|w| w as &dyn Walls));
         self.walker = w;
         self.clock.tick(dt);
         if self.clock.jd_ut != self.sky.jd_ut {

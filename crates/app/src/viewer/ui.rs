@@ -21,6 +21,8 @@ pub enum Action {
     ToggleFullscreen,
     /// F: fly or walk.
     ToggleFly,
+    /// C: walls stop the walker, or not.
+    ToggleCollision,
     /// Set the time from a typed string (CONVENTIONS.md formats).
     SetTime(String),
     /// Jump to the previous (false) or next (true) event.
@@ -155,6 +157,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Page Up / Page Down", "eye height (flying: climb / descend)"),
     ("Shift / Alt / both", "move ×10 / ×5 / ×50"),
     ("F", "fly (leave the ground) / walk"),
+    ("C", "walls stop you (collision) on / off"),
     ("J / K / L", "time slower (into reverse) / real time or stop / faster"),
     ("7 / 8", "stop time / now"),
     ("- / =   [ / ]", "one day back / on, one week back / on"),
@@ -430,6 +433,7 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
         ui.add(egui::Slider::new(&mut s.torch_brightness, 0.0..=2.0).text("strength"));
         ui.add(egui::Slider::new(&mut s.torch_range, 0.5..=50.0).logarithmic(true).text("range, m"));
     });
+    ui.checkbox(&mut s.collision, "walls stop you (C)");
     ui.checkbox(&mut s.vsync, "vsync");
     ui.checkbox(&mut s.debug_overlay, "debug overlay (F3)");
     if ui.button("Reset to defaults").clicked() {

@@ -5,6 +5,7 @@
 //! Frames: world (x east, y north, z up, metres); angles in degrees (azimuth from north through
 //! east, altitude above the horizon, FOV across the window width).
 
+use super::collide;
 use glam::DVec3;
 use render::camera::Camera;
 
@@ -104,9 +105,24 @@ impl Walker {
         self.eye.z - ground(self.eye.x, self.eye.y)
     }
 
-    /// Advances by `dt_s` seconds (clamped to 0 … [`MAX_STEP_S`]) with the keys `held`; the
-    /// motion is speed × time, so it does not depend on the frame rate.
+    /// [`Walker::step_colliding`] without walls (the tests' walker).
+    #[cfg(test)]
     pub fn step(&mut self, held: &Held, dt_s: f64, ground: impl Fn(f64, f64) -> f64) {
+        self.step_colliding(held, dt_s, ground, None);
+    }
+
+    /// Advances by `dt_s` seconds (clamped to 0 … [`MAX_STEP_S`]) with the keys `held`; the
+    /// motion is speed × time, so it does not depend on the frame rate. `walls`, when given,
+    /// stop the eye before them and let it slide along them ([`collide::allowed_motion`]):
+    /// walking, the horizontal motion is checked at eye and knee height; flying, the whole
+    /// motion, climbing included.
+    pub fn step_colliding(
+        &mut self,
+        held: &Held,
+        dt_s: f64,
+        ground: impl Fn(f64, f64) -> f64,
+        walls: Option<&dyn collide::Walls>,
+    ) {
         let dt = if dt_s.is_finite() { dt_s.clamp(0.0, MAX_STEP_S) } else { 0.0 };
         let k = speed_factor(held.shift, held.alt);
         let axis = |plus: bool, minus: bool| (plus as i8 - minus as i8) as f64;
@@ -119,10 +135,16 @@ impl Walker {
         if d.length_squared() > 1.0 {
             d = d.normalize();
         }
-        self.eye += d * WALK_SPEED * k * dt;
+        let mut motion = d * WALK_SPEED * k * dt;
         if self.fly {
-            self.eye.z += climb * CLIMB_SPEED * k * dt;
-        } else {
+            motion.z += climb * CLIMB_SPEED * k * dt;
+        }
+        if let Some(w) = walls {
+            let knee = (!self.fly).then(|| (self.eye_height - collide::KNEE_HEIGHT).max(0.0));
+            motion = collide::allowed_motion(w, self.eye, motion, knee);
+        }
+        self.eye += motion;
+        if !self.fly {
             self.eye_height = (self.eye_height + climb * CLIMB_SPEED * k * dt).max(MIN_EYE_HEIGHT);
         }
         self.settle(&ground);
