@@ -38,6 +38,8 @@ pub struct Settings {
     pub debug_overlay: bool,
     /// Walls stop the walker (the scene's shadow-casting surfaces, by ray casting).
     pub collision: bool,
+    /// Multisample anti-aliasing: samples per pixel, 1 (off) or 4.
+    pub msaa: u32,
 }
 
 impl Default for Settings {
@@ -55,6 +57,7 @@ impl Default for Settings {
             vsync: true,
             debug_overlay: false,
             collision: false,
+            msaa: 1,
         }
     }
 }
@@ -64,6 +67,9 @@ impl Settings {
     pub fn sanitized(mut self) -> Settings {
         let d = Settings::default();
         self.splits = self.splits.clamp(1, 4);
+        if self.msaa != 4 {
+            self.msaa = 1;
+        }
         self.map_size = self.map_size.clamp(256, 8192).next_power_of_two().min(8192);
         if !ShadowFilter::ALL.iter().any(|(n, _)| *n == self.filter) {
             self.filter = d.filter;
@@ -159,10 +165,12 @@ mod tests {
             .collect();
         assert!(leftovers.is_empty(), "no temporary file is left");
         // Missing fields take defaults, bad values are repaired, garbage warns.
-        std::fs::write(&path, r#"{"splits": 9, "filter": "blur", "map_size": 1000}"#).unwrap_or_else(|e| panic!("{e}"));
+        std::fs::write(&path, r#"{"splits": 9, "filter": "blur", "map_size": 1000, "msaa": 3}"#)
+            .unwrap_or_else(|e| panic!("{e}"));
         let (r, w) = load(&path);
         assert!(w.is_none() && r.splits == 4 && r.filter == "pcss" && r.map_size == 1024 && r.shadows);
         assert!(!r.collision, "an older file without the field: collision off");
+        assert_eq!(r.msaa, 1, "3 samples: off");
         std::fs::write(&path, "{not json").unwrap_or_else(|e| panic!("{e}"));
         let (r, w) = load(&path);
         assert!(r == Settings::default() && w.is_some_and(|w| w.contains("viewer.json")));

@@ -49,6 +49,8 @@ pub struct Viewer {
     pub user_views: UserViews,
     gs: GpuScene,
     renderer: Renderer,
+    /// The samples per pixel `renderer` was built for.
+    renderer_samples: u32,
     shot_renderer: Option<Renderer>,
     obs: Observer,
     model: ModelArgs,
@@ -120,7 +122,8 @@ impl Viewer {
         for t in &gs.downscaled {
             eprintln!("warning: {t}: larger than the device allows; scaled down");
         }
-        let renderer = Renderer::with_format(&gpu, &gs, 1, surface.config.format);
+        let renderer_samples = msaa_samples(&gpu, surface.config.format, settings.msaa);
+        let renderer = Renderer::with_format(&gpu, &gs, renderer_samples, surface.config.format);
         let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
         let [fx, fy, fz] = sc.start.feet_world;
         let walker = Walker::new(DVec3::new(fx, fy, fz), sc.start.eye_height, sc.start.az_alt_fov, ground);
@@ -151,6 +154,7 @@ impl Viewer {
             surface,
             gs,
             renderer,
+            renderer_samples,
             shot_renderer: None,
             obs: init.obs,
             walker,
@@ -181,6 +185,21 @@ impl Viewer {
     /// The ground height (world z, metres) at world (x, y).
     fn ground(&self) -> impl Fn(f64, f64) -> f64 + '_ {
         |x, y| self.sc.heightmap.height(x as f32, y as f32) as f64
+    }
+
+    /// Rebuilds the renderer when the MSAA setting changed (once: an unsupported count falls
+    /// back to 1 and the setting says so).
+    fn follow_msaa(&mut self) {
+        let want = msaa_samples(&self.gpu, self.surface.config.format, self.settings.msaa);
+        if want != self.settings.msaa {
+            self.ui.say(format!("{}× MSAA is not supported here", self.settings.msaa));
+            self.settings.msaa = want;
+        }
+        if want != self.renderer_samples {
+            self.renderer = Renderer::with_format(&self.gpu, &self.gs, want, self.surface.config.format);
+            self.renderer_samples = want;
+            self.shot_renderer = None;
+        }
     }
 
     /// Takes in what the background jobs finished.
@@ -220,7 +239,7 @@ impl Viewer {
         for t in &self.gs.downscaled {
             eprintln!("warning: {t}: larger than the device allows; scaled down");
         }
-        self.renderer = Renderer::with_format(&self.gpu, &self.gs, 1, self.surface.config.format);
+        self.renderer = Renderer::with_format(&self.gpu, &self.gs, self.renderer_samples, self.surface.config.format);
         self.shot_renderer = None;
         let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
         let [fx, fy, fz] = sc.start.feet_world;
@@ -535,6 +554,7 @@ impl Viewer {
             self.gs.set_time(&self.gpu, &self.sc, self.clock.jd_ut);
         }
         self.surface.set_vsync(&self.gpu, self.settings.vsync);
+        self.follow_msaa();
         self.poll_jobs();
 
         // Panels.
@@ -611,7 +631,7 @@ impl Viewer {
     pub fn screenshot(&mut self) -> Result<PathBuf> {
         let fs = self.frame_settings();
         if self.shot_renderer.is_none() {
-            self.shot_renderer = Some(Renderer::new(&self.gpu, &self.gs, 1));
+            self.shot_renderer = Some(Renderer::new(&self.gpu, &self.gs, self.renderer_samples));
         }
         let r = self.shot_renderer.as_mut().ok_or_else(|| anyhow!("no renderer"))?;
         let f = r.render(&self.gpu, &self.gs, &self.sc, &fs)?;
@@ -627,7 +647,7 @@ impl Viewer {
             cam_desc: if self.walker.fly { "viewer (flying)" } else { "viewer (walking)" },
             camera: &fs.camera,
             options: options_text(
-                (fs.width, fs.height, 1),
+                (fs.width, fs.height, self.renderer_samples),
                 &self.look(),
                 &fs.shadows,
                 light_diameter(&self.sky),
@@ -649,6 +669,17 @@ impl Viewer {
     /// Seconds since the command started.
     pub fn uptime_s(&self) -> f64 {
         self.started.elapsed().as_secs_f64()
+    }
+}
+
+/// `asked` samples per pixel (1 or 4) if the adapter can render the colour `format` and the
+/// depth buffer with that many, else 1.
+fn msaa_samples(gpu: &Gpu, format: wgpu::TextureFormat, asked: u32) -> u32 {
+    let ok = |f: wgpu::TextureFormat| gpu.adapter.get_texture_format_features(f).flags.sample_count_supported(asked);
+    if asked > 1 && ok(format) && ok(render::main_pass::DEPTH) {
+        asked
+    } else {
+        1
     }
 }
 

@@ -433,6 +433,10 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
         ui.add(egui::Slider::new(&mut s.torch_brightness, 0.0..=2.0).text("strength"));
         ui.add(egui::Slider::new(&mut s.torch_range, 0.5..=50.0).logarithmic(true).text("range, m"));
     });
+    egui::ComboBox::from_label("anti-aliasing (MSAA)").selected_text(format!("{}×", s.msaa)).show_ui(ui, |ui| {
+        ui.selectable_value(&mut s.msaa, 1, "1× (off)");
+        ui.selectable_value(&mut s.msaa, 4, "4×");
+    });
     ui.checkbox(&mut s.collision, "walls stop you (C)");
     ui.checkbox(&mut s.vsync, "vsync");
     ui.checkbox(&mut s.debug_overlay, "debug overlay (F3)");
