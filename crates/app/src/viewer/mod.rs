@@ -2,11 +2,18 @@
 //! renderer of `crates/render` and egui panels; the camera ([`walk`]) and the clock ([`clock`])
 //! are pure logic, the event loop here turns keys and the mouse into their inputs.
 
+pub mod background;
 pub mod clock;
+pub mod collide;
+pub mod lit;
+pub mod lit_panel;
+pub mod pick;
+pub mod scenes;
 pub mod settings;
 mod state;
 pub mod surface;
 pub mod ui;
+pub mod user_views;
 pub mod walk;
 
 use crate::cmd::place::{instant_at, scene_observer, ModelArgs};
@@ -178,6 +185,8 @@ fn key_action(key: &Key, ctrl: bool) -> Option<Action> {
             ("s", true) => Action::Screenshot,
             (_, true) => return None,
             ("f", _) => Action::ToggleFly,
+            ("c", _) => Action::ToggleCollision,
+            ("i", _) => Action::TogglePickMode,
             ("j", _) => Action::Slower,
             ("k", _) => Action::RealTime,
             ("l", _) => Action::Faster,
@@ -265,6 +274,14 @@ impl ApplicationHandler for App {
                                 v.ui.viewpoints ^= true;
                                 None
                             }
+                            Key::Named(NamedKey::F7) => {
+                                v.ui.lit ^= true;
+                                None
+                            }
+                            Key::Named(NamedKey::F8) => {
+                                v.ui.scenes ^= true;
+                                v.ui.scenes.then_some(Action::RescanScenes)
+                            }
                             Key::Character(c) if c.as_str() == "," || c.as_str() == "." => {
                                 Some(Action::Jump(v.last_jump, c.as_str() == "."))
                             }
@@ -288,7 +305,12 @@ impl ApplicationHandler for App {
                 self.cursor = Some(p);
             }
             WindowEvent::MouseInput { state, button: MouseButton::Left, .. } => {
-                self.drag = *state == ElementState::Pressed && !response.consumed;
+                let press = *state == ElementState::Pressed && !response.consumed;
+                let picking = v.lit.pick_mode || self.modifiers.control_key();
+                self.drag = press && !picking;
+                if let (true, true, Some((x, y))) = (press, picking, self.cursor) {
+                    action = Some(Action::Pick(x, y));
+                }
             }
             WindowEvent::MouseWheel { delta, .. } if !response.consumed => {
                 let lines = match delta {

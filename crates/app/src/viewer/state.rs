@@ -1,14 +1,21 @@
 //! The open viewer: the GPU and its surface, the scene, the walker, the clock and the panels;
 //! one frame (walk, tick, sky, panels, scene pass, egui pass, present) and the screenshot.
 
+use super::background::{Background, Poll};
 use super::clock::{find_event, now_jd_ut, Clock, Jump};
+use super::collide::{BvhWalls, Walls};
+use super::lit::{self, LitQuery, LitState, LitTarget};
+use super::pick;
+use super::scenes::{Loaded, SceneLoader};
 use super::settings::{self, Settings};
 use super::surface::{Acquired, WindowSurface};
 use super::ui::{self, Action, Status, UiState};
+use super::user_views::UserViews;
 use super::walk::{Held, Walker};
 use crate::cmd::output::write_png;
 use crate::cmd::place::{instant_at, ModelArgs};
 use crate::frame::{frame_settings, light_az_alt_deg, light_diameter, options_text, png_text, Look, Metadata};
+use analysis::Geometry;
 use anyhow::{anyhow, Context, Result};
 use astro::events::EventOptions;
 use astro::sky::{sky_at, Sky, SkyOptions};
@@ -30,9 +37,20 @@ pub struct Viewer {
     instance: wgpu::Instance,
     gpu: Gpu,
     surface: WindowSurface,
-    sc: Scene,
+    sc: Arc<Scene>,
+    /// The scene's ray caster (its shadow casters' BVH), once built in the background.
+    geometry: Option<Arc<Geometry>>,
+    geometry_job: Option<Background<Geometry>>,
+    /// "When is this lit?".
+    pub lit: LitState,
+    /// The scenes panel's list and load.
+    pub scenes: SceneLoader,
+    /// The user's viewpoints of the scene.
+    pub user_views: UserViews,
     gs: GpuScene,
     renderer: Renderer,
+    /// The samples per pixel `renderer` was built for.
+    renderer_samples: u32,
     shot_renderer: Option<Renderer>,
     obs: Observer,
     model: ModelArgs,
@@ -104,7 +122,8 @@ impl Viewer {
         for t in &gs.downscaled {
             eprintln!("warning: {t}: larger than the device allows; scaled down");
         }
-        let renderer = Renderer::with_format(&gpu, &gs, 1, surface.config.format);
+        let renderer_samples = msaa_samples(&gpu, surface.config.format, settings.msaa);
+        let renderer = Renderer::with_format(&gpu, &gs, renderer_samples, surface.config.format);
         let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
         let [fx, fy, fz] = sc.start.feet_world;
         let walker = Walker::new(DVec3::new(fx, fy, fz), sc.start.eye_height, sc.start.az_alt_fov, ground);
@@ -120,13 +139,22 @@ impl Viewer {
         );
         let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, surface.config.format, Default::default());
         let sky = sky_at(&init.obs, init.jd_ut, &sky_options(&init.model))?;
+        let sc = Arc::new(sc);
+        let user_views = user_views_of(&sc.id);
+        let geometry_job = geometry_job(&sc, init.jd_ut, &window);
         Ok(Viewer {
+            geometry: None,
+            geometry_job,
+            lit: LitState::default(),
+            scenes: SceneLoader::default(),
+            user_views,
             window,
             instance,
             gpu,
             surface,
             gs,
             renderer,
+            renderer_samples,
             shot_renderer: None,
             obs: init.obs,
             walker,
@@ -157,6 +185,117 @@ impl Viewer {
     /// The ground height (world z, metres) at world (x, y).
     fn ground(&self) -> impl Fn(f64, f64) -> f64 + '_ {
         |x, y| self.sc.heightmap.height(x as f32, y as f32) as f64
+    }
+
+    /// Rebuilds the renderer when the MSAA setting changed (once: an unsupported count falls
+    /// back to 1 and the setting says so).
+    fn follow_msaa(&mut self) {
+        let want = msaa_samples(&self.gpu, self.surface.config.format, self.settings.msaa);
+        if want != self.settings.msaa {
+            self.ui.say(format!("{}× MSAA is not supported here", self.settings.msaa));
+            self.settings.msaa = want;
+        }
+        if want != self.renderer_samples {
+            self.renderer = Renderer::with_format(&self.gpu, &self.gs, want, self.surface.config.format);
+            self.renderer_samples = want;
+            self.shot_renderer = None;
+        }
+    }
+
+    /// Takes in what the background jobs finished.
+    fn poll_jobs(&mut self) {
+        if let Some(j) = &self.geometry_job {
+            match j.poll() {
+                Poll::Pending => {}
+                Poll::Ready(g) => {
+                    eprintln!("ray caster built in {:.0} ms", j.elapsed_s() * 1e3);
+                    self.geometry = Some(Arc::new(g));
+                    self.geometry_job = None;
+                }
+                Poll::Lost => {
+                    self.ui.say("building the ray caster failed: picking is off");
+                    self.geometry_job = None;
+                }
+            }
+        }
+        if let Some(l) = self.scenes.poll() {
+            self.replace_scene(l);
+        }
+        self.lit.poll();
+        let day = lit::day_start(self.clock.jd_ut, lit::lmt_offset_days(&self.obs));
+        if self.lit.needs_day(day) {
+            self.compute_lit();
+        }
+    }
+
+    /// Shows a scene loaded in the background in place of the current one: uploads it, stands
+    /// at its start view and forgets the light panel's target; the clock is kept.
+    fn replace_scene(&mut self, l: Loaded) {
+        for w in l.scene.warnings.to_strings() {
+            eprintln!("warning: {w}");
+        }
+        let sc = Arc::new(l.scene);
+        self.gs = GpuScene::upload(&self.gpu, &sc, self.clock.jd_ut);
+        for t in &self.gs.downscaled {
+            eprintln!("warning: {t}: larger than the device allows; scaled down");
+        }
+        self.renderer = Renderer::with_format(&self.gpu, &self.gs, self.renderer_samples, self.surface.config.format);
+        self.shot_renderer = None;
+        let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
+        let [fx, fy, fz] = sc.start.feet_world;
+        self.walker = Walker::new(DVec3::new(fx, fy, fz), sc.start.eye_height, sc.start.az_alt_fov, ground);
+        self.obs = l.obs;
+        match sky_at(&self.obs, self.clock.jd_ut, &sky_options(&self.model)) {
+            Ok(sky) => self.sky = sky,
+            Err(e) => self.ui.say(format!("the sky of the new scene: {e:#}")),
+        }
+        self.geometry = Some(Arc::new(l.geometry));
+        self.geometry_job = None;
+        self.lit =
+            LitState { body: self.lit.body, span: self.lit.span, time_bar: self.lit.time_bar, ..LitState::default() };
+        self.window.set_title(&format!("scenery3d: {}", sc.info.name));
+        self.user_views = user_views_of(&sc.id);
+        let n = sc.warnings.to_strings().len();
+        self.ui.say(format!(
+            "{} loaded{}",
+            sc.info.name,
+            if n > 0 { format!(" with {n} warnings (see the terminal)") } else { String::new() }
+        ));
+        eprintln!("loaded {} ({})", sc.info.name, sc.path);
+        self.sc = sc;
+    }
+
+    /// Picks the surface under window pixel (`px`, `py`) as the light panel's target and
+    /// starts its analysis.
+    fn pick(&mut self, px: f64, py: f64) {
+        let Some(g) = &self.geometry else {
+            self.ui.say("the ray caster is still being built; try again in a moment");
+            return;
+        };
+        let (w, h) = self.surface.size();
+        let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
+        match pick::pick(&cam, px, py, w, h, g.occluder().bvh(), &self.sc.mesh) {
+            None => self.ui.say("nothing there to pick (the sky, or a surface that casts no shadow)"),
+            Some(p) => {
+                let grid = self.sc.info.grid_frame().world_to_grid(p.world);
+                self.lit.target = Some(LitTarget { picked: p, grid });
+                self.ui.lit = true;
+                self.compute_lit();
+            }
+        }
+    }
+
+    /// Starts the light analysis of the target from the local midnight of the clock's day.
+    fn compute_lit(&mut self) {
+        let (Some(target), Some(g)) = (self.lit.target, &self.geometry) else { return };
+        let q = LitQuery {
+            target,
+            body: self.lit.body,
+            from_jd_ut: lit::day_start(self.clock.jd_ut, lit::lmt_offset_days(&self.obs)),
+            days: lit::SPANS.get(self.lit.span).map_or(1.0, |s| s.1),
+        };
+        let m = lit::Model { atmosphere: self.model.atmosphere(), delta_t: self.model.delta_t() };
+        self.lit.start(q, g.clone(), self.obs, m, Some(self.window.clone()));
     }
 
     /// Whether the picture changes by itself: moving, or time running faster than real time.
@@ -213,6 +352,10 @@ impl Viewer {
                 self.window.set_fullscreen((!full).then_some(winit::window::Fullscreen::Borderless(None)));
             }
             Action::ToggleFly => self.toggle_fly(),
+            Action::ToggleCollision => {
+                self.settings.collision ^= true;
+                self.ui.say(if self.settings.collision { "walls stop you" } else { "walking through walls" });
+            }
             Action::SetTime(s) => match instant_at(&s, &self.obs, &self.model) {
                 Ok(jd) => {
                     self.clock.set(jd);
@@ -246,6 +389,36 @@ impl Viewer {
                 if let Some(label) = self.go_to_viewpoint(k) {
                     self.ui.say(format!("at viewpoint {label}"));
                 }
+            }
+            Action::TogglePickMode => {
+                self.lit.pick_mode ^= true;
+                self.ui.say(if self.lit.pick_mode {
+                    "pick mode: click a surface (I ends it)"
+                } else {
+                    "pick mode off: dragging turns the view"
+                });
+            }
+            Action::Pick(x, y) => self.pick(x, y),
+            Action::ComputeLit => self.compute_lit(),
+            Action::SetJd(jd) => {
+                self.clock.set(jd);
+                self.clock.stop();
+            }
+            Action::SaveView(label, with_time) => self.save_view(label, with_time),
+            Action::GoToUserView(k) => {
+                if let Some(label) = self.go_to_user_view(k) {
+                    self.ui.say(format!("at your viewpoint {label}"));
+                }
+            }
+            Action::DeleteUserView(k) => {
+                if let Err(e) = self.user_views.delete(k) {
+                    eprintln!("error: deleting a viewpoint: {e:#}");
+                    self.ui.say(format!("deleting failed: {e:#}"));
+                }
+            }
+            Action::RescanScenes => self.scenes.rescan(Some(self.window.clone())),
+            Action::LoadScene(name, path) => {
+                self.scenes.start(&name, &path, self.clock.jd_ut, Some(self.window.clone()))
             }
         }
         self.egui_repaint = true;
@@ -290,6 +463,25 @@ impl Viewer {
                 .iter()
                 .map(|v| (v.label.clone(), scene::text::html_to_text(&v.description)))
                 .collect(),
+            lmt_offset_days: lit::lmt_offset_days(&self.obs),
+            calendar: cal,
+            scene_id: self.sc.id.clone(),
+            user_views: self
+                .user_views
+                .views
+                .iter()
+                .map(|v| {
+                    let [e, n, h] = v.grid_position;
+                    let when = v.jd.map(|jd| format!("{}, ", format_utc(jd, cal))).unwrap_or_default();
+                    (v.label.clone(), format!("{when}E {e:.2} N {n:.2} H {h:.2} m, az {:.1}°", v.az_alt_fov[0]))
+                })
+                .collect(),
+            user_views_file: self.user_views.path.as_ref().map(|p| p.display().to_string()),
+            marker: self.lit.target.and_then(|t| {
+                let (w, h) = self.surface.size();
+                let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
+                pick::project(&cam, t.picked.world, w, h).map(|(x, y)| [x, y])
+            }),
         }
     }
 
@@ -302,6 +494,47 @@ impl Viewer {
         Some(vp.label.clone())
     }
 
+    /// Saves the current view (feet in grid coordinates, eye height, view, and the clock's
+    /// instant when `with_time`) among the user's viewpoints.
+    fn save_view(&mut self, label: String, with_time: bool) {
+        let w = &self.walker;
+        let feet = self.sc.info.grid_frame().world_to_grid(w.eye - DVec3::Z * w.eye_height);
+        let v = scene::viewpoints::Viewpoint {
+            label: label.clone(),
+            description: String::new(),
+            grid_position: feet.to_array(),
+            eye_height: w.eye_height,
+            az_alt_fov: [w.azimuth_deg, w.altitude_deg, w.fov_deg],
+            jd: with_time.then_some(self.clock.jd_ut),
+        };
+        match self.user_views.add(v) {
+            Ok(()) => self.ui.say(format!("saved the view {label}")),
+            Err(e) => {
+                eprintln!("error: saving a viewpoint: {e:#}");
+                self.ui.say(format!("saving failed: {e:#}"));
+            }
+        }
+    }
+
+    /// Stands at the user's viewpoint `k` exactly as saved: walking when its feet are on the
+    /// ground, else flying with the eye where it was; its date and time when it has one.
+    pub fn go_to_user_view(&mut self, k: usize) -> Option<String> {
+        let vp = self.user_views.views.get(k)?.clone();
+        let feet = self.sc.info.grid_frame().grid_to_world(DVec3::from_array(vp.grid_position));
+        let mut w = Walker::new(feet, vp.eye_height, vp.az_alt_fov, self.ground());
+        let ground_z = (self.ground())(feet.x, feet.y);
+        if (feet.z - ground_z).abs() > 0.05 {
+            w.fly = true;
+            w.eye = feet + DVec3::Z * w.eye_height;
+        }
+        self.walker = w;
+        if let Some(jd) = vp.jd {
+            self.clock.set(jd);
+            self.clock.stop();
+        }
+        Some(vp.label)
+    }
+
     /// Draws and presents one frame; false when the user asked to quit.
     pub fn frame(&mut self) -> Result<bool> {
         let now = Instant::now();
@@ -309,7 +542,11 @@ impl Viewer {
         self.last_frame = now;
         self.frame_ms = if self.frame_ms == 0.0 { dt * 1e3 } else { 0.9 * self.frame_ms + 0.1 * dt * 1e3 };
         let (held, mut w) = (self.held, self.walker);
-        w.step(&held, dt, self.ground());
+        let walls = match (&self.geometry, self.settings.collision) {
+            (Some(g), true) => Some(BvhWalls { bvh: g.occluder().bvh(), mesh: &self.sc.mesh }),
+            _ => None,
+        };
+        w.step_colliding(&held, dt, self.ground(), walls.as_ref().map(|w| w as &dyn Walls));
         self.walker = w;
         self.clock.tick(dt);
         if self.clock.jd_ut != self.sky.jd_ut {
@@ -317,13 +554,17 @@ impl Viewer {
             self.gs.set_time(&self.gpu, &self.sc, self.clock.jd_ut);
         }
         self.surface.set_vsync(&self.gpu, self.settings.vsync);
+        self.follow_msaa();
+        self.poll_jobs();
 
         // Panels.
         let status = self.status();
         let raw = self.egui_state.take_egui_input(&self.window);
         let mut actions = Vec::new();
         let (ui_state, settings) = (&mut self.ui, &mut self.settings);
-        let mut out = self.egui_ctx.run_ui(raw, |ui| ui::draw(ui, ui_state, settings, &status, &mut actions));
+        let mut panels = ui::Panels { lit: &mut self.lit, scenes: &self.scenes };
+        let mut out =
+            self.egui_ctx.run_ui(raw, |ui| ui::draw(ui, ui_state, settings, &mut panels, &status, &mut actions));
         self.egui_state.handle_platform_output(&self.window, out.platform_output);
         self.egui_repaint = out.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero());
         let jobs = self.egui_ctx.tessellate(out.shapes, out.pixels_per_point);
@@ -390,7 +631,7 @@ impl Viewer {
     pub fn screenshot(&mut self) -> Result<PathBuf> {
         let fs = self.frame_settings();
         if self.shot_renderer.is_none() {
-            self.shot_renderer = Some(Renderer::new(&self.gpu, &self.gs, 1));
+            self.shot_renderer = Some(Renderer::new(&self.gpu, &self.gs, self.renderer_samples));
         }
         let r = self.shot_renderer.as_mut().ok_or_else(|| anyhow!("no renderer"))?;
         let f = r.render(&self.gpu, &self.gs, &self.sc, &fs)?;
@@ -406,7 +647,7 @@ impl Viewer {
             cam_desc: if self.walker.fly { "viewer (flying)" } else { "viewer (walking)" },
             camera: &fs.camera,
             options: options_text(
-                (fs.width, fs.height, 1),
+                (fs.width, fs.height, self.renderer_samples),
                 &self.look(),
                 &fs.shadows,
                 light_diameter(&self.sky),
@@ -429,6 +670,35 @@ impl Viewer {
     pub fn uptime_s(&self) -> f64 {
         self.started.elapsed().as_secs_f64()
     }
+}
+
+/// `asked` samples per pixel (1 or 4) if the adapter can render the colour `format` and the
+/// depth buffer with that many, else 1.
+fn msaa_samples(gpu: &Gpu, format: wgpu::TextureFormat, asked: u32) -> u32 {
+    let ok = |f: wgpu::TextureFormat| gpu.adapter.get_texture_format_features(f).flags.sample_count_supported(asked);
+    if asked > 1 && ok(format) && ok(render::main_pass::DEPTH) {
+        asked
+    } else {
+        1
+    }
+}
+
+/// The user's viewpoints of scene `id`; problems go to the terminal.
+fn user_views_of(id: &str) -> UserViews {
+    let (u, warnings) = UserViews::for_scene(id);
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
+    u
+}
+
+/// Builds the ray caster of `sc` at `jd_ut` in the background (None, with a message, if no
+/// thread could be started).
+fn geometry_job(sc: &Arc<Scene>, jd_ut: f64, window: &Arc<Window>) -> Option<Background<Geometry>> {
+    let s = sc.clone();
+    Background::spawn("ray caster", Some(window.clone()), move || Geometry::from_scene(&s, jd_ut))
+        .map_err(|e| eprintln!("warning: {e:#}; picking is off"))
+        .ok()
 }
 
 /// The sky options of the model arguments.

@@ -3,6 +3,9 @@
 //! the event loop carries them out.
 
 use super::clock::Jump;
+use super::lit::LitState;
+use super::lit_panel;
+use super::scenes::{self, SceneLoader};
 use super::settings::Settings;
 use render::offscreen::FrameStats;
 use render::shadow::ShadowFilter;
@@ -18,6 +21,8 @@ pub enum Action {
     ToggleFullscreen,
     /// F: fly or walk.
     ToggleFly,
+    /// C: walls stop the walker, or not.
+    ToggleCollision,
     /// Set the time from a typed string (CONVENTIONS.md formats).
     SetTime(String),
     /// Jump to the previous (false) or next (true) event.
@@ -38,6 +43,26 @@ pub enum Action {
     ResetSettings,
     /// Go to the scene's viewpoint with this index (viewpoints.ini order).
     GoToViewpoint(usize),
+    /// I: switch the pick mode (a click picks a target instead of turning the view).
+    TogglePickMode,
+    /// Pick the surface under this window pixel (physical pixels from the top-left corner) as
+    /// the light panel's target.
+    Pick(f64, f64),
+    /// Start the light analysis of the picked target.
+    ComputeLit,
+    /// Set the clock to this Julian date (UT) and stop it.
+    SetJd(f64),
+    /// List the scenes of the search path again.
+    RescanScenes,
+    /// Load the scene (name, path or `builtin:ID`) in the background.
+    LoadScene(String, String),
+    /// Save the current view under this label among the user's viewpoints, with the clock's
+    /// date and time when the flag is set.
+    SaveView(String, bool),
+    /// Go to the user's viewpoint with this index.
+    GoToUserView(usize),
+    /// Delete the user's viewpoint with this index.
+    DeleteUserView(usize),
 }
 
 /// Which panels are open and what is being typed.
@@ -51,6 +76,14 @@ pub struct UiState {
     pub settings: bool,
     /// F6.
     pub viewpoints: bool,
+    /// F7: "When is this lit?".
+    pub lit: bool,
+    /// F8: the scenes.
+    pub scenes: bool,
+    /// The label of the view to save (F6).
+    pub view_label: String,
+    /// Save the view with the clock's date and time.
+    pub view_with_time: bool,
     /// The time being typed.
     pub time_entry: String,
     /// Why the last typed time was refused.
@@ -94,6 +127,26 @@ pub struct Status {
     pub frame_ms: f64,
     /// The scene's viewpoints (viewpoints.ini): label and description as text.
     pub viewpoints: Vec<(String, String)>,
+    /// The local-mean-time offset of the scene, days (longitude / 360°).
+    pub lmt_offset_days: f64,
+    /// The calendar of the time strings.
+    pub calendar: astro::calendar::Calendar,
+    /// Where the light panel's target is drawn, window physical pixels, if it is in view.
+    pub marker: Option<[f64; 2]>,
+    /// The id of the scene shown.
+    pub scene_id: String,
+    /// The user's viewpoints of the scene: label and a line about it (date, position).
+    pub user_views: Vec<(String, String)>,
+    /// Where the user's viewpoints are kept, if anywhere.
+    pub user_views_file: Option<String>,
+}
+
+/// The state of the panels that is not the render settings: edited in place (choices) or read.
+pub struct Panels<'a> {
+    /// "When is this lit?".
+    pub lit: &'a mut LitState,
+    /// The scenes list and the load under way.
+    pub scenes: &'a SceneLoader,
 }
 
 /// The keys, as the help panel lists them.
@@ -104,16 +157,21 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Page Up / Page Down", "eye height (flying: climb / descend)"),
     ("Shift / Alt / both", "move ×10 / ×5 / ×50"),
     ("F", "fly (leave the ground) / walk"),
+    ("C", "walls stop you (collision) on / off"),
     ("J / K / L", "time slower (into reverse) / real time or stop / faster"),
     ("7 / 8", "stop time / now"),
     ("- / =   [ / ]", "one day back / on, one week back / on"),
     (", / .", "previous / next event of the kind last jumped to (first: sunrise)"),
     ("T", "torch on / off"),
+    ("I", "pick mode: a click picks the point for \"When is this lit?\""),
+    ("Ctrl+click", "pick the point under the pointer (any mode)"),
     ("F1", "this help"),
     ("F3", "debug overlay"),
     ("F4", "render settings"),
     ("F5", "date and time"),
-    ("F6", "the scene's viewpoints"),
+    ("F6", "viewpoints: the scene's and your own (save, go to, delete)"),
+    ("F7", "When is this lit? (the picked point's lit intervals, time bar)"),
+    ("F8", "scenes: choose one to load"),
     ("F11", "fullscreen"),
     ("F12 or Ctrl+S", "screenshot (PNG in $XDG_PICTURES_DIR, else the current folder)"),
     ("Escape or Ctrl+Q", "quit"),
@@ -121,9 +179,43 @@ pub const KEYS: &[(&str, &str)] = &[
 
 /// Draws every panel into `ui` and adds what the user asked for to `actions`; the render
 /// settings are edited in place.
-pub fn draw(ui: &mut egui::Ui, st: &mut UiState, s: &mut Settings, status: &Status, actions: &mut Vec<Action>) {
+pub fn draw(
+    ui: &mut egui::Ui,
+    st: &mut UiState,
+    s: &mut Settings,
+    p: &mut Panels,
+    status: &Status,
+    actions: &mut Vec<Action>,
+) {
+    let lit = &mut *p.lit;
     status_line(ui, st, status);
+    if lit.time_bar {
+        lit_panel::time_bar(ui, lit, status, actions);
+    }
     let ctx = ui.ctx().clone();
+    lit_panel::marker(&ctx, status.marker, lit.current().and_then(|r| super::lit::lit_at(r, status.jd_ut)));
+    if st.lit {
+        let mut open = true;
+        egui::Window::new("When is this lit?")
+            .open(&mut open)
+            .default_pos([700.0, 10.0])
+            .resizable(false)
+            .show(&ctx, |ui| lit_panel::lit_panel(ui, lit, status, actions));
+        st.lit &= open;
+    }
+    if st.scenes {
+        let mut open = true;
+        let mut choose = None;
+        egui::Window::new("Scenes").open(&mut open).default_pos([700.0, 330.0]).default_width(360.0).show(&ctx, |ui| {
+            if scenes::scenes_panel(ui, p.scenes, &status.scene_id, &mut choose) {
+                actions.push(Action::RescanScenes);
+            }
+        });
+        if let Some((name, path)) = choose {
+            actions.push(Action::LoadScene(name, path));
+        }
+        st.scenes &= open;
+    }
     if st.time {
         let mut open = true;
         egui::Window::new("Date and time")
@@ -145,6 +237,7 @@ pub fn draw(ui: &mut egui::Ui, st: &mut UiState, s: &mut Settings, status: &Stat
     if st.viewpoints {
         let mut open = true;
         egui::Window::new("Viewpoints").open(&mut open).default_pos([380.0, 330.0]).resizable(false).show(&ctx, |ui| {
+            ui.strong("The scene's");
             if status.viewpoints.is_empty() {
                 ui.label("This scene has no viewpoints.ini.");
             }
@@ -153,6 +246,8 @@ pub fn draw(ui: &mut egui::Ui, st: &mut UiState, s: &mut Settings, status: &Stat
                     actions.push(Action::GoToViewpoint(k));
                 }
             }
+            ui.separator();
+            user_views_panel(ui, st, status, actions);
         });
         st.viewpoints &= open;
     }
@@ -189,6 +284,41 @@ pub fn draw(ui: &mut egui::Ui, st: &mut UiState, s: &mut Settings, status: &Stat
                 });
             },
         );
+    }
+}
+
+fn user_views_panel(ui: &mut egui::Ui, st: &mut UiState, status: &Status, actions: &mut Vec<Action>) {
+    ui.strong("Yours");
+    if status.user_views.is_empty() {
+        ui.label("None saved yet.");
+    }
+    for (k, (label, about)) in status.user_views.iter().enumerate() {
+        ui.horizontal(|ui| {
+            if ui.button(label.as_str()).on_hover_text(about.as_str()).clicked() {
+                actions.push(Action::GoToUserView(k));
+            }
+            if ui.small_button("delete").on_hover_text("remove it from your viewpoints").clicked() {
+                actions.push(Action::DeleteUserView(k));
+            }
+        });
+    }
+    ui.horizontal(|ui| {
+        ui.add(egui::TextEdit::singleline(&mut st.view_label).hint_text("name of this view").desired_width(160.0));
+        ui.checkbox(&mut st.view_with_time, "with date and time");
+    });
+    let save = ui.add_enabled(status.user_views_file.is_some(), egui::Button::new("Save the current view"));
+    let save = match &status.user_views_file {
+        Some(f) => save.on_hover_text(format!("into {f}")),
+        None => save.on_disabled_hover_text("no data folder: set XDG_DATA_HOME or HOME"),
+    };
+    if save.clicked() {
+        let label = if st.view_label.trim().is_empty() {
+            format!("View {}", status.user_views.len() + 1)
+        } else {
+            st.view_label.trim().to_string()
+        };
+        actions.push(Action::SaveView(label, st.view_with_time));
+        st.view_label.clear();
     }
 }
 
@@ -303,6 +433,11 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
         ui.add(egui::Slider::new(&mut s.torch_brightness, 0.0..=2.0).text("strength"));
         ui.add(egui::Slider::new(&mut s.torch_range, 0.5..=50.0).logarithmic(true).text("range, m"));
     });
+    egui::ComboBox::from_label("anti-aliasing (MSAA)").selected_text(format!("{}×", s.msaa)).show_ui(ui, |ui| {
+        ui.selectable_value(&mut s.msaa, 1, "1× (off)");
+        ui.selectable_value(&mut s.msaa, 4, "4×");
+    });
+    ui.checkbox(&mut s.collision, "walls stop you (C)");
     ui.checkbox(&mut s.vsync, "vsync");
     ui.checkbox(&mut s.debug_overlay, "debug overlay (F3)");
     if ui.button("Reset to defaults").clicked() {
