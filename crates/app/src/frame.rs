@@ -106,11 +106,6 @@ impl SkyMode {
     pub fn from_name(name: &str) -> Option<SkyMode> {
         Self::ALL.iter().find(|(n, _)| *n == name).map(|(_, m)| *m)
     }
-
-    /// The command-line name.
-    pub fn name(self) -> &'static str {
-        Self::ALL.iter().find(|(_, m)| *m == self).map_or("atmosphere", |(n, _)| n)
-    }
 }
 
 /// A frame's settings with its sky.
@@ -122,6 +117,8 @@ pub struct LitFrame {
     pub sky: Option<SkyFrame>,
     /// What the options line of the PNG says about the sky and the light.
     pub description: String,
+    /// The body whose direct light casts the shadows.
+    pub source: LightSource,
 }
 
 /// The settings and the sky of a `width`×`height` frame from `camera` under `sky`, with the
@@ -137,9 +134,12 @@ pub fn lit_frame(
 ) -> LitFrame {
     let base = frame_settings(sky, camera, size, look, shadows);
     match mode {
-        SkyMode::Stellarium => {
-            LitFrame { settings: base, sky: None, description: "sky stellarium (Stellarium's light model)".into() }
-        }
+        SkyMode::Stellarium => LitFrame {
+            settings: base,
+            sky: None,
+            description: "sky stellarium (Stellarium's light model)".into(),
+            source: sky.light.source,
+        },
         SkyMode::Atmosphere => {
             let c = compose(sky, refraction, true);
             LitFrame {
@@ -152,6 +152,7 @@ pub fn lit_frame(
                     c.sky.points.len()
                 ),
                 sky: Some(c.sky),
+                source: c.source,
             }
         }
     }

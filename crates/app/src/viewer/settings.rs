@@ -40,6 +40,9 @@ pub struct Settings {
     pub collision: bool,
     /// Multisample anti-aliasing: samples per pixel, 1 (off) or 4.
     pub msaa: u32,
+    /// The sky and light by `--sky` name: `atmosphere` (physically based, tone-mapped) or
+    /// `stellarium` (Stellarium's light model over a plain background).
+    pub sky: String,
 }
 
 impl Default for Settings {
@@ -58,6 +61,7 @@ impl Default for Settings {
             debug_overlay: false,
             collision: false,
             msaa: 1,
+            sky: "atmosphere".into(),
         }
     }
 }
@@ -71,6 +75,9 @@ impl Settings {
             self.msaa = 1;
         }
         self.map_size = self.map_size.clamp(256, 8192).next_power_of_two().min(8192);
+        if crate::frame::SkyMode::from_name(&self.sky).is_none() {
+            self.sky = d.sky.clone();
+        }
         if !ShadowFilter::ALL.iter().any(|(n, _)| *n == self.filter) {
             self.filter = d.filter;
         }

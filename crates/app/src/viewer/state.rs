@@ -14,7 +14,10 @@ use super::user_views::UserViews;
 use super::walk::{Held, Walker};
 use crate::cmd::output::write_png;
 use crate::cmd::place::{instant_at, ModelArgs};
-use crate::frame::{frame_settings, light_az_alt_deg, light_diameter, options_text, png_text, Look, Metadata};
+use crate::frame::{
+    frame_settings, light_az_alt_deg, light_diameter, lit_frame, options_text, png_text, LitFrame, Look, Metadata,
+    SkyMode,
+};
 use analysis::Geometry;
 use anyhow::{anyhow, Context, Result};
 use astro::events::EventOptions;
@@ -30,6 +33,9 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 use winit::window::Window;
+
+/// Seconds of sky time after which the viewer composes its sky again (the Sun moves 0.02°).
+pub const RECOMPOSE_S: f64 = 5.0;
 
 /// Everything the open window holds.
 pub struct Viewer {
@@ -74,6 +80,9 @@ pub struct Viewer {
     /// The panels.
     pub ui: UiState,
     sky: Sky,
+    /// The composed sky and light of the shown instant (recomposed when the clock has moved
+    /// [`RECOMPOSE_S`] or the sky mode changed).
+    lit_sky: Option<(f64, SkyMode, LitFrame)>,
     stats: FrameStats,
     last_frame: Instant,
     frame_ms: f64,
@@ -170,6 +179,7 @@ impl Viewer {
             textures: egui::TexturesDelta::default(),
             ui: UiState { time_entry: format_utc(init.jd_ut, init.model.calendar()), ..UiState::default() },
             sky,
+            lit_sky: None,
             stats: FrameStats::default(),
             last_frame: Instant::now(),
             frame_ms: 0.0,
@@ -434,22 +444,62 @@ impl Viewer {
         }
     }
 
+    /// The sky mode of the settings.
+    fn sky_mode(&self) -> SkyMode {
+        SkyMode::from_name(&self.settings.sky).unwrap_or_default()
+    }
+
+    /// Recomposes the sky when the clock has moved [`RECOMPOSE_S`] from the composed instant or
+    /// the mode changed (the star places and the atmosphere's tables take tens of ms).
+    fn follow_sky(&mut self) {
+        let mode = self.sky_mode();
+        let stale = match &self.lit_sky {
+            Some((jd, m, _)) => *m != mode || ((self.sky.jd_ut - jd) * 86_400.0).abs() >= RECOMPOSE_S,
+            None => true,
+        };
+        if stale {
+            let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
+            let shadows = self.settings.shadow_settings(&self.sc);
+            let lit =
+                lit_frame(&self.sky, &self.model.atmosphere(), cam, self.surface.size(), &self.look(), shadows, mode);
+            self.lit_sky = Some((self.sky.jd_ut, mode, lit));
+        }
+    }
+
     fn frame_settings(&self) -> FrameSettings {
         let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
-        frame_settings(&self.sky, cam, self.surface.size(), &self.look(), self.settings.shadow_settings(&self.sc))
+        let base =
+            frame_settings(&self.sky, cam, self.surface.size(), &self.look(), self.settings.shadow_settings(&self.sc));
+        match &self.lit_sky {
+            Some((_, _, lit)) => FrameSettings {
+                light: lit.settings.light,
+                background: lit.settings.background,
+                sky: lit.settings.sky,
+                tone_map: lit.settings.tone_map,
+                ..base
+            },
+            None => base,
+        }
     }
 
     fn status(&self) -> Status {
         let cal = self.model.calendar();
         let grid = self.sc.info.grid_frame().world_to_grid(self.walker.eye);
-        let (laz, lalt) = light_az_alt_deg(&self.sky.light);
+        let (mut laz, mut lalt) = light_az_alt_deg(&self.sky.light);
+        let mut source = self.sky.light.source.name().to_string();
+        if let Some((_, _, lit)) = &self.lit_sky {
+            let d = lit.settings.light.direction.map(f64::from);
+            laz = d[0].atan2(d[1]).to_degrees().rem_euclid(360.0);
+            lalt = d[2].clamp(-1.0, 1.0).asin().to_degrees();
+            source = lit.source.name().to_string();
+        }
         let lon = self.obs.lon.to_degrees();
         Status {
             grid: grid.to_array(),
             eye_height: self.walker.height_above_ground(self.ground()),
             fly: self.walker.fly,
             view: [self.walker.azimuth_deg, self.walker.altitude_deg, self.walker.fov_deg],
-            light: (self.sky.light.source.name().to_string(), laz, lalt),
+            light: (source, laz, lalt),
             delta_t: (self.sky.delta_t.seconds, self.sky.delta_t.sigma_s),
             utc: format_utc(self.clock.jd_ut, cal),
             lmst: format_utc(self.clock.jd_ut + lon / 360.0, cal).replace('Z', " LMST"),
@@ -581,7 +631,10 @@ impl Viewer {
             Acquired::Frame(t) => t,
             Acquired::Skip => return Ok(keep_going),
         };
+        self.follow_sky();
         let fs = self.frame_settings();
+        let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
+        self.renderer.set_sky(&self.gpu, sky_frame);
         self.stats = self.renderer.render_into(&self.gpu, &self.gs, &self.sc, &fs, &texture.texture)?;
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         let screen = egui_wgpu::ScreenDescriptor {
@@ -629,11 +682,14 @@ impl Viewer {
     /// Renders the scene (without the panels) at the window's size and writes it as PNG with
     /// `render`'s text chunks into `$XDG_PICTURES_DIR`, else the current folder.
     pub fn screenshot(&mut self) -> Result<PathBuf> {
+        self.follow_sky();
         let fs = self.frame_settings();
         if self.shot_renderer.is_none() {
             self.shot_renderer = Some(Renderer::new(&self.gpu, &self.gs, self.renderer_samples));
         }
+        let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
         let r = self.shot_renderer.as_mut().ok_or_else(|| anyhow!("no renderer"))?;
+        r.set_sky(&self.gpu, sky_frame);
         let f = r.render(&self.gpu, &self.gs, &self.sc, &fs)?;
         let refraction = if self.model.no_refraction {
             "off".to_string()
@@ -646,12 +702,16 @@ impl Viewer {
             calendar: self.model.calendar(),
             cam_desc: if self.walker.fly { "viewer (flying)" } else { "viewer (walking)" },
             camera: &fs.camera,
-            options: options_text(
-                (fs.width, fs.height, self.renderer_samples),
-                &self.look(),
-                &fs.shadows,
-                light_diameter(&self.sky),
-                &refraction,
+            options: format!(
+                "{}, {}",
+                options_text(
+                    (fs.width, fs.height, self.renderer_samples),
+                    &self.look(),
+                    &fs.shadows,
+                    light_diameter(&self.sky),
+                    &refraction,
+                ),
+                self.lit_sky.as_ref().map_or("", |(_, _, l)| l.description.as_str())
             ),
             adapter: self.gpu.summary.to_string(),
         });

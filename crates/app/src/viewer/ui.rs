@@ -426,6 +426,10 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
                 }
             });
     });
+    let mut physical = s.sky == "atmosphere";
+    if ui.checkbox(&mut physical, "physical sky (atmosphere, stars; off: Stellarium's light model)").changed() {
+        s.sky = if physical { "atmosphere" } else { "stellarium" }.into();
+    }
     ui.checkbox(&mut s.normal_maps, "normal mapping");
     ui.checkbox(&mut s.parallax, "parallax mapping");
     ui.checkbox(&mut s.torch, "torch (T)");

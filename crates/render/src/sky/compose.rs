@@ -73,10 +73,14 @@ pub fn key_value(l_white: f64) -> f64 {
     0.9 * ((l_white.max(1e-9).log10() + 2.5) / 6.5).clamp(0.08, 1.0)
 }
 
-/// Exposure (display value per cd/m²) for a scene whose horizontal illuminance is `lux`.
-pub fn exposure_for(lux: f64) -> f64 {
+/// Exposure (display value per cd/m²) for a scene whose horizontal illuminance is `lux`, of
+/// which the fraction `direct` comes straight from the Sun, the Moon or Venus. A scene lit by
+/// the sky alone (dusk, dawn) is exposed one stop darker than [`key_value`] says, as a
+/// photographer exposes a scene whose sky is the brightest thing in it: otherwise the sky,
+/// whose mean radiance then equals the white diffuser's, would show as white.
+pub fn exposure_for(lux: f64, direct: f64) -> f64 {
     let l_white = lux.max(1e-6) / PI;
-    key_value(l_white) / l_white
+    key_value(l_white) * (0.5 + 0.5 * direct.clamp(0.0, 1.0)) / l_white
 }
 
 fn scale3(v: [f64; 3], s: f64) -> [f32; 3] {
@@ -153,7 +157,8 @@ pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
         + luminance(sky_sun)
         + luminance(sky_moon)
         + night_lux;
-    let exposure = exposure_for(horizontal_lux);
+    let direct_lux = horizontal(d_sun, sun) + horizontal(d_moon, moon) + horizontal(d_venus, venus);
+    let exposure = exposure_for(horizontal_lux, direct_lux / horizontal_lux.max(1e-12));
 
     // The light that casts shadows: the brightest direct light above the horizon.
     let candidates =
@@ -312,8 +317,8 @@ mod tests {
     #[test]
     fn exposure_darkens_the_night() {
         // A white diffuser: 0.9 at noon (100 klx), dimmer at full moonlight (0.25 lx).
-        let day = exposure_for(100_000.0) * 100_000.0 / PI;
-        let moon = exposure_for(0.25) * 0.25 / PI;
+        let day = exposure_for(100_000.0, 1.0) * 100_000.0 / PI;
+        let moon = exposure_for(0.25, 1.0) * 0.25 / PI;
         assert!((day - 0.9).abs() < 1e-9);
         assert!(moon < 0.3 && moon > 0.1, "{moon}");
     }
