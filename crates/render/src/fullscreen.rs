@@ -90,31 +90,37 @@ impl FullscreenPass {
             view_formats: &[],
         });
         let mut enc = d.create_command_encoder(&Default::default());
-        {
-            let view = target.create_view(&Default::default());
-            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("full-screen pass"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, bind_group, &[]);
-            pass.draw(0..3, 0..1);
-        }
+        self.record(&mut enc, bind_group, &target.create_view(&Default::default()));
         let copy = readback::copy(gpu, &mut enc, &target, 0, (w, h), 4);
         gpu.queue.submit([enc.finish()]);
         copy.read(gpu)
+    }
+
+    /// Draws the pass with `bind_group` into `view` (a texture of the pass's format, e.g. a
+    /// window's surface) and submits.
+    pub fn draw_into(&self, gpu: &Gpu, bind_group: &wgpu::BindGroup, view: &wgpu::TextureView) {
+        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        self.record(&mut enc, bind_group, view);
+        gpu.queue.submit([enc.finish()]);
+    }
+
+    fn record(&self, enc: &mut wgpu::CommandEncoder, bind_group: &wgpu::BindGroup, view: &wgpu::TextureView) {
+        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("full-screen pass"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.draw(0..3, 0..1);
     }
 }
 

@@ -106,7 +106,76 @@ pub fn face_size(projection: Projection, width: u32, fov_deg: f64, max: u32) -> 
     ((2.0 * per_radian).ceil() as u32).clamp(64, max.min(8192))
 }
 
+/// The six cube faces drawn from one eye (east, west, north, south, up, down), kept between
+/// frames: they do not depend on the view direction, so a viewer that only turns remaps them
+/// again without drawing the scene (Stellarium's lazy cube updates).
+pub struct CubeFaces {
+    /// Side of each face, pixels.
+    pub size: u32,
+    format: wgpu::TextureFormat,
+    views: Vec<wgpu::TextureView>,
+    /// tan of half the faces' FOV (a little over 1: two texels of margin).
+    tan_half: f64,
+    cams: [Camera; 6],
+}
+
 impl Renderer {
+    /// Draws the six faces of side `n` for `s` (its eye, light, sky and options; its view
+    /// direction and size do not matter) into `cube`, reusing its textures when the size and
+    /// format match.
+    pub fn render_faces(
+        &mut self,
+        gpu: &Gpu,
+        gs: &GpuScene,
+        scene: &Scene,
+        s: &FrameSettings,
+        n: u32,
+        cube: &mut Option<CubeFaces>,
+    ) -> Result<FrameStats, RenderError> {
+        let d = &gpu.device;
+        let max = d.limits().max_texture_dimension_2d;
+        let n = n.clamp(16, max);
+        // Two texels of margin on every side.
+        let t = 1.0 + 2.0 / n as f64;
+        let fov = 2.0 * t.atan().to_degrees();
+        let cams = face_cameras(&s.camera, fov);
+        let format = self.format();
+        if cube.as_ref().is_none_or(|c| c.size != n || c.format != format) {
+            let views = (0..6)
+                .map(|_| {
+                    d.create_texture(&wgpu::TextureDescriptor {
+                        label: Some("cube face"),
+                        size: wgpu::Extent3d { width: n, height: n, depth_or_array_layers: 1 },
+                        mip_level_count: 1,
+                        sample_count: 1,
+                        dimension: wgpu::TextureDimension::D2,
+                        format,
+                        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT,
+                        view_formats: &[],
+                    })
+                    .create_view(&Default::default())
+                })
+                .collect();
+            *cube = Some(CubeFaces { size: n, format, views, tan_half: t, cams });
+        }
+        let Some(c) = cube.as_mut() else { return Err(RenderError::Device("no cube faces".into())) };
+        c.cams = cams;
+        c.tan_half = t;
+        let mut stats = FrameStats::default();
+        for (cam, view) in cams.iter().zip(&c.views) {
+            let fs = FrameSettings { camera: *cam, width: n, height: n, aovs: false, ..*s };
+            let st = self.render_into_view(gpu, gs, scene, &fs, view)?;
+            stats.groups_drawn += st.groups_drawn;
+            stats.groups_culled += st.groups_culled;
+            stats.triangles += st.triangles;
+            stats.shadow.splits += st.shadow.splits;
+            stats.shadow.casters_drawn += st.shadow.casters_drawn;
+            stats.shadow.casters_culled += st.shadow.casters_culled;
+            stats.shadow.triangles += st.shadow.triangles;
+        }
+        Ok(stats)
+    }
+
     /// Draws `s` through `projection` (the camera's eye, view azimuth and altitude, FOV across
     /// the width where the projection uses one). Perspective is [`Renderer::render`]; the
     /// others go through six cube faces of `face` pixels (default [`face_size`]). AOVs are not
@@ -123,43 +192,70 @@ impl Renderer {
         if projection == Projection::Perspective {
             return self.render(gpu, gs, scene, s);
         }
-        let d = &gpu.device;
-        let max = d.limits().max_texture_dimension_2d;
+        let max = gpu.device.limits().max_texture_dimension_2d;
         if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
             return Err(RenderError::Size(format!("{}×{} (the device allows 1…{max} a side)", s.width, s.height)));
         }
-        let n = face.unwrap_or_else(|| face_size(projection, s.width, s.camera.fov_deg, max)).clamp(16, max);
-        // Two texels of margin on every side.
-        let t = 1.0 + 2.0 / n as f64;
-        let fov = 2.0 * t.atan().to_degrees();
-        let cams = face_cameras(&s.camera, fov);
-        let format = self.format();
-        let mut stats = FrameStats::default();
-        let mut faces = Vec::with_capacity(6);
-        for cam in &cams {
-            let face = d.create_texture(&wgpu::TextureDescriptor {
-                label: Some("cube face"),
-                size: wgpu::Extent3d { width: n, height: n, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT,
-                view_formats: &[],
-            });
-            let fs = FrameSettings { camera: *cam, width: n, height: n, aovs: false, ..*s };
-            let st = self.render_into(gpu, gs, scene, &fs, &face)?;
-            stats.groups_drawn += st.groups_drawn;
-            stats.groups_culled += st.groups_culled;
-            stats.triangles += st.triangles;
-            stats.shadow.splits += st.shadow.splits;
-            stats.shadow.casters_drawn += st.shadow.casters_drawn;
-            stats.shadow.casters_culled += st.shadow.casters_culled;
-            stats.shadow.triangles += st.shadow.triangles;
-            faces.push(face);
-        }
+        let n = face.unwrap_or_else(|| face_size(projection, s.width, s.camera.fov_deg, max));
+        let mut cube = None;
+        let stats = self.render_faces(gpu, gs, scene, s, n, &mut cube)?;
+        let Some(cube) = cube else { return Err(RenderError::Device("no cube faces".into())) };
+        let remapper = Remapper::new(gpu, self.format());
+        let bg = remapper.bind_group(gpu, &cube, s, projection);
+        let rgba = remapper.pass.draw(gpu, &bg, cube.format, (s.width, s.height))?;
+        Ok(Frame { image: Image { width: s.width, height: s.height, rgba }, aovs: None, stats, shadow_plan: None })
+    }
+}
+
+/// The remap pass: every output pixel from the faces, by the projection's formula.
+pub struct Remapper {
+    pass: FullscreenPass,
+    sampler: wgpu::Sampler,
+}
+
+impl Remapper {
+    /// Compiles the remap for targets of `format` (the faces' format).
+    pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Remapper {
+        let face = wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        };
+        let sampler_ty = wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering);
+        let pass = FullscreenPass::new(
+            gpu,
+            "projection",
+            include_str!("shaders/projection.wgsl"),
+            "fs_remap",
+            &[UNIFORM, sampler_ty, face, face, face, face, face, face],
+            format,
+        );
+        let sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("faces"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        Remapper { pass, sampler }
+    }
+
+    /// Remaps `cube` through `projection` for the camera and size of `s` into `target` (a
+    /// texture of the faces' format, e.g. a window's surface) and submits.
+    pub fn draw_into(
+        &self,
+        gpu: &Gpu,
+        cube: &CubeFaces,
+        s: &FrameSettings,
+        projection: Projection,
+        target: &wgpu::TextureView,
+    ) {
+        let bg = self.bind_group(gpu, cube, s, projection);
+        self.pass.draw_into(gpu, &bg, target);
+    }
+
+    fn bind_group(&self, gpu: &Gpu, cube: &CubeFaces, s: &FrameSettings, projection: Projection) -> wgpu::BindGroup {
         let (r, u, f) = s.camera.basis();
-        let bases = cams.map(|c| c.basis());
+        let bases = cube.cams.map(|c| c.basis());
         let bg = s.background.map(|c| c.max(0.0));
         let uniform = RemapUniform {
             face_right: bases.map(|b| v4(b.0)),
@@ -174,60 +270,27 @@ impl Renderer {
                 s.camera.azimuth_deg.to_radians() as f32,
                 s.camera.altitude_deg.clamp(-89.0, 89.0).to_radians() as f32,
             ],
-            size: [s.width as f32, s.height as f32, t as f32, 0.0],
+            size: [s.width as f32, s.height as f32, cube.tan_half as f32, 0.0],
             background: [bg[0], bg[1], bg[2], 1.0],
         };
-        let image = remap(gpu, &faces, &uniform, format, (s.width, s.height))?;
-        Ok(Frame { image, aovs: None, stats, shadow_plan: None })
+        let d = &gpu.device;
+        let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("remap"),
+            contents: bytemuck::bytes_of(&uniform),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let mut entries = vec![
+            wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+        ];
+        for (k, v) in cube.views.iter().enumerate() {
+            entries
+                .push(wgpu::BindGroupEntry { binding: 2 + k as u32, resource: wgpu::BindingResource::TextureView(v) });
+        }
+        d.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("projection"),
+            layout: &self.pass.layout,
+            entries: &entries,
+        })
     }
-}
-
-/// The remap pass: every output pixel from the faces.
-fn remap(
-    gpu: &Gpu,
-    faces: &[wgpu::Texture],
-    uniform: &RemapUniform,
-    format: wgpu::TextureFormat,
-    (w, h): (u32, u32),
-) -> Result<Image, RenderError> {
-    let d = &gpu.device;
-    let face = wgpu::BindingType::Texture {
-        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-        view_dimension: wgpu::TextureViewDimension::D2,
-        multisampled: false,
-    };
-    let sampler_ty = wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering);
-    let pass = FullscreenPass::new(
-        gpu,
-        "projection",
-        include_str!("shaders/projection.wgsl"),
-        "fs_remap",
-        &[UNIFORM, sampler_ty, face, face, face, face, face, face],
-        format,
-    );
-    let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("remap"),
-        contents: bytemuck::bytes_of(uniform),
-        usage: wgpu::BufferUsages::UNIFORM,
-    });
-    let sampler = d.create_sampler(&wgpu::SamplerDescriptor {
-        label: Some("faces"),
-        mag_filter: wgpu::FilterMode::Linear,
-        min_filter: wgpu::FilterMode::Linear,
-        ..Default::default()
-    });
-    let views: Vec<wgpu::TextureView> = faces.iter().map(|f| f.create_view(&Default::default())).collect();
-    let mut entries = vec![
-        wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() },
-        wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&sampler) },
-    ];
-    for (k, v) in views.iter().enumerate() {
-        entries.push(wgpu::BindGroupEntry { binding: 2 + k as u32, resource: wgpu::BindingResource::TextureView(v) });
-    }
-    let bg = d.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("projection"),
-        layout: &pass.layout,
-        entries: &entries,
-    });
-    Ok(Image { width: w, height: h, rgba: pass.draw(gpu, &bg, format, (w, h))? })
 }

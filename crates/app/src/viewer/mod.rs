@@ -5,6 +5,7 @@
 pub mod background;
 pub mod clock;
 pub mod collide;
+pub mod cube;
 pub mod lit;
 pub mod lit_panel;
 pub mod pick;

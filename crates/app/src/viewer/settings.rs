@@ -43,6 +43,15 @@ pub struct Settings {
     /// The sky and light by `--sky` name: `atmosphere` (physically based, tone-mapped) or
     /// `stellarium` (Stellarium's light model over a plain background).
     pub sky: String,
+    /// The projection by `--projection` name (perspective, fisheye, stereographic, equirect,
+    /// cylindrical, domemaster).
+    pub projection: String,
+    /// FOV across the width of the fisheye, stereographic and cylindrical projections, degrees
+    /// (90 to 360).
+    pub projection_fov: f64,
+    /// Seconds between redraws of the cube faces while only time passes (Stellarium's lazy
+    /// cube updates; moving or changing an option redraws at once).
+    pub cube_interval_s: f64,
 }
 
 impl Default for Settings {
@@ -62,6 +71,9 @@ impl Default for Settings {
             collision: false,
             msaa: 1,
             sky: "atmosphere".into(),
+            projection: "perspective".into(),
+            projection_fov: 180.0,
+            cube_interval_s: 1.0,
         }
     }
 }
@@ -75,6 +87,13 @@ impl Settings {
             self.msaa = 1;
         }
         self.map_size = self.map_size.clamp(256, 8192).next_power_of_two().min(8192);
+        if !render::projection::Projection::ALL.iter().any(|(n, _)| *n == self.projection) {
+            self.projection = d.projection.clone();
+        }
+        self.projection_fov =
+            if self.projection_fov.is_finite() { self.projection_fov.clamp(90.0, 360.0) } else { d.projection_fov };
+        self.cube_interval_s =
+            if self.cube_interval_s.is_finite() { self.cube_interval_s.clamp(0.0, 60.0) } else { d.cube_interval_s };
         if crate::frame::SkyMode::from_name(&self.sky).is_none() {
             self.sky = d.sky.clone();
         }

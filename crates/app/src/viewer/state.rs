@@ -28,6 +28,7 @@ use glam::DVec3;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameSettings, FrameStats, Renderer};
+use render::projection::Projection;
 use scene::Scene;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -83,6 +84,8 @@ pub struct Viewer {
     /// The composed sky and light of the shown instant (recomposed when the clock has moved
     /// [`RECOMPOSE_S`] or the sky mode changed).
     lit_sky: Option<(f64, SkyMode, LitFrame)>,
+    /// The cube faces of the non-perspective projections.
+    cube: super::cube::CubeView,
     stats: FrameStats,
     last_frame: Instant,
     frame_ms: f64,
@@ -180,6 +183,7 @@ impl Viewer {
             ui: UiState { time_entry: format_utc(init.jd_ut, init.model.calendar()), ..UiState::default() },
             sky,
             lit_sky: None,
+            cube: Default::default(),
             stats: FrameStats::default(),
             last_frame: Instant::now(),
             frame_ms: 0.0,
@@ -209,6 +213,7 @@ impl Viewer {
             self.renderer = Renderer::with_format(&self.gpu, &self.gs, want, self.surface.config.format);
             self.renderer_samples = want;
             self.shot_renderer = None;
+            self.cube.clear();
         }
     }
 
@@ -250,6 +255,7 @@ impl Viewer {
             eprintln!("warning: {t}: larger than the device allows; scaled down");
         }
         self.renderer = Renderer::with_format(&self.gpu, &self.gs, self.renderer_samples, self.surface.config.format);
+        self.cube.clear();
         self.shot_renderer = None;
         let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
         let [fx, fy, fz] = sc.start.feet_world;
@@ -635,7 +641,19 @@ impl Viewer {
         let fs = self.frame_settings();
         let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
         self.renderer.set_sky(&self.gpu, sky_frame);
-        self.stats = self.renderer.render_into(&self.gpu, &self.gs, &self.sc, &fs, &texture.texture)?;
+        let projection = Projection::ALL
+            .iter()
+            .find(|(n, _)| *n == self.settings.projection)
+            .map_or(Projection::Perspective, |(_, p)| *p);
+        let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        if projection == Projection::Perspective {
+            self.stats = self.renderer.render_into_view(&self.gpu, &self.gs, &self.sc, &fs, &view)?;
+        } else {
+            let p = (projection, self.settings.projection_fov, self.settings.cube_interval_s);
+            if let Some(st) = self.cube.draw(&self.gpu, &mut self.renderer, &self.gs, &self.sc, &fs, p, &view)? {
+                self.stats = st;
+            }
+        }
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         let screen = egui_wgpu::ScreenDescriptor {
             size_in_pixels: [fs.width, fs.height],
@@ -648,7 +666,6 @@ impl Viewer {
         }
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("egui") });
         let mut buffers = self.egui_renderer.update_buffers(device, queue, &mut encoder, &jobs, &screen);
-        let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
         {
             let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("egui"),

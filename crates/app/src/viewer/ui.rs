@@ -430,6 +430,18 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
     if ui.checkbox(&mut physical, "physical sky (atmosphere, stars; off: Stellarium's light model)").changed() {
         s.sky = if physical { "atmosphere" } else { "stellarium" }.into();
     }
+    egui::ComboBox::from_label("projection").selected_text(s.projection.clone()).show_ui(ui, |ui| {
+        for (name, _) in render::projection::Projection::ALL {
+            ui.selectable_value(&mut s.projection, name.to_string(), name);
+        }
+    });
+    if s.projection != "perspective" {
+        ui.add_enabled(
+            matches!(s.projection.as_str(), "fisheye" | "stereographic" | "cylindrical"),
+            egui::Slider::new(&mut s.projection_fov, 90.0..=360.0).text("projection FOV, °"),
+        );
+        ui.add(egui::Slider::new(&mut s.cube_interval_s, 0.0..=10.0).text("cube redraw while time runs, s"));
+    }
     ui.checkbox(&mut s.normal_maps, "normal mapping");
     ui.checkbox(&mut s.parallax, "parallax mapping");
     ui.checkbox(&mut s.torch, "torch (T)");
