@@ -9,6 +9,12 @@ Outputs (default directory: crates/astro/tests/data/ of this repository):
                          through a hand-written pipeline (light time, Sun
                          deflection, aberration, Vondrak 2011 long-term
                          precession, IAU 2000A/2006 nutation), -2999 .. +2999
+  geo_ecl_outer_de406.csv, geo_ecl_outer_de421.csv
+                         the same for Jupiter, Saturn, Uranus and Neptune at
+                         random instants (numpy default_rng(OUTER_SEED)), to
+                         test the DE406-fitted corrections of VSOP87B
+                         (tools/ephemeris-data/fit_de406.py) away from its
+                         fit grid; --outer-only writes just these two
   topo_altaz_de421.csv   topocentric azimuth / airless altitude, skyfield + DE421
   delta_t_reference.csv  Delta T as skyfield computes it (SMH 2016 / Morrison et
                          al. 2021 Table S15.2020 splines, IERS table, parabola)
@@ -51,7 +57,15 @@ SKYFIELD_NAME = {
     "venus": "venus",
     "mars": "mars barycenter",
     "jupiter": "jupiter barycenter",
+    "saturn": "saturn barycenter",
+    "uranus": "uranus barycenter",
+    "neptune": "neptune barycenter",
 }
+# The outer planets of geo_ecl_outer_*.csv (system barycentres in DE406 and DE421).
+OUTER_BODIES = ["jupiter", "saturn", "uranus", "neptune"]
+# Seed of their random instants; tools/ephemeris-data/fit_de406.py uses another
+# (20260509) for its own test instants and fits on a regular 4-day grid.
+OUTER_SEED = 406421
 
 GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0  # 0.618..., low-discrepancy sequence step
 J2000 = 2451545.0
@@ -198,6 +212,8 @@ class DE421Source:
             return self._seg(0, 4, tdb)
         if name == "jupiter":
             return self._seg(0, 5, tdb)
+        if name in ("saturn", "uranus", "neptune"):
+            return self._seg(0, {"saturn": 6, "uranus": 7, "neptune": 8}[name], tdb)
         raise KeyError(name)
 
 
@@ -336,6 +352,56 @@ def write_geo_de406(src, out, v):
             "  dist_km = light-time-corrected geometric distance |B(t - tau) - E(t)| in km.",
             "Instants: 300 TT instants JD 625700..2816000 (golden-ratio sequence, plus JD 2451545.0).",
             "Validation against skyfield+DE421 1900-2050: see tools/astro-reference/README.md.",
+            "Source: " + version_line(v),
+            "Command: " + command_line(),
+        ])
+        f.write("body,jd_tt,lon_deg,lat_deg,dist_km\n")
+        f.write("\n".join(rows) + "\n")
+    return path, len(rows)
+
+
+def random_instants(jd_lo, jd_hi, n, rng):
+    """n TT instants drawn uniformly from [jd_lo, jd_hi] by rng, rounded as fmt_jd, sorted."""
+    return sorted((fmt_jd(x) for x in rng.uniform(jd_lo, jd_hi, n)), key=lambda p: p[1])
+
+
+def write_geo_outer(kind, src, out, v):
+    """geo_ecl_outer_de406.csv (hand pipeline on DE406, 400 random instants in
+    JD 625700..2816000) or geo_ecl_outer_de421.csv (skyfield + DE421, 200 random
+    instants in 1900-2050), Jupiter, Saturn, Uranus, Neptune."""
+    rng = np.random.default_rng(OUTER_SEED)
+    t406 = random_instants(625700.0, 2816000.0, 400, rng)
+    t421 = random_instants(2415020.5, 2469807.5, 200, rng)
+    rows = []
+    for s, jd in (t406 if kind == "de406" else t421):
+        for b in OUTER_BODIES:
+            lon, lat, d = hand_geo_ecliptic(src, b, jd) if kind == "de406" else src.geo_ecliptic(b, jd)
+            rows.append("%s,%s,%.10f,%.10f,%.3f" % (b, s, lon, lat, d))
+    path = os.path.join(out, "geo_ecl_outer_%s.csv" % kind)
+    if kind == "de406":
+        what = [
+            "Geocentric APPARENT ecliptic coordinates of Jupiter, Saturn, Uranus and Neptune, -2999..+2998,",
+            "  computed exactly as geo_ecl_de406.csv (see its header and tools/astro-reference/README.md):",
+            "  true ecliptic and equinox of date with the Vondrak et al. (2011) long-term precession and IAU",
+            "  2000A/2006 nutation; light time, Sun deflection (eraLd), aberration (eraAb).",
+            "Ephemeris: JPL DE406 via PyPI package de406 read by jplephem.ephem.Ephemeris; system barycentres.",
+            "Instants: 400 TT instants drawn uniformly from JD 625700..2816000 by numpy",
+            "  default_rng(%d) (then 200 for geo_ecl_outer_de421.csv from the same generator)," % OUTER_SEED,
+            "  rounded to 1e-6 d: independent of the 4-day grid that tools/ephemeris-data/fit_de406.py fits.",
+        ]
+    else:
+        what = [
+            "Geocentric APPARENT ecliptic coordinates of Jupiter, Saturn, Uranus and Neptune, 1900-2050,",
+            "  computed exactly as geo_ecl_de421.csv: skyfield earth.at(t).observe(body).apparent()",
+            "  .frame_latlon(ecliptic_frame) (light time, deflection by the Sun, Jupiter, Saturn; aberration).",
+            "Ephemeris: JPL DE421 (de421.bsp from skyfield-data); system barycentres.",
+            "Instants: 200 TT instants drawn uniformly from JD 2415020.5..2469807.5 by numpy",
+            "  default_rng(%d), after the 400 of geo_ecl_outer_de406.csv; rounded to 1e-6 d." % OUTER_SEED,
+        ]
+    with open(path, "w") as f:
+        header(f, what + [
+            "Columns: body, jd_tt (Julian date, TT, exactly the decimal given), lon_deg, lat_deg (degrees),",
+            "  dist_km = light-time-corrected geometric distance |B(t - tau) - E(t)| in km.",
             "Source: " + version_line(v),
             "Command: " + command_line(),
         ])
@@ -606,16 +672,26 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default=DEFAULT_OUT, help="output directory")
     ap.add_argument("--validate-only", action="store_true")
+    ap.add_argument("--outer-only", action="store_true",
+                    help="write only geo_ecl_outer_de406.csv and geo_ecl_outer_de421.csv")
     args = ap.parse_args()
     v = versions()
     sky = Sky()
     d406 = DE406Source()
     d421 = DE421Source(os.path.join(sky.path, "de421.bsp"))
     print(version_line(v))
+    if args.outer_only:
+        os.makedirs(args.out, exist_ok=True)
+        for kind, src in (("de406", d406), ("de421", sky)):
+            path, n = write_geo_outer(kind, src, args.out, v)
+            print("wrote %s (%d rows)" % (os.path.relpath(path, REPO), n))
+        return
     if not args.validate_only:
         os.makedirs(args.out, exist_ok=True)
         for fn in (lambda: write_geo_de421(sky, args.out, v),
                    lambda: write_geo_de406(d406, args.out, v),
+                   lambda: write_geo_outer("de406", d406, args.out, v),
+                   lambda: write_geo_outer("de421", sky, args.out, v),
                    lambda: write_topo(sky, args.out, v),
                    lambda: write_delta_t(sky, args.out, v)):
             path, n = fn()

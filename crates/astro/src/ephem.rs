@@ -2,7 +2,8 @@
 //!
 //! Pipeline (the classical one, e.g. *Explanatory Supplement* 3rd ed. §7.2):
 //! 1. Heliocentric J2000-ecliptic positions from VSOP87B (planets, the Earth) and the
-//!    geocentric Moon from ELP/MPP02 ([`crate::series`]), TDB ≈ TT.
+//!    geocentric Moon from ELP/MPP02 ([`crate::series`]), TDB ≈ TT; Jupiter … Neptune with
+//!    their DE406-fitted corrections over −3100 … +3100 ([`crate::vsop_correction`]).
 //! 2. Light time: the planet at t − τ with τ = |P(t − τ) − E(t)|/c (iterated); the Moon at
 //!    t − 1.282 s (its mean light time; the error this leaves is < 0.05″), less the Earth's
 //!    motion in that time; the Sun stays at the heliocentric origin, so its geometric direction
@@ -219,11 +220,11 @@ pub fn apparent(body: Body, e: &Epoch) -> Apparent {
             let p = body.planet().unwrap_or(Planet::Mars);
             let v = Vsop87::get();
             let mut tau = 0.0;
-            let mut hp = v.xyz(p, e.jd_tt);
+            let mut hp = v.xyz_corrected(p, e.jd_tt);
             for _ in 0..3 {
                 let g = sub(hp, e.earth);
                 tau = norm(g) / C_AU_PER_DAY;
-                hp = v.xyz(p, e.jd_tt - tau);
+                hp = v.xyz_corrected(p, e.jd_tt - tau);
             }
             let _ = tau;
             (sub(hp, e.earth), hp)

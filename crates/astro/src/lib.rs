@@ -21,3 +21,4 @@ pub mod stars;
 pub mod time;
 pub mod topocentric;
 pub mod trig;
+pub mod vsop_correction;

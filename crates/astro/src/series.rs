@@ -215,10 +215,32 @@ impl Vsop87 {
     /// Heliocentric rectangular position of `p`, AU, J2000 ecliptic.
     pub fn xyz(&self, p: Planet, jd_tdb: f64) -> [f64; 3] {
         let [l, b, r] = self.lbr(p, jd_tdb);
-        let (sl, cl) = l.sin_cos();
-        let (sb, cb) = b.sin_cos();
-        [r * cb * cl, r * cb * sl, r * sb]
+        lbr_to_xyz(l, b, r)
     }
+
+    /// As [`Vsop87::lbr`], with the DE406-fitted correction of Jupiter, Saturn, Uranus and
+    /// Neptune added ([`crate::vsop_correction`]; L not reduced after it). The other planets,
+    /// and every planet from 100 years beyond DE406's span (−3000 … +3000) on, are the series
+    /// alone.
+    pub fn lbr_corrected(&self, p: Planet, jd_tdb: f64) -> [f64; 3] {
+        let [l, b, r] = self.lbr(p, jd_tdb);
+        let [dl, db, dr] = crate::vsop_correction::VsopCorrection::get().delta_lbr(p, jd_tdb, l);
+        [l + dl, b + db, r + dr]
+    }
+
+    /// Heliocentric rectangular position of `p`, AU, J2000 ecliptic, from
+    /// [`Vsop87::lbr_corrected`]: what the apparent places use.
+    pub fn xyz_corrected(&self, p: Planet, jd_tdb: f64) -> [f64; 3] {
+        let [l, b, r] = self.lbr_corrected(p, jd_tdb);
+        lbr_to_xyz(l, b, r)
+    }
+}
+
+/// Rectangular coordinates of spherical (longitude, latitude in rad; distance).
+fn lbr_to_xyz(l: f64, b: f64, r: f64) -> [f64; 3] {
+    let (sl, cl) = l.sin_cos();
+    let (sb, cb) = b.sin_cos();
+    [r * cb * cl, r * cb * sl, r * sb]
 }
 
 /// Laskar (1986) P, Q of the ecliptic of date referred to J2000, T in Julian centuries, as

@@ -73,16 +73,40 @@ fn against_de406_3000_bce_to_3000_ce() {
     let w = worst(include_str!("../../tests/data/geo_ecl_de406.csv"));
     eprintln!("DE406 worst: {w:?}");
     for (body, sep, jd) in w {
-        // Jupiter: VSOP87 itself is up to 169″ from DE406 before about −1500 (measured by
-        // tools/ephemeris-data; the complete series is no better), so the 30″ target is NOT met
-        // for Jupiter in the far past. The bound records what the theory gives.
+        // Jupiter: VSOP87 alone is up to 169″ from DE406 before about −1500; with the
+        // DE406-fitted correction (crate::vsop_correction) it is within 30″ like the rest.
         let limit = match body {
             Body::Sun => 10.0,
             Body::Moon => 60.0,
-            Body::Jupiter => 180.0,
             _ => 30.0,
         };
         assert!(sep <= limit, "{body:?}: {sep:.3}″ at JD {jd}");
+    }
+}
+
+/// Jupiter, Saturn, Uranus and Neptune at 400 random instants over −3000…+3000 against DE406
+/// (tests/data/geo_ecl_outer_de406.csv, tools/astro-reference/make_reference.py --outer-only;
+/// its instants are not the 4-day grid the corrections were fitted on): issue 3's 30″ for all
+/// four. VSOP87 alone misses by up to 164″, 297″, 89″ and 134″ here.
+#[test]
+fn outer_planets_against_de406_3000_bce_to_3000_ce() {
+    let w = worst(include_str!("../../tests/data/geo_ecl_outer_de406.csv"));
+    eprintln!("DE406 outer worst: {w:?}");
+    assert_eq!(w.len(), 4);
+    for (body, sep, jd) in w {
+        assert!(sep <= 30.0, "{body:?}: {sep:.3}″ at JD {jd}");
+    }
+}
+
+/// The same four at 200 random instants over 1900–2050 against skyfield + DE421
+/// (tests/data/geo_ecl_outer_de421.csv): issue 3's 2″ (VSOP87 alone: Neptune 2.4″).
+#[test]
+fn outer_planets_against_de421_1900_2050() {
+    let w = worst(include_str!("../../tests/data/geo_ecl_outer_de421.csv"));
+    eprintln!("DE421 outer worst: {w:?}");
+    assert_eq!(w.len(), 4);
+    for (body, sep, jd) in w {
+        assert!(sep <= 2.0, "{body:?}: {sep:.3}″ at JD {jd}");
     }
 }
 
@@ -140,6 +164,32 @@ fn meeus_worked_examples() {
     // Meeus gives the instantaneous distance; ours is the light path (the Moon at t − τ, the
     // Earth at t), which differs by up to v⊕·τ = 38 km.
     assert!((moon.distance_km - 368_409.7).abs() < 50.0, "{}", moon.distance_km);
+}
+
+/// Where the DE406 corrections of the outer planets end (DE406's span, JD 625 360.5 and
+/// 2 816 848.5) and where their fade-out ends 100 years further: no seam in the apparent
+/// longitude (second difference over 0.05 d, as in the test below).
+#[test]
+fn continuous_where_the_outer_corrections_end() {
+    let wrap = |x: f64| (x + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+    for body in [Body::Jupiter, Body::Saturn, Body::Uranus, Body::Neptune] {
+        for edge in [625_360.5, 625_360.5 - 36_525.0, 2_816_848.5, 2_816_848.5 + 36_525.0] {
+            let step = 0.05;
+            let lon = |t: f64| apparent(body, &Epoch::at(t)).ecl_lon;
+            // Around the edge, the light time included (up to 0.17 d for Neptune).
+            let mut t = edge - 2.0;
+            while t < edge + 2.0 {
+                let second = wrap(lon(t + step) - lon(t)) - wrap(lon(t) - lon(t - step));
+                // Smooth motion: < 0.03″ (the Earth's orbital acceleration seen at Jupiter).
+                assert!(
+                    second.abs().to_degrees() * 3600.0 < 0.5,
+                    "{body:?} at JD {t}: {}″",
+                    second.to_degrees() * 3600.0
+                );
+                t += 0.0173;
+            }
+        }
+    }
 }
 
 /// Beyond DE406's span there is no ephemeris to compare with: the positions must at least be
