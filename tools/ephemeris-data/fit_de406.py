@@ -41,7 +41,7 @@ the Earth, both VSOP87B, the planet with and without correction) against DE406
 correction for the Rust tests
 (crates/astro/tests/data/series/vsop87b_de406_correction_check.csv).
 
-    /tmp/astrovenv/bin/python tools/ephemeris-data/fit_de406.py     # ~6 min, ~2 GB
+    /tmp/astrovenv/bin/python tools/ephemeris-data/fit_de406.py     # ~4 min, ~1 GB
 
 Binary layout (little-endian, no padding), magic "S3DVCOR1":
     f64 jd_start, f64 jd_end, f64 fade_days           (TDB Julian dates, days)
@@ -148,7 +148,11 @@ def fade(t):
 
 
 def fit(t, L, y, groups, chunk=40_000, ridge=None):
-    """Least squares through the normal equations, assembled from the sparse rows."""
+    """Least squares through the normal equations, assembled from the sparse rows, with a
+    Tikhonov term RIDGE x the mean diagonal: near the span's ends the fit sees L over part
+    of an orbit only, and without it the edge coefficients of the slow and harmonic parts
+    grow into large values that cancel along the path (Saturn's R: 0.43 au); with 1e-6 they
+    stay within ~10x the signal while the errors change by <= 0.2"."""
     _, _, n = design(t[:1], L[:1], groups)
     N = np.zeros(n * n)
     rhs = np.zeros(n)

@@ -1,5 +1,5 @@
-//! Apparent topocentric azimuth/altitude per second on one core, for the Sun and the Moon, and
-//! PyEphem's figure on the same machine in the same run.
+//! Apparent topocentric azimuth/altitude per second on one core, for the Sun, the Moon and
+//! Jupiter, and PyEphem's figure (Sun, Moon) on the same machine in the same run.
 //!
 //! `cargo bench -p scenery3d-astro --bench sky_speed`
 //!
@@ -45,6 +45,9 @@ fn main() {
     let moon = rate(Body::Moon, &obs, &jds);
     println!("scenery3d sun:  {sun:.0}/s (one core, median of 5 × {n})");
     println!("scenery3d moon: {moon:.0}/s");
+    // A planet: VSOP87B of the planet and light time, plus the DE406 correction (vsop_correction).
+    let jupiter = rate(Body::Jupiter, &obs, &jds);
+    println!("scenery3d jupiter: {jupiter:.0}/s");
     let py = std::env::var("PYEPHEM_PYTHON").unwrap_or_else(|_| "python3".into());
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tools/astro-reference/photometry_events/bench_pyephem.py");
     match std::process::Command::new(&py).arg(script).output() {

@@ -2,8 +2,8 @@
 //! fitted to JPL DE406 over DE406's span, JD 625 360.5 … 2 816 848.5 TDB (−3000 Feb 23 …
 //! +3000 May 6), read from the compiled-in `data/vsop87b_de406_correction.bin`.
 //!
-//! Far from J2000 VSOP87 itself (complete or truncated) misses DE406 by up to 170″ (Jupiter),
-//! 370″ (Saturn), 96″ (Uranus) and 136″ (Neptune) in geocentric direction: slow errors of the
+//! Far from J2000 VSOP87 itself (complete or truncated) misses DE406 by up to 194″ (Jupiter),
+//! 372″ (Saturn), 95″ (Uranus) and 135″ (Neptune) in geocentric direction: slow errors of the
 //! mean longitudes and errors of the orbital elements that show with the planet's own period.
 //! Per planet and heliocentric coordinate X ∈ (L, B, R) of VSOP87B (mean dynamical ecliptic and
 //! equinox J2000; L, B in rad, R in au) the correction is
@@ -16,8 +16,8 @@
 //! minus the Sun, rotated from the ICRS by ERFA `eraLtecm(2000)`) every 4 days over the span by
 //! `tools/ephemeris-data/fit_de406.py`, whose README gives the layout and the measured errors:
 //! geometric geocentric direction error at 200 000 random instants, worst, −3000…+3000, from
-//! 197″ to 2.6″ (Jupiter), 370″ to 3.3″ (Saturn), 96″ to 1.3″ (Uranus), 136″ to 0.9″
-//! (Neptune), and within 0.3″ of DE421 over 1900–2050.
+//! 194″ to 2.6″ (Jupiter), 372″ to 3.3″ (Saturn), 95″ to 1.4″ (Uranus), 135″ to 0.9″
+//! (Neptune), and within 0.64″ of DE421 over 1900–2050 (Neptune; the others 0.2–0.3″).
 //!
 //! Outside the span the correction is the constant (dL, dB, dR) it has at the span's end
 //! (stored in the file), fading out with a smootherstep weight over 100 years; from −3100 and
