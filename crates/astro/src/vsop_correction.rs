@@ -195,8 +195,9 @@ impl VsopCorrection {
     }
 
     /// The correction (dL rad, dB rad, dR au) to add to the truncated VSOP87B (L, B, R) of `p`
-    /// at `jd_tdb`, where `l` is that VSOP87B longitude (rad). Zero for planets without one and
-    /// from 100 years beyond the fitted span on.
+    /// at `jd_tdb`, where `l` is that VSOP87B longitude (rad): the splines inside the fitted
+    /// span; beyond it the value at the span's end (`l` unused) fading out over 100 years; zero
+    /// from there on, for planets without a correction and for a non-finite date.
     pub fn delta_lbr(&self, p: Planet, jd_tdb: f64, l: f64) -> [f64; 3] {
         let Some(pc) = &self.planets[p as usize] else { return [0.0; 3] };
         if !jd_tdb.is_finite() {
