@@ -22,3 +22,4 @@ pub mod stars;
 pub mod time;
 pub mod topocentric;
 pub mod trig;
+pub mod vsop_correction;
