@@ -450,6 +450,14 @@ impl Viewer {
         }
     }
 
+    /// The projection of the settings.
+    fn projection(&self) -> Projection {
+        Projection::ALL
+            .iter()
+            .find(|(n, _)| *n == self.settings.projection)
+            .map_or(Projection::Perspective, |(_, p)| *p)
+    }
+
     /// The sky mode of the settings.
     fn sky_mode(&self) -> SkyMode {
         SkyMode::from_name(&self.settings.sky).unwrap_or_default()
@@ -641,10 +649,7 @@ impl Viewer {
         let fs = self.frame_settings();
         let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
         self.renderer.set_sky(&self.gpu, sky_frame);
-        let projection = Projection::ALL
-            .iter()
-            .find(|(n, _)| *n == self.settings.projection)
-            .map_or(Projection::Perspective, |(_, p)| *p);
+        let projection = self.projection();
         let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
         if projection == Projection::Perspective {
             self.stats = self.renderer.render_into_view(&self.gpu, &self.gs, &self.sc, &fs, &view)?;
@@ -705,9 +710,17 @@ impl Viewer {
             self.shot_renderer = Some(Renderer::new(&self.gpu, &self.gs, self.renderer_samples));
         }
         let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
+        let projection = self.projection();
         let r = self.shot_renderer.as_mut().ok_or_else(|| anyhow!("no renderer"))?;
         r.set_sky(&self.gpu, sky_frame);
-        let f = r.render(&self.gpu, &self.gs, &self.sc, &fs)?;
+        let shot = match projection {
+            Projection::Fisheye | Projection::Stereographic | Projection::Cylindrical => FrameSettings {
+                camera: render::camera::Camera { fov_deg: self.settings.projection_fov, ..fs.camera },
+                ..fs
+            },
+            _ => fs,
+        };
+        let f = r.render_projected(&self.gpu, &self.gs, &self.sc, &shot, projection, None)?;
         let refraction = if self.model.no_refraction {
             "off".to_string()
         } else {
@@ -720,7 +733,8 @@ impl Viewer {
             cam_desc: if self.walker.fly { "viewer (flying)" } else { "viewer (walking)" },
             camera: &fs.camera,
             options: format!(
-                "{}, {}",
+                "projection {}, {}, {}",
+                projection.name(),
                 options_text(
                     (fs.width, fs.height, self.renderer_samples),
                     &self.look(),
