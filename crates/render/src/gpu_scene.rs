@@ -77,6 +77,15 @@ pub struct GpuScene {
     pub material_layout: wgpu::BindGroupLayout,
     /// Textures that had to be scaled down to the device's limit.
     pub downscaled: Vec<String>,
+    /// Changes with every upload and [`GpuScene::set_time`] (unique in the process): shadow
+    /// maps drawn for an earlier generation are stale.
+    pub generation: u64,
+}
+
+/// The next [`GpuScene::generation`].
+fn next_generation() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 /// Averages 2×2 blocks; `srgb` averages in linear light.
@@ -289,12 +298,13 @@ impl GpuScene {
                 }
             })
             .collect();
-        GpuScene { mesh: mesh_buffers, materials, material_layout, downscaled }
+        GpuScene { mesh: mesh_buffers, materials, material_layout, downscaled, generation: next_generation() }
     }
 
     /// Sets the vis_fadeIn/vis_fadeOut fades of every material for the instant `jd_ut` (for
     /// each frame of a series or of the viewer).
     pub fn set_time(&mut self, gpu: &Gpu, scene: &Scene, jd_ut: f64) {
+        self.generation = next_generation();
         for (gm, m) in self.materials.iter_mut().zip(&scene.materials) {
             if !m.traits.has_time_fade {
                 continue;

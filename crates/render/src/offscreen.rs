@@ -119,6 +119,9 @@ pub struct FrameStats {
     pub triangles: u64,
     /// The shadow pass.
     pub shadow: ShadowStats,
+    /// Views whose shadow maps were reused from the previous draw instead of drawn (the same
+    /// plan, scene and time: the faces of an unfocused map, a still frame).
+    pub shadow_maps_reused: u32,
 }
 
 /// An 8-bit sRGB RGBA image, rows top to bottom.
@@ -180,6 +183,10 @@ pub struct Renderer {
     main: MainPipelines,
     shadow_pass: ShadowPass,
     maps: Option<ShadowMaps>,
+    /// What the maps hold: the plan, the scene generation and culling they were drawn for,
+    /// and that pass's statistics. A frame with the same plan reuses them (the six faces of an
+    /// unfocused map, a still camera under a still sky).
+    drawn_maps: Option<(ShadowPlan, u64, bool, ShadowStats)>,
     compare_sampler: wgpu::Sampler,
     max_tile: u32,
     sky: SkyPass,
@@ -237,6 +244,7 @@ impl Renderer {
             main: MainPipelines::new(gpu, &scene.material_layout, samples, format),
             shadow_pass: ShadowPass::new(gpu, &scene.material_layout),
             maps: None,
+            drawn_maps: None,
             compare_sampler,
             max_tile: u32::MAX,
             sky: SkyPass::new(gpu, samples, format, DEPTH),
@@ -311,6 +319,7 @@ impl Renderer {
                 stats.groups_culled += f.stats.groups_culled;
                 stats.triangles += f.stats.triangles;
                 stats.shadow = f.stats.shadow;
+                stats.shadow_maps_reused += f.stats.shadow_maps_reused;
                 plan = f.shadow_plan;
             }
         }
@@ -398,6 +407,7 @@ impl Renderer {
         let size = if plan.is_some() { shadows.map_size } else { 1 };
         if self.maps.as_ref().is_none_or(|m| m.size != size || m.layers != layers) {
             self.maps = Some(self.shadow_pass.maps(gpu, size, layers));
+            self.drawn_maps = None;
         }
         let Some(maps) = self.maps.as_ref() else { return Err(RenderError::Device("no shadow maps".into())) };
 
@@ -501,8 +511,19 @@ impl Renderer {
 
         let mut enc = d.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         if let Some(p) = &plan {
-            self.shadow_pass.prepare(gpu, maps, p);
-            stats.shadow = self.shadow_pass.draw(&mut enc, maps, gs, scene, p, s.culling);
+            match &self.drawn_maps {
+                Some((q, generation, culling, st))
+                    if q == p && *generation == gs.generation && *culling == s.culling =>
+                {
+                    stats.shadow = *st;
+                    stats.shadow_maps_reused = 1;
+                }
+                _ => {
+                    self.shadow_pass.prepare(gpu, maps, p);
+                    stats.shadow = self.shadow_pass.draw(&mut enc, maps, gs, scene, p, s.culling);
+                    self.drawn_maps = Some((p.clone(), gs.generation, s.culling, stats.shadow));
+                }
+            }
         }
         {
             let bg = s.background;

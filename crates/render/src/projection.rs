@@ -172,6 +172,7 @@ impl Renderer {
             stats.shadow.casters_drawn += st.shadow.casters_drawn;
             stats.shadow.casters_culled += st.shadow.casters_culled;
             stats.shadow.triangles += st.shadow.triangles;
+            stats.shadow_maps_reused += st.shadow_maps_reused;
         }
         Ok(stats)
     }

@@ -407,3 +407,52 @@ fn alpha_tested_fences_cast_shadows_with_their_holes() {
     assert!(lit > row.len() / 3 && dark > row.len() / 3, "stripes: {lit} lit, {dark} dark of {}", row.len());
     assert!((12..=18).contains(&changes), "8 bars and 8 gaps make about 15 edges, found {changes}");
 }
+
+#[test]
+fn shadow_maps_are_reused_only_while_nothing_they_hold_changes() {
+    // A post on a ground plane, lit from the south-east.
+    let sc = scene_of(
+        "v -20 -20 0\nv 20 -20 0\nv 20 20 0\nv -20 20 0\nv -0.2 -0.2 0\nv 0.2 -0.2 0\nv 0.2 0.2 0\nv -0.2 0.2 0\n\
+         v -0.2 -0.2 3\nv 0.2 -0.2 3\nv 0.2 0.2 3\nv -0.2 0.2 3\n\
+         f 1 2 3\nf 1 3 4\nf 5 6 10\nf 5 10 9\nf 6 7 11\nf 6 11 10\nf 7 8 12\nf 7 12 11\nf 8 5 9\nf 8 9 12\n",
+    );
+    let g = gpu();
+    let mut gs = GpuScene::upload(&g, &sc, 2_451_545.0);
+    let mut r = Renderer::new(&g, &gs, 1);
+    let cam = Camera {
+        eye: DVec3::new(0.0, -12.0, 6.0),
+        azimuth_deg: 0.0,
+        altitude_deg: -25.0,
+        fov_deg: 60.0,
+        near: 0.3,
+        far: 200.0,
+    };
+    let s = base_settings(cam, (96, 96), light(direction(135.0, 40.0), 0.0));
+    let first = r.render(&g, &gs, &sc, &s).unwrap_or_else(|e| panic!("{e}"));
+    let again = r.render(&g, &gs, &sc, &s).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((first.stats.shadow_maps_reused, again.stats.shadow_maps_reused), (0, 1));
+    assert_eq!(first.image, again.image, "the reused maps give the same picture");
+    // The light moved: drawn again, and the shadow moved with it.
+    let moved = r
+        .render(&g, &gs, &sc, &FrameSettings { light: light(direction(225.0, 40.0), 0.0), ..s })
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(moved.stats.shadow_maps_reused, 0);
+    assert_ne!(moved.image, first.image);
+    // The scene's time changed (a fading material could cast differently): drawn again.
+    gs.set_time(&g, &sc, 2_451_546.0);
+    let later = r
+        .render(&g, &gs, &sc, &FrameSettings { light: light(direction(225.0, 40.0), 0.0), ..s })
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(later.stats.shadow_maps_reused, 0);
+    // An unfocused map is the same for the six cube faces: drawn once, reused five times.
+    let unfocused = FrameSettings { shadows: ShadowSettings { focus: false, ..ShadowSettings::default() }, ..s };
+    let cube = r
+        .render_projected(&g, &gs, &sc, &unfocused, render::projection::Projection::Equirect, Some(64))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(cube.stats.shadow_maps_reused, 5);
+    // Focused maps follow each face: none reused.
+    let focused = r
+        .render_projected(&g, &gs, &sc, &s, render::projection::Projection::Equirect, Some(64))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(focused.stats.shadow_maps_reused, 0);
+}
