@@ -8,7 +8,6 @@ use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameLight, FrameSettings, Image, Renderer};
 use render::shadow::ShadowSettings;
 use scene::{load_scene, LoadOptions};
-use std::path::PathBuf;
 
 mod common;
 use common::{base_settings, check, encode, gpu, grey_light, load_model};
