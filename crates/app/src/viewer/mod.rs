@@ -13,6 +13,8 @@ pub mod settings;
 mod state;
 pub mod surface;
 pub mod ui;
+#[cfg(test)]
+mod ui_tests;
 pub mod user_views;
 pub mod walk;
 

@@ -141,6 +141,38 @@ pub struct Status {
     pub user_views_file: Option<String>,
 }
 
+#[cfg(test)]
+impl Status {
+    /// A status line's worth of plausible values (2000-01-01 12:00 UT, two viewpoints of the
+    /// scene, none of the user's, no data folder), for the panel tests.
+    pub fn example() -> Status {
+        Status {
+            grid: [100.0, 200.0, 150.0],
+            eye_height: 1.7,
+            fly: false,
+            view: [90.0, 5.0, 60.0],
+            light: ("Sun".into(), 180.0, 20.0),
+            delta_t: (63.8, 0.1),
+            utc: "2000-01-01T12:00:00Z".into(),
+            lmst: "2000-01-01 13:00:00 LMST".into(),
+            jd_ut: 2451545.0,
+            rate: "real time".into(),
+            stats: FrameStats::default(),
+            frame_ms: 16.7,
+            viewpoints: vec![
+                ("Entrance".into(), "at the gate, looking in".into()),
+                ("Altar".into(), "over the altar, looking east".into()),
+            ],
+            lmt_offset_days: 1.0 / 24.0,
+            calendar: astro::calendar::Calendar::Gregorian,
+            marker: None,
+            scene_id: "mini".into(),
+            user_views: vec![],
+            user_views_file: None,
+        }
+    }
+}
+
 /// The state of the panels that is not the render settings: edited in place (choices) or read.
 pub struct Panels<'a> {
     /// "When is this lit?".
