@@ -1,10 +1,12 @@
 //! Astronomy for scenery3d: pure computation, no rendering dependencies.
 //!
-//! Present so far: civil calendars and Julian dates ([`calendar`]), the time strings of
-//! CONVENTIONS.md ([`time`]) and ΔT with its uncertainty ([`delta_t`]). The rest of the engine (ΔT, Earth orientation, ephemerides,
-//! photometry, events, stars, the light model) is issue 3's remaining work; its reference data
-//! is already in `tests/data` and `data/` (see `tools/astro-reference`, `tools/hipparcos`,
-//! `tools/ephemeris-data`).
+//! Time scales and calendars ([`calendar`], [`time`]), ΔT with its uncertainty ([`delta_t`]),
+//! Earth orientation ([`orientation`]), the Sun, the Moon and the planets ([`series`],
+//! [`vsop_correction`], [`ephem`]), places for an observer ([`topocentric`], [`sky`]),
+//! brightness ([`photometry`]), events ([`events`], [`search`]), the Hipparcos stars
+//! ([`stars`]), Stellarium's light model ([`light`]) and the clear sky's scattered light
+//! ([`atmosphere`]). Models, frames and measured accuracy: `docs/ASTRONOMY.md`; the data's
+//! sources: `tools/astro-reference`, `tools/hipparcos`, `tools/ephemeris-data`.
 
 pub mod atmosphere;
 pub mod calendar;
