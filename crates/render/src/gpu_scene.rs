@@ -77,8 +77,9 @@ pub struct GpuScene {
     pub material_layout: wgpu::BindGroupLayout,
     /// Textures that had to be scaled down to the device's limit.
     pub downscaled: Vec<String>,
-    /// Changes with every upload and [`GpuScene::set_time`] (unique in the process): shadow
-    /// maps drawn for an earlier generation are stale.
+    /// Changes with every upload and every [`GpuScene::set_time`] that changes which materials
+    /// are drawn or cast (unique in the process): shadow maps drawn for an earlier generation
+    /// are stale.
     pub generation: u64,
 }
 
@@ -303,15 +304,21 @@ impl GpuScene {
 
     /// Sets the vis_fadeIn/vis_fadeOut fades of every material for the instant `jd_ut` (for
     /// each frame of a series or of the viewer).
+    /// A new [`GpuScene::generation`] only when some material's flags changed (which materials
+    /// are drawn and cast shadows; a fade alone changes only the main pass).
     pub fn set_time(&mut self, gpu: &Gpu, scene: &Scene, jd_ut: f64) {
-        self.generation = next_generation();
+        let mut changed = false;
         for (gm, m) in self.materials.iter_mut().zip(&scene.materials) {
             if !m.traits.has_time_fade {
                 continue;
             }
             let (u, blended, invisible, casts) = material_state(m, &scene.textures, jd_ut);
             gpu.queue.write_buffer(&gm.uniform, 0, bytemuck::bytes_of(&u));
+            changed |= (gm.blended, gm.invisible, gm.casts) != (blended, invisible, casts);
             (gm.blended, gm.invisible, gm.casts) = (blended, invisible, casts);
+        }
+        if changed {
+            self.generation = next_generation();
         }
     }
 }

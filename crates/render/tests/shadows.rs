@@ -438,12 +438,35 @@ fn shadow_maps_are_reused_only_while_nothing_they_hold_changes() {
         .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(moved.stats.shadow_maps_reused, 0);
     assert_ne!(moved.image, first.image);
-    // The scene's time changed (a fading material could cast differently): drawn again.
+    // The scene's time changed, but no material fades: the maps stay.
     gs.set_time(&g, &sc, 2_451_546.0);
     let later = r
         .render(&g, &gs, &sc, &FrameSettings { light: light(direction(225.0, 40.0), 0.0), ..s })
         .unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(later.stats.shadow_maps_reused, 0);
+    assert_eq!(later.stats.shadow_maps_reused, 1);
+    // A post that fades in (vis_fadeIn) starts to cast: the maps are drawn again.
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        d.path().join("f.mtl"),
+        "newmtl ground\nKd 0.8 0.8 0.8\nnewmtl post\nKd 0.8 0.8 0.8\nvis_fadeIn 2451545.5 2451546.5\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        d.path().join("f.obj"),
+        "mtllib f.mtl\nv -20 -20 0\nv 20 -20 0\nv 20 20 0\nv -20 20 0\nv -0.2 -0.2 0\nv 0.2 -0.2 0\nv 0.2 0.2 0\n\
+         v -0.2 0.2 0\nv -0.2 -0.2 3\nv 0.2 -0.2 3\nv 0.2 0.2 3\nv -0.2 0.2 3\nusemtl ground\nf 1 2 3\nf 1 3 4\n\
+         usemtl post\nf 5 6 10\nf 5 10 9\nf 6 7 11\nf 6 11 10\nf 7 8 12\nf 7 12 11\nf 8 5 9\nf 8 9 12\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let fading = load_model(d.path(), "f.obj");
+    let mut gf = GpuScene::upload(&g, &fading, 2_451_545.0);
+    let before = r.render(&g, &gf, &fading, &s).unwrap_or_else(|e| panic!("{e}"));
+    gf.set_time(&g, &fading, 2_451_545.1); // still invisible: nothing changed
+    assert_eq!(r.render(&g, &gf, &fading, &s).unwrap_or_else(|e| panic!("{e}")).stats.shadow_maps_reused, 1);
+    gf.set_time(&g, &fading, 2_451_547.0); // fully in: it casts
+    let after = r.render(&g, &gf, &fading, &s).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(after.stats.shadow_maps_reused, 0);
+    assert_ne!(before.image, after.image, "the post and its shadow appear");
     // An unfocused map is the same for the six cube faces: drawn once, reused five times.
     let unfocused = FrameSettings { shadows: ShadowSettings { focus: false, ..ShadowSettings::default() }, ..s };
     let cube = r
