@@ -127,6 +127,7 @@ fn main() {
             let mut stats = Default::default();
             for _ in 0..frames {
                 let t = Instant::now();
+                r.forget_shadow_maps();
                 let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
                 let (_, s) = (f.image, f.stats);
                 times.push(t.elapsed().as_secs_f64() * 1000.0);

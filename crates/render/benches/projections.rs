@@ -73,6 +73,7 @@ fn main() {
         let mut t: Vec<f64> = (0..frames)
             .map(|_| {
                 let t0 = Instant::now();
+                r.forget_shadow_maps();
                 let _ = r.render_projected(&gpu, &gs, &sc, &s, p, None).unwrap_or_else(|e| panic!("{e}"));
                 t0.elapsed().as_secs_f64() * 1000.0
             })

@@ -134,6 +134,7 @@ fn main() {
             let mut times: Vec<f64> = (0..frames)
                 .map(|_| {
                     let t = Instant::now();
+                    r.forget_shadow_maps();
                     let _ = r.render(&gpu, &gs, sc, &settings).unwrap_or_else(|e| panic!("{e}"));
                     t.elapsed().as_secs_f64() * 1000.0
                 })

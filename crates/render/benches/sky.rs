@@ -94,6 +94,7 @@ fn main() {
                 (0..frames)
                     .map(|_| {
                         let t0 = Instant::now();
+                        r.forget_shadow_maps();
                         let _ = r.render(&gpu, &gs, &sc, s).unwrap_or_else(|e| panic!("{e}"));
                         t0.elapsed().as_secs_f64() * 1000.0
                     })

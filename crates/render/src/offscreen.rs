@@ -257,6 +257,12 @@ impl Renderer {
         self.sky.upload(gpu, sky);
     }
 
+    /// Forgets what the shadow maps hold, so the next frame draws them (benchmarks time whole
+    /// frames this way, as a viewer sees them while the light moves).
+    pub fn forget_shadow_maps(&mut self) {
+        self.drawn_maps = None;
+    }
+
     /// The colour format the renderer draws.
     pub fn format(&self) -> wgpu::TextureFormat {
         self.main.format
