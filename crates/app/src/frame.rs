@@ -14,8 +14,8 @@ use render::sky::compose::compose;
 use render::sky::SkyFrame;
 use scene::Scene;
 
-/// The background until the sky pass exists: a plain colour from the Sun's altitude (degrees),
-/// blue by day, deepening through twilight to night (linear RGB).
+/// The background of Stellarium's light model (`--sky stellarium`): a plain colour from the
+/// Sun's altitude (degrees), blue by day, deepening through twilight to night (linear RGB).
 pub fn background(sun_alt_deg: f64) -> [f32; 3] {
     let day = [0.30f32, 0.50, 0.85];
     let night = [0.004f32, 0.006, 0.015];
@@ -70,19 +70,13 @@ pub fn frame_settings(
 ) -> FrameSettings {
     let sun_alt = sky.bodies[0].altitude.to_degrees();
     FrameSettings {
-        camera,
-        width,
-        height,
-        light: FrameLight::from_astro(&sky.light, light_diameter(sky)),
         background: background(sun_alt),
         normal_maps: look.normal_maps,
         culling: look.culling,
         shadows,
-        aovs: false,
         torch: look.torch,
         parallax_scale: if look.parallax { PARALLAX_SCALE } else { 0.0 },
-        sky: false,
-        tone_map: false,
+        ..FrameSettings::new(camera, (width, height), FrameLight::from_astro(&sky.light, light_diameter(sky)))
     }
 }
 

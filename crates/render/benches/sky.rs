@@ -13,7 +13,7 @@ use glam::DVec3;
 use render::camera::Camera;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
-use render::offscreen::{FrameLight, FrameSettings, Renderer, PARALLAX_SCALE};
+use render::offscreen::{FrameSettings, Renderer};
 use render::shadow::ShadowSettings;
 use render::sky::compose::compose;
 use std::time::Instant;
@@ -74,19 +74,10 @@ fn main() {
         let c = compose(sky, &atm, true);
         r.set_sky(&gpu, Some(&c.sky));
         let base = FrameSettings {
-            camera,
-            width: w,
-            height: h,
-            light: FrameLight { ..c.light },
             background: [0.3, 0.5, 0.85],
-            normal_maps: true,
-            culling: true,
             shadows: ShadowSettings { distance: sc.info.shadow_distance, ..Default::default() },
-            aovs: false,
-            torch: None,
-            parallax_scale: PARALLAX_SCALE,
-            sky: false,
             tone_map: true,
+            ..FrameSettings::new(camera, (w, h), c.light)
         };
         let time = |s: &FrameSettings, r: &mut Renderer| {
             let _ = r.render(&gpu, &gs, &sc, s).unwrap_or_else(|e| panic!("{e}"));

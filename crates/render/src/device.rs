@@ -68,6 +68,27 @@ pub fn adapters() -> Vec<AdapterSummary> {
 }
 
 impl Gpu {
+    /// A 2D texture of `w`×`h` pixels, one mip level, `samples` per pixel.
+    pub fn texture_2d(
+        &self,
+        label: &str,
+        (w, h): (u32, u32),
+        samples: u32,
+        format: wgpu::TextureFormat,
+        usage: wgpu::TextureUsages,
+    ) -> wgpu::Texture {
+        self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        })
+    }
+
     /// Opens the best adapter, or the first whose name contains `name` (case-insensitive; also
     /// `WGPU_ADAPTER_NAME`). Backends follow `WGPU_BACKEND` (e.g. `vulkan`, `gl`).
     pub fn open(name: Option<&str>) -> Result<Gpu, RenderError> {

@@ -78,18 +78,9 @@ impl FullscreenPass {
         format: wgpu::TextureFormat,
         (w, h): (u32, u32),
     ) -> Result<Vec<u8>, RenderError> {
-        let d = &gpu.device;
-        let target = d.create_texture(&wgpu::TextureDescriptor {
-            label: Some("full-screen pass"),
-            size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
-        let mut enc = d.create_command_encoder(&Default::default());
+        let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+        let target = gpu.texture_2d("full-screen pass", (w, h), 1, format, usage);
+        let mut enc = gpu.device.create_command_encoder(&Default::default());
         self.record(&mut enc, bind_group, &target.create_view(&Default::default()));
         let copy = readback::copy(gpu, &mut enc, &target, 0, (w, h), 4);
         gpu.queue.submit([enc.finish()]);

@@ -38,6 +38,16 @@ pub struct FrameLight {
 }
 
 impl FrameLight {
+    /// No light at all.
+    pub const DARK: FrameLight = FrameLight {
+        direction: [0.0, 0.0, 1.0],
+        directional: [0.0; 3],
+        ambient: [0.0; 3],
+        specular: 0.0,
+        emissive: 0.0,
+        angular_radius: 0.0,
+    };
+
     /// The renderer's light from the astronomy engine's light model and the apparent angular
     /// diameter (radians) of the body that casts it.
     pub fn from_astro(l: &astro::light::Light, angular_diameter: f64) -> FrameLight {
@@ -87,6 +97,29 @@ pub struct FrameSettings {
     /// the frame ([`crate::sky`]'s ACES curve). Off for Stellarium's light model, whose values
     /// are already in [0, 1].
     pub tone_map: bool,
+}
+
+impl FrameSettings {
+    /// A `width`×`height` frame from `camera` lit by `light` with the defaults: a black
+    /// background, normal maps and culling on, default shadows, no AOVs, no torch,
+    /// Stellarium's parallax scale, no sky, no tone map (Stellarium's light model).
+    pub fn new(camera: Camera, (width, height): (u32, u32), light: FrameLight) -> FrameSettings {
+        FrameSettings {
+            camera,
+            width,
+            height,
+            light,
+            background: [0.0; 3],
+            normal_maps: true,
+            culling: true,
+            shadows: ShadowSettings::default(),
+            aovs: false,
+            torch: None,
+            parallax_scale: PARALLAX_SCALE,
+            sky: false,
+            tone_map: false,
+        }
+    }
 }
 
 /// Stellarium's default parallax scale (texture units per unit of height).
@@ -462,19 +495,7 @@ impl Renderer {
                 wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::TextureView(&maps.array_view) },
             ],
         });
-        let size2 = wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 };
-        let target = |samples: u32, format, usage| {
-            d.create_texture(&wgpu::TextureDescriptor {
-                label: None,
-                size: size2,
-                mip_level_count: 1,
-                sample_count: samples,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
+        let target = |samples: u32, format, usage| gpu.texture_2d("frame target", (tw, th), samples, format, usage);
         let samples = self.main.samples;
         let format = self.main.format;
         let own = external

@@ -141,20 +141,9 @@ impl Renderer {
         let cams = face_cameras(&s.camera, fov);
         let format = self.format();
         if cube.as_ref().is_none_or(|c| c.size != n || c.format != format) {
+            let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT;
             let views = (0..6)
-                .map(|_| {
-                    d.create_texture(&wgpu::TextureDescriptor {
-                        label: Some("cube face"),
-                        size: wgpu::Extent3d { width: n, height: n, depth_or_array_layers: 1 },
-                        mip_level_count: 1,
-                        sample_count: 1,
-                        dimension: wgpu::TextureDimension::D2,
-                        format,
-                        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT,
-                        view_formats: &[],
-                    })
-                    .create_view(&Default::default())
-                })
+                .map(|_| gpu.texture_2d("cube face", (n, n), 1, format, usage).create_view(&Default::default()))
                 .collect();
             *cube = Some(CubeFaces { size: n, format, views, tan_half: t, cams });
         }

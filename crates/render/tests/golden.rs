@@ -137,29 +137,9 @@ fn alpha_tested_fence_and_transparent_pane() {
     let gpu = gpu();
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     let mut r = Renderer::new(&gpu, &gs, 1);
-    let settings = FrameSettings {
-        camera: Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 90.0, near: 0.3, far: 100.0 },
-        width: 128,
-        height: 64,
-        // Ambient only: every surface shows exactly its Ka (no shading to reason about).
-        light: FrameLight {
-            direction: [0.0, 0.0, 1.0],
-            directional: [0.0; 3],
-            ambient: [1.0; 3],
-            specular: 0.0,
-            emissive: 0.0,
-            angular_radius: 0.0,
-        },
-        background: [0.0; 3],
-        normal_maps: true,
-        culling: true,
-        shadows: ShadowSettings::default(),
-        aovs: false,
-        torch: None,
-        parallax_scale: render::offscreen::PARALLAX_SCALE,
-        sky: false,
-        tone_map: false,
-    };
+    // Ambient only: every surface shows exactly its Ka (no shading to reason about).
+    let camera = Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 90.0, near: 0.3, far: 100.0 };
+    let settings = FrameSettings::new(camera, (128, 64), FrameLight { ambient: [1.0; 3], ..FrameLight::DARK });
     let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
     let (img, _) = (f.image, f.stats);
     let at = |x: u32, y: u32| {

@@ -26,15 +26,7 @@ pub struct CubeView {
 
 /// The part of a face's settings that time alone does not change (the light zeroed).
 fn without_light(fs: &FrameSettings) -> FrameSettings {
-    let dark = FrameLight {
-        direction: [0.0; 3],
-        directional: [0.0; 3],
-        ambient: [0.0; 3],
-        specular: 0.0,
-        emissive: 0.0,
-        angular_radius: 0.0,
-    };
-    FrameSettings { light: dark, ..*fs }
+    FrameSettings { light: FrameLight::DARK, ..*fs }
 }
 
 /// Whether faces drawn for `drawn` `age_s` seconds ago must be drawn again for `want`: any
@@ -100,35 +92,17 @@ mod tests {
     use render::shadow::ShadowSettings;
 
     fn settings(eye_x: f64, sun_z: f32) -> FrameSettings {
-        FrameSettings {
-            camera: Camera {
-                eye: DVec3::new(eye_x, 0.0, 1.7),
-                azimuth_deg: 0.0,
-                altitude_deg: 0.0,
-                fov_deg: 90.0,
-                near: 0.3,
-                far: 1000.0,
-            },
-            width: 512,
-            height: 512,
-            light: FrameLight {
-                direction: [0.0, 0.6, sun_z],
-                directional: [0.5; 3],
-                ambient: [0.1; 3],
-                specular: 0.0,
-                emissive: 0.0,
-                angular_radius: 0.0,
-            },
-            background: [0.0; 3],
-            normal_maps: true,
-            culling: true,
-            shadows: ShadowSettings::default(),
-            aovs: false,
-            torch: None,
-            parallax_scale: 0.0,
-            sky: true,
-            tone_map: true,
-        }
+        let camera = Camera {
+            eye: DVec3::new(eye_x, 0.0, 1.7),
+            azimuth_deg: 0.0,
+            altitude_deg: 0.0,
+            fov_deg: 90.0,
+            near: 0.3,
+            far: 1000.0,
+        };
+        let light =
+            FrameLight { direction: [0.0, 0.6, sun_z], directional: [0.5; 3], ambient: [0.1; 3], ..FrameLight::DARK };
+        FrameSettings { sky: true, tone_map: true, ..FrameSettings::new(camera, (512, 512), light) }
     }
 
     #[test]

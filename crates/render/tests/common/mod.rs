@@ -2,8 +2,7 @@
 
 use render::camera::Camera;
 use render::device::Gpu;
-use render::offscreen::{FrameLight, FrameSettings, Image, PARALLAX_SCALE};
-use render::shadow::ShadowSettings;
+use render::offscreen::{FrameLight, FrameSettings, Image};
 use scene::{load_scene, LoadOptions, Scene, SceneSource};
 use std::path::PathBuf;
 
@@ -43,22 +42,8 @@ pub fn encode(path: &std::path::Path, img: &Image) {
 /// The frame the tests start from: `camera`, `size`, `light`, a black background, normal maps
 /// and culling on, default shadows, no AOVs, no torch, Stellarium's parallax scale.
 #[allow(dead_code)]
-pub fn base_settings(camera: Camera, (width, height): (u32, u32), light: FrameLight) -> FrameSettings {
-    FrameSettings {
-        camera,
-        width,
-        height,
-        light,
-        background: [0.0; 3],
-        normal_maps: true,
-        culling: true,
-        shadows: ShadowSettings::default(),
-        aovs: false,
-        torch: None,
-        parallax_scale: PARALLAX_SCALE,
-        sky: false,
-        tone_map: false,
-    }
+pub fn base_settings(camera: Camera, size: (u32, u32), light: FrameLight) -> FrameSettings {
+    FrameSettings::new(camera, size, light)
 }
 
 /// A white light toward the unit vector `direction` (world) with grey `directional` and
