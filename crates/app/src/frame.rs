@@ -10,7 +10,7 @@ use astro::topocentric::Atmosphere;
 use render::camera::Camera;
 use render::offscreen::{FrameLight, FrameSettings, Torch, PARALLAX_SCALE};
 use render::shadow::ShadowSettings;
-use render::sky::compose::compose;
+use render::sky::compose::{compose_with, Exposure};
 use render::sky::SkyFrame;
 use scene::Scene;
 
@@ -116,7 +116,8 @@ pub struct LitFrame {
 }
 
 /// The settings and the sky of a `width`×`height` frame from `camera` under `sky`, with the
-/// sky and light of `mode`; `refraction` places the stars.
+/// sky and light of `mode` at `exposure`; `refraction` places the stars.
+#[allow(clippy::too_many_arguments)]
 pub fn lit_frame(
     sky: &Sky,
     refraction: &Atmosphere,
@@ -125,6 +126,7 @@ pub fn lit_frame(
     look: &Look,
     shadows: ShadowSettings,
     mode: SkyMode,
+    exposure: &Exposure,
 ) -> LitFrame {
     let base = frame_settings(sky, camera, size, look, shadows);
     match mode {
@@ -135,14 +137,19 @@ pub fn lit_frame(
             source: sky.light.source,
         },
         SkyMode::Atmosphere => {
-            let c = compose(sky, refraction, true);
+            let c = compose_with(sky, refraction, true, exposure);
             LitFrame {
                 settings: FrameSettings { light: c.light, sky: true, tone_map: true, ..base },
                 description: format!(
-                    "sky atmosphere (light {}, horizontal illuminance {:.4e} lx, exposure {:.4e} per cd/m², {} stars and planets)",
+                    "sky atmosphere (light {}, horizontal illuminance {:.4e} lx, exposure {:.4e} per cd/m² = EV100 {:.2}{}, {} stars and planets)",
                     c.source.name(),
                     c.horizontal_lux,
                     c.exposure,
+                    (1.0 / (1.2 * c.exposure)).log2(),
+                    match exposure.ev100 {
+                        Some(_) => " fixed",
+                        None => " automatic",
+                    },
                     c.sky.points.len()
                 ),
                 sky: Some(c.sky),

@@ -71,6 +71,7 @@ fn render_rejects_bad_arguments_clearly() {
             vec!["render", "--at", "2026-06-21T06:00:00Z", "--adapter", "no-such-gpu"],
             "no adapter named like `no-such-gpu`",
         ),
+        (vec!["render", "--at", "2026-06-21T06:00:00Z", "--ev100", "99"], "--ev100 must be a number from -40 to 40"),
     ] {
         let (code, err) = run(&args);
         assert_eq!(code, 1, "{args:?}");
@@ -148,4 +149,54 @@ fn aovs_are_float_exr_with_world_positions_and_nan_sky() {
     ]);
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("--projection perspective"), "{err}");
+}
+
+/// Mean sRGB level of a PNG's colour channels, and its options text.
+fn mean_level(path: &std::path::Path) -> (f64, String) {
+    let f = std::fs::File::open(path).unwrap_or_else(|e| panic!("{e}"));
+    let mut r = png::Decoder::new(std::io::BufReader::new(f)).read_info().unwrap_or_else(|e| panic!("{e}"));
+    let options = r
+        .info()
+        .utf8_text
+        .iter()
+        .find(|t| t.keyword == "scenery3d:options")
+        .and_then(|t| t.get_text().ok())
+        .unwrap_or_default();
+    let mut buf = vec![0; r.output_buffer_size().unwrap_or(0)];
+    let info = r.next_frame(&mut buf).unwrap_or_else(|e| panic!("{e}"));
+    buf.truncate(info.buffer_size());
+    let px: Vec<f64> = buf.chunks(4).flat_map(|p| p[..3].iter().map(|&c| c as f64)).collect();
+    (px.iter().sum::<f64>() / px.len().max(1) as f64, options)
+}
+
+#[test]
+fn a_fixed_exposure_holds_across_a_series_and_compensation_brightens() {
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let at = |name: &str, extra: &[&str]| {
+        let out = d.path().join(name);
+        let out_s = out.display().to_string();
+        let mut args = vec!["render", "--at", "2026-06-21T10:00:00Z", "--size", "48x27", "--out", &out_s];
+        args.extend_from_slice(extra);
+        let (code, err) = run(&args);
+        assert_eq!(code, 0, "{err}");
+        mean_level(&out)
+    };
+    let (auto, auto_text) = at("auto.png", &[]);
+    assert!(auto_text.contains("sky atmosphere") && auto_text.contains("automatic"), "{auto_text}");
+    let (brighter, _) = at("plus.png", &["--exposure-compensation", "2"]);
+    assert!(brighter > auto + 10.0, "two stops brighter: {brighter} vs {auto}");
+    // A fixed EV100: an hour later the Sun is higher and the same exposure gives a brighter
+    // picture, where the automatic one keeps the picture's level.
+    let (ev_10h, text) = at("ev10.png", &["--ev100", "14"]);
+    assert!(text.contains("EV100 14.00 fixed"), "{text}");
+    let d2 = d.path().join("ev12.png");
+    let d2s = d2.display().to_string();
+    let (code, err) =
+        run(&["render", "--at", "2026-06-21T05:00:00Z", "--size", "48x27", "--out", &d2s, "--ev100", "14"]);
+    assert_eq!(code, 0, "{err}");
+    let (ev_5h, _) = mean_level(&d2);
+    assert!(ev_10h > ev_5h + 5.0, "fixed exposure: noon {ev_10h} brighter than 05:00 UT {ev_5h}");
+    // Stellarium's light model stays available.
+    let (_, stellarium) = at("st.png", &["--sky", "stellarium"]);
+    assert!(stellarium.contains("sky stellarium"), "{stellarium}");
 }

@@ -14,6 +14,7 @@ use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameSettings, FrameStats, Renderer, Torch};
 use render::projection::Projection;
 use render::shadow::{ShadowFilter, ShadowSettings};
+use render::sky::compose::Exposure;
 use scene::discover::resolve_scene_arg;
 use scene::{load_scene, LoadOptions, Scene};
 use std::path::{Path, PathBuf};
@@ -90,6 +91,13 @@ pub struct RenderArgs {
     /// `stellarium` (Stellarium's light model over a plain background).
     #[arg(long, default_value = "atmosphere", value_parser = ["atmosphere", "stellarium"])]
     pub sky: String,
+    /// With `--sky atmosphere`: a fixed exposure value at ISO 100 (15 sunny day, 8 dusk, −4 full
+    /// Moon) instead of the automatic one, the same for every frame of a series.
+    #[arg(long, allow_hyphen_values = true)]
+    pub ev100: Option<f64>,
+    /// With `--sky atmosphere`: stops added to the exposure (+1 twice as bright, −1 half).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub exposure_compensation: f64,
     #[command(flatten)]
     pub shadows: ShadowArgs,
     #[command(flatten)]
@@ -236,6 +244,9 @@ fn camera(a: &RenderArgs, sc: &Scene) -> Result<(Camera, String)> {
 pub fn run(a: RenderArgs) -> Result<()> {
     let t0 = std::time::Instant::now();
     let (w, h) = parse_size(&a.size)?;
+    if a.ev100.is_some_and(|e| !e.is_finite() || e.abs() > 40.0) || !a.exposure_compensation.is_finite() {
+        bail!("--ev100 must be a number from -40 to 40 and --exposure-compensation a number of stops");
+    }
     if a.samples.is_some_and(|s| s != 1 && s != 4) {
         bail!("--samples {}: use 1 or 4", a.samples.unwrap_or(1));
     }
@@ -346,7 +357,8 @@ fn frame(
         culling: !a.no_culling,
     };
     let mode = SkyMode::from_name(&a.sky).unwrap_or_default();
-    let lit = lit_frame(&sky, &a.model.atmosphere(), cam, (size.0, size.1), &look, view.shadows, mode);
+    let exposure = Exposure { ev100: a.ev100, compensation_ev: a.exposure_compensation };
+    let lit = lit_frame(&sky, &a.model.atmosphere(), cam, (size.0, size.1), &look, view.shadows, mode, &exposure);
     renderer.set_sky(gpu, lit.sky.as_ref());
     let settings = FrameSettings { aovs: !a.aov.is_empty(), ..lit.settings };
     let projection =

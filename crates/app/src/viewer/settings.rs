@@ -49,6 +49,8 @@ pub struct Settings {
     /// FOV across the width of the fisheye, stereographic and cylindrical projections, degrees
     /// (90 to 360).
     pub projection_fov: f64,
+    /// Stops added to the automatic exposure of the physical sky.
+    pub exposure_compensation_ev: f64,
     /// Seconds between redraws of the cube faces while only time passes (Stellarium's lazy
     /// cube updates; moving or changing an option redraws at once).
     pub cube_interval_s: f64,
@@ -74,6 +76,7 @@ impl Default for Settings {
             projection: "perspective".into(),
             projection_fov: 180.0,
             cube_interval_s: 1.0,
+            exposure_compensation_ev: 0.0,
         }
     }
 }
@@ -92,6 +95,11 @@ impl Settings {
         }
         self.projection_fov =
             if self.projection_fov.is_finite() { self.projection_fov.clamp(90.0, 360.0) } else { d.projection_fov };
+        self.exposure_compensation_ev = if self.exposure_compensation_ev.is_finite() {
+            self.exposure_compensation_ev.clamp(-6.0, 6.0)
+        } else {
+            d.exposure_compensation_ev
+        };
         self.cube_interval_s =
             if self.cube_interval_s.is_finite() { self.cube_interval_s.clamp(0.0, 60.0) } else { d.cube_interval_s };
         if crate::frame::SkyMode::from_name(&self.sky).is_none() {

@@ -29,6 +29,7 @@ use render::device::Gpu;
 use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameSettings, FrameStats, Renderer};
 use render::projection::Projection;
+use render::sky::compose::Exposure;
 use scene::Scene;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -83,7 +84,7 @@ pub struct Viewer {
     sky: Sky,
     /// The composed sky and light of the shown instant (recomposed when the clock has moved
     /// [`RECOMPOSE_S`] or the sky mode changed).
-    lit_sky: Option<(f64, SkyMode, LitFrame)>,
+    lit_sky: Option<(f64, (SkyMode, u64), LitFrame)>,
     /// The cube faces of the non-perspective projections.
     cube: super::cube::CubeView,
     stats: FrameStats,
@@ -466,7 +467,7 @@ impl Viewer {
     /// Recomposes the sky when the clock has moved [`RECOMPOSE_S`] from the composed instant or
     /// the mode changed (the star places and the atmosphere's tables take tens of ms).
     fn follow_sky(&mut self) {
-        let mode = self.sky_mode();
+        let mode = (self.sky_mode(), self.settings.exposure_compensation_ev.to_bits());
         let stale = match &self.lit_sky {
             Some((jd, m, _)) => *m != mode || ((self.sky.jd_ut - jd) * 86_400.0).abs() >= RECOMPOSE_S,
             None => true,
@@ -474,8 +475,17 @@ impl Viewer {
         if stale {
             let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
             let shadows = self.settings.shadow_settings(&self.sc);
-            let lit =
-                lit_frame(&self.sky, &self.model.atmosphere(), cam, self.surface.size(), &self.look(), shadows, mode);
+            let exposure = Exposure { ev100: None, compensation_ev: self.settings.exposure_compensation_ev };
+            let lit = lit_frame(
+                &self.sky,
+                &self.model.atmosphere(),
+                cam,
+                self.surface.size(),
+                &self.look(),
+                shadows,
+                mode.0,
+                &exposure,
+            );
             self.lit_sky = Some((self.sky.jd_ut, mode, lit));
         }
     }

@@ -462,6 +462,12 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
     if ui.checkbox(&mut physical, "physical sky (atmosphere, stars; off: Stellarium's light model)").changed() {
         s.sky = if physical { "atmosphere" } else { "stellarium" }.into();
     }
+    ui.add_enabled(
+        physical,
+        egui::Slider::new(&mut s.exposure_compensation_ev, -6.0..=6.0)
+            .step_by(0.5)
+            .text("exposure compensation, stops"),
+    );
     egui::ComboBox::from_label("projection").selected_text(s.projection.clone()).show_ui(ui, |ui| {
         for (name, _) in render::projection::Projection::ALL {
             ui.selectable_value(&mut s.projection, name.to_string(), name);

@@ -124,10 +124,40 @@ fn mean_lunar_shading(phase: f64) -> f64 {
     sum / count.max(1) as f64
 }
 
+/// How the exposure of a composed sky is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Exposure {
+    /// A fixed exposure value at ISO 100 instead of the automatic one: exposure =
+    /// 1 / (1.2 · 2^EV100) per cd/m² (Lagarde & de Rousiers 2014, "Moving Frostbite to
+    /// Physically Based Rendering", eq. 12), e.g. 15 for a sunny day, 0 for a candle-lit room,
+    /// −4 under a full Moon; the same for every frame of a series.
+    pub ev100: Option<f64>,
+    /// Compensation in stops added to the automatic or fixed exposure (+1 = twice as bright).
+    pub compensation_ev: f64,
+}
+
+impl Exposure {
+    /// The exposure (display value per cd/m²) given the automatic one.
+    pub fn apply(&self, auto: f64) -> f64 {
+        let base = match self.ev100 {
+            Some(ev) if ev.is_finite() => 1.0 / (1.2 * 2f64.powf(ev)),
+            _ => auto,
+        };
+        let c = if self.compensation_ev.is_finite() { self.compensation_ev.clamp(-20.0, 20.0) } else { 0.0 };
+        base * 2f64.powf(c)
+    }
+}
+
 /// Composes the sky of `sky` for an observer whose refraction is `refraction`, with the stars
-/// when `stars` is set. The model's observer height is the observer's height above the
-/// ellipsoid (0 … 10 km).
+/// when `stars` is set, at the automatic exposure. The model's observer height is the
+/// observer's height above the ellipsoid (0 … 10 km).
 pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
+    compose_with(sky, refraction, stars, &Exposure::default())
+}
+
+/// [`compose`] with the exposure chosen by `exposure`.
+pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &Exposure) -> Composed {
+    let exposure_choice = exposure;
     let model = SkyModel::earth();
     let h = sky.observer.height_m.clamp(0.0, 10_000.0);
     let (sun, moon, venus) = (&sky.bodies[0], &sky.bodies[1], &sky.bodies[3]);
@@ -158,7 +188,7 @@ pub fn compose(sky: &Sky, refraction: &Atmosphere, stars: bool) -> Composed {
         + luminance(sky_moon)
         + night_lux;
     let direct_lux = horizontal(d_sun, sun) + horizontal(d_moon, moon) + horizontal(d_venus, venus);
-    let exposure = exposure_for(horizontal_lux, direct_lux / horizontal_lux.max(1e-12));
+    let exposure = exposure_choice.apply(exposure_for(horizontal_lux, direct_lux / horizontal_lux.max(1e-12)));
 
     // The light that casts shadows: the brightest direct light above the horizon.
     let candidates =
@@ -312,6 +342,15 @@ mod tests {
         let q = mean_lunar_shading(PI / 2.0);
         assert!(q > 0.2 && q < 0.6, "{q}");
         assert!(mean_lunar_shading(3.0) < 0.05);
+    }
+
+    #[test]
+    fn fixed_exposure_and_compensation() {
+        // EV100 15 (sunny 16): 1/(1.2 · 2^15) per cd/m².
+        let e = Exposure { ev100: Some(15.0), compensation_ev: 0.0 }.apply(1.0);
+        assert!((e - 1.0 / (1.2 * 32768.0)).abs() < 1e-15);
+        assert_eq!(Exposure { ev100: None, compensation_ev: 1.0 }.apply(0.25), 0.5);
+        assert_eq!(Exposure { ev100: Some(f64::NAN), compensation_ev: f64::NAN }.apply(0.25), 0.25);
     }
 
     #[test]
