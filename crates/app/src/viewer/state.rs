@@ -1,6 +1,9 @@
 //! The open viewer: the GPU and its surface, the scene, the walker, the clock and the panels;
 //! one frame (walk, tick, sky, panels, scene pass, egui pass, present) and the screenshot.
 
+mod shot;
+mod sky;
+
 use super::background::{Background, Poll};
 use super::clock::{find_event, now_jd_ut, Clock, Jump};
 use super::collide::{BvhWalls, Walls};
@@ -12,14 +15,10 @@ use super::surface::{Acquired, WindowSurface};
 use super::ui::{self, Action, Status, UiState};
 use super::user_views::UserViews;
 use super::walk::{Held, Walker};
-use crate::cmd::output::write_png;
 use crate::cmd::place::{instant_at, ModelArgs};
-use crate::frame::{
-    frame_settings, light_az_alt_deg, light_diameter, lit_frame, options_text, png_text, LitFrame, Look, Metadata,
-    SkyMode,
-};
+use crate::frame::{light_az_alt_deg, LitFrame, Look, SkyMode};
 use analysis::Geometry;
-use anyhow::{anyhow, Context, Result};
+use anyhow::{anyhow, Result};
 use astro::events::EventOptions;
 use astro::sky::{sky_at, Sky, SkyOptions};
 use astro::time::format_utc;
@@ -27,9 +26,8 @@ use astro::topocentric::Observer;
 use glam::DVec3;
 use render::device::Gpu;
 use render::gpu_scene::GpuScene;
-use render::offscreen::{FrameSettings, FrameStats, Renderer};
+use render::offscreen::{FrameStats, Renderer};
 use render::projection::Projection;
-use render::sky::compose::Exposure;
 use scene::Scene;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -451,61 +449,6 @@ impl Viewer {
         }
     }
 
-    /// The projection of the settings.
-    fn projection(&self) -> Projection {
-        Projection::ALL
-            .iter()
-            .find(|(n, _)| *n == self.settings.projection)
-            .map_or(Projection::Perspective, |(_, p)| *p)
-    }
-
-    /// The sky mode of the settings.
-    fn sky_mode(&self) -> SkyMode {
-        SkyMode::from_name(&self.settings.sky).unwrap_or_default()
-    }
-
-    /// Recomposes the sky when the clock has moved [`RECOMPOSE_S`] from the composed instant or
-    /// the mode changed (the star places and the atmosphere's tables take tens of ms).
-    fn follow_sky(&mut self) {
-        let mode = (self.sky_mode(), self.settings.exposure_compensation_ev.to_bits());
-        let stale = match &self.lit_sky {
-            Some((jd, m, _)) => *m != mode || ((self.sky.jd_ut - jd) * 86_400.0).abs() >= RECOMPOSE_S,
-            None => true,
-        };
-        if stale {
-            let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
-            let shadows = self.settings.shadow_settings(&self.sc);
-            let exposure = Exposure { ev100: None, compensation_ev: self.settings.exposure_compensation_ev };
-            let lit = lit_frame(
-                &self.sky,
-                &self.model.atmosphere(),
-                cam,
-                self.surface.size(),
-                &self.look(),
-                shadows,
-                mode.0,
-                &exposure,
-            );
-            self.lit_sky = Some((self.sky.jd_ut, mode, lit));
-        }
-    }
-
-    fn frame_settings(&self) -> FrameSettings {
-        let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
-        let base =
-            frame_settings(&self.sky, cam, self.surface.size(), &self.look(), self.settings.shadow_settings(&self.sc));
-        match &self.lit_sky {
-            Some((_, _, lit)) => FrameSettings {
-                light: lit.settings.light,
-                background: lit.settings.background,
-                sky: lit.settings.sky,
-                tone_map: lit.settings.tone_map,
-                ..base
-            },
-            None => base,
-        }
-    }
-
     fn status(&self) -> Status {
         let cal = self.model.calendar();
         let grid = self.sc.info.grid_frame().world_to_grid(self.walker.eye);
@@ -711,56 +654,6 @@ impl Viewer {
         Ok(keep_going)
     }
 
-    /// Renders the scene (without the panels) at the window's size and writes it as PNG with
-    /// `render`'s text chunks into `$XDG_PICTURES_DIR`, else the current folder.
-    pub fn screenshot(&mut self) -> Result<PathBuf> {
-        self.follow_sky();
-        let fs = self.frame_settings();
-        if self.shot_renderer.is_none() {
-            self.shot_renderer = Some(Renderer::new(&self.gpu, &self.gs, self.renderer_samples));
-        }
-        let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
-        let projection = self.projection();
-        let r = self.shot_renderer.as_mut().ok_or_else(|| anyhow!("no renderer"))?;
-        r.set_sky(&self.gpu, sky_frame);
-        let shot = match projection {
-            Projection::Fisheye | Projection::Stereographic | Projection::Cylindrical => FrameSettings {
-                camera: render::camera::Camera { fov_deg: self.settings.projection_fov, ..fs.camera },
-                ..fs
-            },
-            _ => fs,
-        };
-        let f = r.render_projected(&self.gpu, &self.gs, &self.sc, &shot, projection, None)?;
-        let refraction = if self.model.no_refraction {
-            "off".to_string()
-        } else {
-            format!("{} hPa {} °C", self.model.pressure, self.model.temperature)
-        };
-        let text = png_text(&Metadata {
-            scene: &self.sc,
-            sky: &self.sky,
-            calendar: self.model.calendar(),
-            cam_desc: if self.walker.fly { "viewer (flying)" } else { "viewer (walking)" },
-            camera: &fs.camera,
-            options: format!(
-                "projection {}, {}, {}",
-                projection.name(),
-                options_text(
-                    (fs.width, fs.height, self.renderer_samples),
-                    &self.look(),
-                    &fs.shadows,
-                    light_diameter(&self.sky),
-                    &refraction,
-                ),
-                self.lit_sky.as_ref().map_or("", |(_, _, l)| l.description.as_str())
-            ),
-            adapter: self.gpu.summary.to_string(),
-        });
-        let path = screenshot_path(&self.sc.id)?;
-        write_png(&path, &f.image, &text)?;
-        Ok(path)
-    }
-
     /// Frames per second since the first frame.
     pub fn fps(&self) -> Option<f64> {
         let t = self.first_frame?.elapsed().as_secs_f64();
@@ -805,21 +698,6 @@ fn geometry_job(sc: &Arc<Scene>, jd_ut: f64, window: &Arc<Window>) -> Option<Bac
 /// The sky options of the model arguments.
 fn sky_options(m: &ModelArgs) -> SkyOptions {
     SkyOptions { atmosphere: m.atmosphere(), delta_t: m.delta_t() }
-}
-
-/// `scenery3d-ID-NNNN.png`, the first number not taken, in `$XDG_PICTURES_DIR` (when it is
-/// set and a folder) or the current folder.
-fn screenshot_path(id: &str) -> Result<PathBuf> {
-    let dir = std::env::var_os("XDG_PICTURES_DIR")
-        .filter(|d| !d.is_empty())
-        .map(PathBuf::from)
-        .filter(|d| d.is_dir())
-        .unwrap_or_else(|| PathBuf::from("."));
-    let safe: String = id.chars().map(|c| if c.is_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
-    (0..10_000)
-        .map(|k| dir.join(format!("scenery3d-{safe}-{k:04}.png")))
-        .find(|p| !p.exists())
-        .with_context(|| format!("{}: 10 000 screenshots already", dir.display()))
 }
 
 impl Drop for Viewer {

@@ -1,0 +1,66 @@
+//! The viewer's sky and frame settings: the projection and sky mode of the settings, the sky
+//! composed again when the clock has moved [`RECOMPOSE_S`](super::RECOMPOSE_S) or the mode
+//! changed, and the renderer's settings of a frame.
+
+use super::{Viewer, RECOMPOSE_S};
+use crate::frame::{frame_settings, lit_frame, SkyMode};
+use render::offscreen::FrameSettings;
+use render::projection::Projection;
+use render::sky::compose::Exposure;
+
+impl Viewer {
+    /// The projection of the settings.
+    pub(super) fn projection(&self) -> Projection {
+        Projection::ALL
+            .iter()
+            .find(|(n, _)| *n == self.settings.projection)
+            .map_or(Projection::Perspective, |(_, p)| *p)
+    }
+
+    /// The sky mode of the settings.
+    pub(super) fn sky_mode(&self) -> SkyMode {
+        SkyMode::from_name(&self.settings.sky).unwrap_or_default()
+    }
+
+    /// Recomposes the sky when the clock has moved [`RECOMPOSE_S`] from the composed instant or
+    /// the mode changed (the star places and the atmosphere's tables take tens of ms).
+    pub(super) fn follow_sky(&mut self) {
+        let mode = (self.sky_mode(), self.settings.exposure_compensation_ev.to_bits());
+        let stale = match &self.lit_sky {
+            Some((jd, m, _)) => *m != mode || ((self.sky.jd_ut - jd) * 86_400.0).abs() >= RECOMPOSE_S,
+            None => true,
+        };
+        if stale {
+            let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
+            let shadows = self.settings.shadow_settings(&self.sc);
+            let exposure = Exposure { ev100: None, compensation_ev: self.settings.exposure_compensation_ev };
+            let lit = lit_frame(
+                &self.sky,
+                &self.model.atmosphere(),
+                cam,
+                self.surface.size(),
+                &self.look(),
+                shadows,
+                mode.0,
+                &exposure,
+            );
+            self.lit_sky = Some((self.sky.jd_ut, mode, lit));
+        }
+    }
+
+    pub(super) fn frame_settings(&self) -> FrameSettings {
+        let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
+        let base =
+            frame_settings(&self.sky, cam, self.surface.size(), &self.look(), self.settings.shadow_settings(&self.sc));
+        match &self.lit_sky {
+            Some((_, _, lit)) => FrameSettings {
+                light: lit.settings.light,
+                background: lit.settings.background,
+                sky: lit.settings.sky,
+                tone_map: lit.settings.tone_map,
+                ..base
+            },
+            None => base,
+        }
+    }
+}
