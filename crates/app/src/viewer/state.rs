@@ -465,7 +465,17 @@ impl Viewer {
             grid: grid.to_array(),
             eye_height: self.walker.height_above_ground(self.ground()),
             fly: self.walker.fly,
-            view: [self.walker.azimuth_deg, self.walker.altitude_deg, self.walker.fov_deg],
+            // The FOV across the width of what is shown (the projection's where it has one).
+            view: [
+                self.walker.azimuth_deg,
+                self.walker.altitude_deg,
+                match self.projection() {
+                    Projection::Perspective => self.walker.fov_deg,
+                    Projection::Equirect => 360.0,
+                    Projection::Domemaster => 180.0,
+                    _ => self.settings.projection_fov,
+                },
+            ],
             light: (source, laz, lalt),
             delta_t: (self.sky.delta_t.seconds, self.sky.delta_t.sigma_s),
             utc: format_utc(self.clock.jd_ut, cal),
