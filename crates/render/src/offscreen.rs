@@ -457,13 +457,13 @@ impl Renderer {
             light: [s.light.directional[0], s.light.directional[1], s.light.directional[2], 0.0],
             ambient: [s.light.ambient[0], s.light.ambient[1], s.light.ambient[2], 0.0],
             factors: [s.light.specular, s.light.emissive, s.normal_maps as u8 as f32, s.parallax_scale.max(0.0)],
-            torch: match s.torch {
-                Some(t) if t.range > 0.0 => [t.brightness.max(0.0), 1.0 / (t.range * t.range), 0.0, 0.0],
-                _ => [0.0; 4],
-            },
+            torch: [
+                s.torch.filter(|t| t.range > 0.0).map_or(0.0, |t| t.brightness.max(0.0)),
+                s.torch.filter(|t| t.range > 0.0).map_or(0.0, |t| 1.0 / (t.range * t.range)),
+                s.tone_map as u8 as f32,
+                0.0,
+            ],
         };
-        let mut u = u;
-        u.torch[2] = s.tone_map as u8 as f32;
         let sky_bg = if s.sky {
             let rot = camera_rotation_vp(&s.camera, aspect);
             let rot_vp = match tile {
