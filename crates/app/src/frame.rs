@@ -39,12 +39,15 @@ pub fn light_diameter(sky: &Sky) -> f64 {
     }
 }
 
+/// The true azimuth (degrees from north through east, [0, 360)) and altitude (degrees) of the
+/// unit vector `d` (east, north, up).
+pub fn az_alt_deg(d: [f64; 3]) -> (f64, f64) {
+    (d[0].atan2(d[1]).to_degrees().rem_euclid(360.0), d[2].clamp(-1.0, 1.0).asin().to_degrees())
+}
+
 /// The light's true azimuth (degrees from north through east, [0, 360)) and altitude (degrees).
 pub fn light_az_alt_deg(l: &Light) -> (f64, f64) {
-    (
-        l.direction_enu[0].atan2(l.direction_enu[1]).to_degrees().rem_euclid(360.0),
-        l.direction_enu[2].clamp(-1.0, 1.0).asin().to_degrees(),
-    )
+    az_alt_deg(l.direction_enu)
 }
 
 /// The material options of a frame, besides camera, size, light and shadows.

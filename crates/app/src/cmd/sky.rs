@@ -94,11 +94,12 @@ pub fn run(a: SkyArgs) -> Result<()> {
         );
     }
     let l = &s.light;
+    let (az, alt) = crate::frame::light_az_alt_deg(l);
     println!(
         "Light    {} from az {:.2}°, alt {:.2}°: directional {:.3}, ambient {:.3}, colour ({:.2}, {:.2}, {:.2})",
         l.source.name(),
-        l.direction_enu[0].atan2(l.direction_enu[1]).to_degrees().rem_euclid(360.0),
-        l.direction_enu[2].clamp(-1.0, 1.0).asin().to_degrees(),
+        az,
+        alt,
         l.directional,
         l.ambient,
         l.color[0],

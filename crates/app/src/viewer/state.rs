@@ -16,7 +16,7 @@ use super::ui::{self, Action, Status, UiState};
 use super::user_views::UserViews;
 use super::walk::{Held, Walker};
 use crate::cmd::place::{instant_at, ModelArgs};
-use crate::frame::{light_az_alt_deg, LitFrame, Look, SkyMode};
+use crate::frame::{az_alt_deg, light_az_alt_deg, LitFrame, Look, SkyMode};
 use analysis::Geometry;
 use anyhow::{anyhow, Result};
 use astro::events::EventOptions;
@@ -83,6 +83,8 @@ pub struct Viewer {
     /// The composed sky and light of the shown instant (recomposed when the clock has moved
     /// [`RECOMPOSE_S`] or the sky mode changed).
     lit_sky: Option<(f64, (SkyMode, u64), LitFrame)>,
+    /// `renderer` holds the sky of `lit_sky` (false after a recomposition or a new renderer).
+    sky_uploaded: bool,
     /// The cube faces of the non-perspective projections.
     cube: super::cube::CubeView,
     stats: FrameStats,
@@ -182,6 +184,7 @@ impl Viewer {
             ui: UiState { time_entry: format_utc(init.jd_ut, init.model.calendar()), ..UiState::default() },
             sky,
             lit_sky: None,
+            sky_uploaded: false,
             cube: Default::default(),
             stats: FrameStats::default(),
             last_frame: Instant::now(),
@@ -210,6 +213,7 @@ impl Viewer {
         }
         if want != self.renderer_samples {
             self.renderer = Renderer::with_format(&self.gpu, &self.gs, want, self.surface.config.format);
+            self.sky_uploaded = false;
             self.renderer_samples = want;
             self.shot_renderer = None;
             self.cube.clear();
@@ -254,6 +258,7 @@ impl Viewer {
             eprintln!("warning: {t}: larger than the device allows; scaled down");
         }
         self.renderer = Renderer::with_format(&self.gpu, &self.gs, self.renderer_samples, self.surface.config.format);
+        self.sky_uploaded = false;
         self.cube.clear();
         self.shot_renderer = None;
         let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
@@ -455,9 +460,7 @@ impl Viewer {
         let (mut laz, mut lalt) = light_az_alt_deg(&self.sky.light);
         let mut source = self.sky.light.source.name().to_string();
         if let Some((_, _, lit)) = &self.lit_sky {
-            let d = lit.settings.light.direction.map(f64::from);
-            laz = d[0].atan2(d[1]).to_degrees().rem_euclid(360.0);
-            lalt = d[2].clamp(-1.0, 1.0).asin().to_degrees();
+            (laz, lalt) = az_alt_deg(lit.settings.light.direction.map(f64::from));
             source = lit.source.name().to_string();
         }
         let lon = self.obs.lon.to_degrees();
@@ -610,8 +613,11 @@ impl Viewer {
         };
         self.follow_sky();
         let fs = self.frame_settings();
-        let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
-        self.renderer.set_sky(&self.gpu, sky_frame);
+        if !self.sky_uploaded {
+            let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
+            self.renderer.set_sky(&self.gpu, sky_frame);
+            self.sky_uploaded = true;
+        }
         let projection = self.projection();
         let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
         if projection == Projection::Perspective {

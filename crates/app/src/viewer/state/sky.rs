@@ -45,6 +45,7 @@ impl Viewer {
                 &exposure,
             );
             self.lit_sky = Some((self.sky.jd_ut, mode, lit));
+            self.sky_uploaded = false;
         }
     }
 
