@@ -1,18 +1,32 @@
-//! Ground height for walking: a uniform grid over the ground mesh answering "height at
-//! (x, y)" as Stellarium's `Heightmap` does: the highest triangle whose vertical projection
-//! contains the point, or the null height where none does.
+//! Ground height for walking: answers "height at (x, y)" as Stellarium's `Heightmap` does:
+//! the highest triangle whose vertical projection contains the point, or the null height where
+//! none does.
+//!
+//! The triangles are indexed by a hierarchy of uniform grids over the plan (a "loose" multi-level
+//! grid): level 0 has about four triangles per cell (at most 1024 cells a side), each further
+//! level has cells twice as wide. A triangle is filed in the finest level where its plan bounding
+//! box touches at most 2 × 2 cells, so it is listed in at most four cells whatever its size:
+//! memory and build time are linear in the triangles (many large overlapping triangles, such as
+//! stacked floors or a file of identical triangles, cost no more than small ones). A query looks
+//! at one cell per level.
 
 use crate::aabb::Aabb;
 
-/// A uniform-grid index of ground triangles (world frame, metres).
+/// A multi-level grid index of ground triangles (world frame, metres).
 #[derive(Debug, Clone)]
 pub struct Heightmap {
     points: Vec<[f32; 3]>,
     tris: Vec<[u32; 3]>,
-    cell_start: Vec<u32>,
+    /// Per level: index of its first cell in `cell_start`, and its cells per side.
+    levels: Vec<(usize, [usize; 2])>,
+    /// Start of each cell's run in `cell_items` (all levels, one extra entry at the end).
+    cell_start: Vec<usize>,
     cell_items: Vec<u32>,
+    /// Plan origin of the grid (world x, y, metres).
     min: [f32; 2],
+    /// Level-0 cell size (metres).
     cell: [f32; 2],
+    /// Level-0 cells per side.
     n: [usize; 2],
     null_height: f32,
 }
@@ -23,12 +37,19 @@ fn plan_det(p: &[[f32; 3]; 3]) -> f32 {
     (p[1][1] - p[2][1]) * (p[0][0] - p[2][0]) + (p[2][0] - p[1][0]) * (p[0][1] - p[2][1])
 }
 
+/// Cells per side of level `l` for `n0` cells at level 0.
+#[inline]
+fn level_side(n0: usize, l: usize) -> usize {
+    ((n0 - 1) >> l) + 1
+}
+
 impl Heightmap {
     /// A heightmap with no triangles: every query answers `null_height` (ground=NULL).
     pub fn flat(null_height: f32) -> Heightmap {
         Heightmap {
             points: Vec::new(),
             tris: Vec::new(),
+            levels: vec![(0, [1, 1])],
             cell_start: vec![0, 0],
             cell_items: Vec::new(),
             min: [0.0; 2],
@@ -40,7 +61,7 @@ impl Heightmap {
 
     /// Indexes the triangles `indices` (triples into `points`, world metres). Triangles that
     /// are vertical or degenerate in plan, or index past `points`, are left out (they hold no
-    /// ground). Built in parallel.
+    /// ground). Built in parallel; time and memory are linear in the triangles.
     pub fn new(points: Vec<[f32; 3]>, indices: &[u32], null_height: f32) -> Heightmap {
         use rayon::prelude::*;
         let tris: Vec<[u32; 3]> = indices
@@ -62,14 +83,26 @@ impl Heightmap {
                 b
             })
             .reduce(Aabb::default, |a, b| a.union(&b));
-        // About four triangles per cell, at most 1024 cells a side.
+        // About four triangles per cell at level 0, at most 1024 cells a side.
         let side = ((tris.len() as f64 / 4.0).sqrt().ceil() as usize).clamp(1, 1024);
         let size = [(b.max[0] - b.min[0]).max(1e-3), (b.max[1] - b.min[1]).max(1e-3)];
         let n = [side, side];
         let cell = [size[0] / side as f32, size[1] / side as f32];
         let min = [b.min[0], b.min[1]];
-        // Cell ranges (x0, x1, y0, y1) of every triangle's plan bounding box.
-        let ranges: Vec<[u16; 4]> = tris
+        // Levels until one has at most 2 × 2 cells (every triangle fits there).
+        let mut levels = Vec::new();
+        let mut cells = 0usize;
+        loop {
+            let l = levels.len();
+            let s = [level_side(n[0], l), level_side(n[1], l)];
+            levels.push((cells, s));
+            cells += s[0] * s[1];
+            if s[0] <= 2 && s[1] <= 2 {
+                break;
+            }
+        }
+        // Per triangle: its level and cell range there (x0, x1, y0, y1), at most 2 × 2 cells.
+        let ranges: Vec<(u8, [u16; 4])> = tris
             .par_iter()
             .map(|t| {
                 let mut r = [u16::MAX, 0, u16::MAX, 0];
@@ -82,32 +115,40 @@ impl Heightmap {
                         r[axis * 2 + 1] = r[axis * 2 + 1].max(c);
                     }
                 }
-                r
+                let mut l = 0usize;
+                while l + 1 < levels.len() && ((r[1] >> l) - (r[0] >> l) > 1 || (r[3] >> l) - (r[2] >> l) > 1) {
+                    l += 1;
+                }
+                (l as u8, [r[0] >> l, r[1] >> l, r[2] >> l, r[3] >> l])
             })
             .collect();
-        let mut cell_start = vec![0u32; n[0] * n[1] + 1];
-        for r in &ranges {
+        let cell_of = |l: u8, x: u16, y: u16| {
+            let (base, s) = levels[l as usize];
+            base + y as usize * s[0] + x as usize
+        };
+        let mut cell_start = vec![0usize; cells + 1];
+        for &(l, r) in &ranges {
             for y in r[2]..=r[3] {
                 for x in r[0]..=r[1] {
-                    cell_start[y as usize * n[0] + x as usize + 1] += 1;
+                    cell_start[cell_of(l, x, y) + 1] += 1;
                 }
             }
         }
-        for i in 0..n[0] * n[1] {
+        for i in 0..cells {
             cell_start[i + 1] += cell_start[i];
         }
         let mut fill = cell_start.clone();
-        let mut cell_items = vec![0u32; cell_start[n[0] * n[1]] as usize];
-        for (ti, r) in ranges.iter().enumerate() {
+        let mut cell_items = vec![0u32; cell_start[cells]];
+        for (ti, &(l, r)) in ranges.iter().enumerate() {
             for y in r[2]..=r[3] {
                 for x in r[0]..=r[1] {
-                    let c = y as usize * n[0] + x as usize;
-                    cell_items[fill[c] as usize] = ti as u32;
+                    let c = cell_of(l, x, y);
+                    cell_items[fill[c]] = ti as u32;
                     fill[c] += 1;
                 }
             }
         }
-        Heightmap { points, tris, cell_start, cell_items, min, cell, n, null_height }
+        Heightmap { points, tris, levels, cell_start, cell_items, min, cell, n, null_height }
     }
 
     /// Sets the height used where no ground triangle lies under the point.
@@ -125,6 +166,11 @@ impl Heightmap {
         self.tris.len()
     }
 
+    /// Number of (cell, triangle) entries of the index: at most four per triangle.
+    pub fn cell_entries(&self) -> usize {
+        self.cell_items.len()
+    }
+
     /// Ground height (world z, metres) at world (x, y): the highest triangle containing the
     /// point (edges included), else the null height.
     pub fn height(&self, x: f32, y: f32) -> f32 {
@@ -139,19 +185,21 @@ impl Heightmap {
         }
         let cx = (fx.max(0.0) as usize).min(self.n[0] - 1);
         let cy = (fy.max(0.0) as usize).min(self.n[1] - 1);
-        let c = cy * self.n[0] + cx;
         let mut best = f32::NEG_INFINITY;
-        for &ti in &self.cell_items[self.cell_start[c] as usize..self.cell_start[c + 1] as usize] {
-            let t = self.tris[ti as usize];
-            let p = [self.points[t[0] as usize], self.points[t[1] as usize], self.points[t[2] as usize]];
-            let det = plan_det(&p);
-            let l1 = ((p[1][1] - p[2][1]) * (x - p[2][0]) + (p[2][0] - p[1][0]) * (y - p[2][1])) / det;
-            let l2 = ((p[2][1] - p[0][1]) * (x - p[2][0]) + (p[0][0] - p[2][0]) * (y - p[2][1])) / det;
-            let l3 = 1.0 - l1 - l2;
-            let tol = -1e-5;
-            if l1 >= tol && l2 >= tol && l3 >= tol {
-                let h = l1 * p[0][2] + l2 * p[1][2] + l3 * p[2][2];
-                best = best.max(h);
+        for (l, &(base, s)) in self.levels.iter().enumerate() {
+            let c = base + (cy >> l) * s[0] + (cx >> l);
+            for &ti in &self.cell_items[self.cell_start[c]..self.cell_start[c + 1]] {
+                let t = self.tris[ti as usize];
+                let p = [self.points[t[0] as usize], self.points[t[1] as usize], self.points[t[2] as usize]];
+                let det = plan_det(&p);
+                let l1 = ((p[1][1] - p[2][1]) * (x - p[2][0]) + (p[2][0] - p[1][0]) * (y - p[2][1])) / det;
+                let l2 = ((p[2][1] - p[0][1]) * (x - p[2][0]) + (p[0][0] - p[2][0]) * (y - p[2][1])) / det;
+                let l3 = 1.0 - l1 - l2;
+                let tol = -1e-5;
+                if l1 >= tol && l2 >= tol && l3 >= tol {
+                    let h = l1 * p[0][2] + l2 * p[1][2] + l3 * p[2][2];
+                    best = best.max(h);
+                }
             }
         }
         if best == f32::NEG_INFINITY {
@@ -161,7 +209,6 @@ impl Heightmap {
         }
     }
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -190,5 +237,74 @@ mod tests {
         // On the shared diagonal, no crack.
         assert!((h.height(3.0, 3.0) - 0.3).abs() < 1e-6);
         assert_eq!(Heightmap::flat(3.0).height(1.0, 2.0), 3.0);
+    }
+
+    /// The highest triangle by brute force, for comparison.
+    fn brute(pos: &[[f32; 3]], idx: &[u32], x: f32, y: f32) -> Option<f32> {
+        let mut best: Option<f32> = None;
+        for t in idx.chunks_exact(3) {
+            let p = [pos[t[0] as usize], pos[t[1] as usize], pos[t[2] as usize]];
+            let det = plan_det(&p);
+            if det.abs() <= 1e-12 {
+                continue;
+            }
+            let l1 = ((p[1][1] - p[2][1]) * (x - p[2][0]) + (p[2][0] - p[1][0]) * (y - p[2][1])) / det;
+            let l2 = ((p[2][1] - p[0][1]) * (x - p[2][0]) + (p[0][0] - p[2][0]) * (y - p[2][1])) / det;
+            let l3 = 1.0 - l1 - l2;
+            if l1 >= 1e-4 && l2 >= 1e-4 && l3 >= 1e-4 {
+                let h = l1 * p[0][2] + l2 * p[1][2] + l3 * p[2][2];
+                best = Some(best.map_or(h, |b: f32| b.max(h)));
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn overlapping_large_triangles_cost_at_most_four_entries_each() {
+        // A 100 × 100 terrain of small triangles, 2 000 stacked floor quads over all of it and
+        // 20 000 identical large triangles: the old single grid listed every large triangle in
+        // every cell it covered (hundreds of millions of entries, or a u32 overflow and a panic).
+        let mut pos = Vec::new();
+        let mut idx = Vec::new();
+        let g = 100usize;
+        for j in 0..=g {
+            for i in 0..=g {
+                pos.push([i as f32, j as f32, ((i * 7 + j * 3) % 5) as f32 * 0.1]);
+            }
+        }
+        for j in 0..g {
+            for i in 0..g {
+                let a = (j * (g + 1) + i) as u32;
+                let (b, c, d) = (a + 1, a + 1 + (g as u32 + 1), a + (g as u32 + 1));
+                idx.extend_from_slice(&[a, b, c, a, c, d]);
+            }
+        }
+        for k in 0..2000 {
+            let z = 1.0 + k as f32 * 0.001;
+            let base = pos.len() as u32;
+            pos.extend_from_slice(&[[10.0, 10.0, z], [60.0, 10.0, z], [60.0, 60.0, z], [10.0, 60.0, z]]);
+            idx.extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
+        }
+        let base = pos.len() as u32;
+        pos.extend_from_slice(&[[-5.0, -5.0, 0.5], [105.0, -5.0, 0.5], [-5.0, 105.0, 0.5]]);
+        for _ in 0..20_000 {
+            idx.extend_from_slice(&[base, base + 1, base + 2]);
+        }
+        let h = Heightmap::new(pos.clone(), &idx, -1.0);
+        assert_eq!(h.triangle_count(), idx.len() / 3);
+        assert!(h.cell_entries() <= 4 * h.triangle_count(), "{} entries", h.cell_entries());
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..300 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let px = (x & 0xFFFF) as f32 / 65535.0 * 120.0 - 10.0;
+            let py = ((x >> 16) & 0xFFFF) as f32 / 65535.0 * 120.0 - 10.0;
+            if let Some(want) = brute(&pos, &idx, px, py) {
+                assert!((h.height(px, py) - want).abs() < 1e-4, "({px}, {py})");
+            }
+        }
+        assert!((h.height(30.0, 30.0) - (1.0 + 1999.0 * 0.001)).abs() < 1e-5);
+        assert_eq!(h.height(104.0, 104.0), -1.0);
     }
 }
