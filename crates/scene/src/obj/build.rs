@@ -10,7 +10,7 @@
 
 use super::merge::{events, resolve, Merged, SKIPPED};
 use super::parse::{Event, MISSING};
-use super::triangulate::{newell_normal, triangulate};
+use super::triangulate::{is_convex, newell_normal, triangulate};
 use super::{MtlLibRef, ObjCounts, ObjModel, ObjOptions};
 use crate::aabb::Aabb;
 use crate::diag::{Diagnostic, Warnings};
@@ -160,6 +160,7 @@ fn shapes(c: &mut super::parse::Chunk, positions: &[[f32; 3]], flip: bool, want_
             corners.reverse();
         }
         let p = |i: usize| positions[corners[i][0] as usize];
+        let mut big_normal = [0.0f32; 3];
         let code = match n {
             3 => TRI_FAN,
             4 => {
@@ -176,22 +177,29 @@ fn shapes(c: &mut super::parse::Chunk, positions: &[[f32; 3]], flip: bool, want_
             _ => {
                 pts.clear();
                 pts.extend((0..n).map(p));
-                let before = sh.big.len();
-                triangulate(&pts, newell_normal(&pts), &mut sh.big);
-                debug_assert_eq!(sh.big.len() - before, n - 2);
-                TRI_LIST
+                big_normal = newell_normal(&pts);
+                if is_convex(&pts, big_normal) {
+                    TRI_FAN
+                } else {
+                    let before = sh.big.len();
+                    triangulate(&pts, big_normal, &mut sh.big);
+                    debug_assert_eq!(sh.big.len() - before, n - 2);
+                    TRI_LIST
+                }
             }
         };
         sh.code.push(code);
         if any_generated {
             let needs = want_normals || corners.iter().any(|k| k[2] == MISSING);
             sh.normals.push(if needs {
-                if n == 3 {
-                    cross(sub(p(1), p(0)), sub(p(2), p(0)))
-                } else {
-                    pts.clear();
-                    pts.extend((0..n).map(p));
-                    newell_normal(&pts)
+                match n {
+                    3 => cross(sub(p(1), p(0)), sub(p(2), p(0))),
+                    4 => {
+                        pts.clear();
+                        pts.extend((0..n).map(p));
+                        newell_normal(&pts)
+                    }
+                    _ => big_normal,
                 }
             } else {
                 [0.0; 3]

@@ -5,7 +5,8 @@
 //! Accepted: `v` (a `w` or vertex colours are ignored), `vt`, `vn`, `f` in the forms `v`,
 //! `v/t`, `v/t/n`, `v//n` with positive or negative indices, polygons of any size (concave
 //! ones too), `o`, `g`, `usemtl`, `mtllib`, `s`, `\` line continuation, LF/CRLF/CR line ends,
-//! a UTF-8 byte-order mark. `l` and `p` are skipped with one warning; so are free-form
+//! a UTF-8 byte-order mark. A face may have at most [`MAX_FACE_CORNERS`] corners; a longer one
+//! is an error naming its line and the column where the limit is passed. `l` and `p` are skipped with one warning; so are free-form
 //! geometry statements. Faces with bad indices are skipped with a warning naming the line;
 //! malformed numbers in `v`/`vt`/`vn` are errors (every later index would be wrong).
 
@@ -19,6 +20,10 @@ use crate::diag::{Result, Warnings};
 use crate::mesh::Mesh;
 use crate::source::Bytes;
 use rayon::prelude::*;
+
+/// The most corners one face may have (4 194 304): enough for any real polygon, and a bound on
+/// what one line of a hostile file can make the triangulator do.
+pub const MAX_FACE_CORNERS: usize = 1 << 22;
 
 /// How to load an OBJ file.
 #[derive(Debug, Clone, Copy)]

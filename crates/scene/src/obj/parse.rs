@@ -5,6 +5,7 @@
 //! ([`crate::number`]), positions and normals go through the model transform in `f64` and are
 //! stored as `f32` in the world frame.
 
+use super::MAX_FACE_CORNERS;
 use crate::coords::ModelTransform;
 use crate::number::{parse_f64, parse_i64};
 
@@ -394,7 +395,7 @@ fn fast_face(c: &mut Chunk, d: &[u8], pos: usize, line: u32) -> Option<usize> {
                 corner[2] = en;
             }
         }
-        if !is_sep(d, k) {
+        if !is_sep(d, k) || c.corners.len() - start >= MAX_FACE_CORNERS {
             return fail(c);
         }
         c.corners.push(corner);
@@ -617,6 +618,18 @@ fn face(c: &mut Chunk, tk: &mut Tokens<'_>, ln: u32, fcol: u32) {
             continue;
         }
         let col = tcol as u32 + 1;
+        if c.corners.len() - start >= MAX_FACE_CORNERS {
+            c.corners.truncate(start);
+            c.error = Some(LocalDiag {
+                line: ln,
+                col,
+                message: format!(
+                    "face with more than {MAX_FACE_CORNERS} corners, the most one face may have; split it into smaller faces"
+                ),
+                once: None,
+            });
+            return;
+        }
         let mut parts = tok.splitn(4, |b| *b == b'/');
         let pv = parts.next().unwrap_or(b"");
         let pt = parts.next();

@@ -1,11 +1,18 @@
-//! Polygon triangulation for OBJ faces: quads split on the right diagonal, larger polygons
-//! (convex or concave) by ear clipping in the plane of their Newell normal.
+//! Polygon triangulation for OBJ faces: quads split on the right diagonal, convex polygons as a
+//! fan, concave ones by ear clipping in the plane of their Newell normal.
 //!
-//! Ear clipping after Eberly, "Triangulation by Ear Clipping" (Geometric Tools, 2002): a
-//! vertex is an ear when it is convex and no reflex vertex lies inside its triangle. Only
-//! reflex vertices are tested, so convex polygons take linear time. A polygon with no ear
-//! (self-intersecting or degenerate) is finished as a fan from the remaining vertices, so
-//! every n-gon gives exactly n − 2 triangles.
+//! Cost: a convex polygon of n corners is recognised and fanned in O(n) (one pass over its
+//! turning angles). Ear clipping after Eberly, "Triangulation by Ear Clipping" (Geometric
+//! Tools, 2002): a vertex is an ear when it is convex and no reflex vertex lies inside its
+//! triangle; only the reflex vertices are tested, so a polygon with r reflex corners costs
+//! O(n · r). That work is bounded by [`EAR_CLIP_WORK`] steps: past it (a huge, very concave
+//! face), the rest of the polygon is finished as a fan, so a face can never stall a load. A
+//! polygon with no ear (self-intersecting or degenerate) is finished as a fan as well, so every
+//! n-gon gives exactly n − 2 triangles.
+
+/// Most elementary steps (ear tests against one reflex vertex, or moves to the next corner)
+/// ear clipping may spend on one polygon before the rest is fanned: about a tenth of a second.
+pub const EAR_CLIP_WORK: u64 = 50_000_000;
 
 /// Newell's normal of a polygon (Sutherland, Sproull & Schumacker 1974): its length is twice
 /// the polygon's area, so summing it into vertex normals weights faces by area.
@@ -48,8 +55,65 @@ pub fn triangulate(p: &[[f32; 3]], normal: [f32; 3], out: &mut Vec<[u32; 3]>) {
                 out.push([1, 3, 0]);
             }
         }
-        _ => ear_clip(p, normal, out),
+        _ => {
+            let q = project(p, normal);
+            if convex_2d(&q) {
+                out.extend((1..n as u32 - 1).map(|i| [0, i, i + 1]));
+            } else {
+                ear_clip(&q, out);
+            }
+        }
     }
+}
+
+/// True when the polygon `p` (n ≥ 3 corners) is convex and simple in the plane of `normal`
+/// (turning left, or straight on, at every corner, and once around in all): then the fan
+/// (0, i, i + 1) triangulates it. O(n).
+pub fn is_convex(p: &[[f32; 3]], normal: [f32; 3]) -> bool {
+    p.len() >= 3 && convex_2d(&project(p, normal))
+}
+
+/// The corners projected onto the plane that drops the normal's largest component, counter-
+/// clockwise as seen from the normal's side.
+fn project(p: &[[f32; 3]], normal: [f32; 3]) -> Vec<[f64; 2]> {
+    let a = [normal[0].abs(), normal[1].abs(), normal[2].abs()];
+    let (u, v, sign) = if a[2] >= a[0] && a[2] >= a[1] {
+        (0, 1, normal[2])
+    } else if a[0] >= a[1] {
+        (1, 2, normal[0])
+    } else {
+        (2, 0, normal[1])
+    };
+    let flip = sign < 0.0;
+    p.iter().map(|c| if flip { [c[v] as f64, c[u] as f64] } else { [c[u] as f64, c[v] as f64] }).collect()
+}
+
+/// Convex and simple: no right turn between consecutive (non-zero) edges, and the turning
+/// angles sum to one full turn (a pentagram turns left everywhere but twice around).
+fn convex_2d(q: &[[f64; 2]]) -> bool {
+    let n = q.len();
+    let edge = |i: usize| {
+        let (a, b) = (q[i], q[(i + 1) % n]);
+        [b[0] - a[0], b[1] - a[1]]
+    };
+    let Some(first) = (0..n).find(|&i| edge(i) != [0.0, 0.0]) else { return false };
+    let mut prev = edge(first);
+    let mut total = 0.0f64;
+    for k in 1..=n {
+        let e = edge((first + k) % n);
+        if e == [0.0, 0.0] {
+            continue;
+        }
+        let cross = prev[0] * e[1] - prev[1] * e[0];
+        let dot = prev[0] * e[0] + prev[1] * e[1];
+        let turn = cross.atan2(dot);
+        if turn < -1e-9 {
+            return false;
+        }
+        total += turn;
+        prev = e;
+    }
+    (total - std::f64::consts::TAU).abs() < 1e-6
 }
 
 fn sub(a: [f32; 3], b: [f32; 3]) -> [f64; 3] {
@@ -62,44 +126,44 @@ fn dot(a: [f64; 3], b: [f32; 3]) -> f64 {
     a[0] * b[0] as f64 + a[1] * b[1] as f64 + a[2] * b[2] as f64
 }
 
-fn ear_clip(p: &[[f32; 3]], normal: [f32; 3], out: &mut Vec<[u32; 3]>) {
-    let n = p.len();
-    // Project onto the plane that drops the normal's largest component, keeping orientation
-    // counter-clockwise as seen from the normal's side.
-    let a = [normal[0].abs(), normal[1].abs(), normal[2].abs()];
-    let (u, v, sign) = if a[2] >= a[0] && a[2] >= a[1] {
-        (0, 1, normal[2])
-    } else if a[0] >= a[1] {
-        (1, 2, normal[0])
-    } else {
-        (2, 0, normal[1])
-    };
-    let flip = sign < 0.0;
-    let q: Vec<[f64; 2]> =
-        p.iter().map(|c| if flip { [c[v] as f64, c[u] as f64] } else { [c[u] as f64, c[v] as f64] }).collect();
+fn ear_clip(q: &[[f64; 2]], out: &mut Vec<[u32; 3]>) {
+    let n = q.len();
     let mut prev: Vec<usize> = (0..n).map(|i| (i + n - 1) % n).collect();
     let mut next: Vec<usize> = (0..n).map(|i| (i + 1) % n).collect();
     let convex = |i: usize, prev: &[usize], next: &[usize]| cross2(q[prev[i]], q[i], q[next[i]]) > 0.0;
     let mut reflex: Vec<bool> = (0..n).map(|i| !convex(i, &prev, &next)).collect();
+    let mut removed = vec![false; n];
+    // The reflex corners, compacted now and then as corners are clipped or turn convex.
+    let mut reflex_list: Vec<usize> = (0..n).filter(|&i| reflex[i]).collect();
     let mut remaining = n;
     let mut cur = 0usize;
     let mut since_clip = 0usize;
-    while remaining > 3 {
+    let mut work = 0u64;
+    while remaining > 3 && work < EAR_CLIP_WORK {
         let (pi, ni) = (prev[cur], next[cur]);
         let mut ear = !reflex[cur];
+        work += 1;
         if ear {
             let (a, b, c) = (q[pi], q[cur], q[ni]);
             // Any reflex vertex (other than the triangle's own) inside or on the triangle blocks it.
-            let mut j = next[ni];
-            while j != pi {
-                if reflex[j] {
-                    let pj = q[j];
-                    if cross2(a, b, pj) >= 0.0 && cross2(b, c, pj) >= 0.0 && cross2(c, a, pj) >= 0.0 {
-                        ear = false;
-                        break;
-                    }
+            let mut stale = 0usize;
+            for &j in &reflex_list {
+                work += 1;
+                if removed[j] || !reflex[j] {
+                    stale += 1;
+                    continue;
                 }
-                j = next[j];
+                if j == pi || j == ni {
+                    continue;
+                }
+                let pj = q[j];
+                if cross2(a, b, pj) >= 0.0 && cross2(b, c, pj) >= 0.0 && cross2(c, a, pj) >= 0.0 {
+                    ear = false;
+                    break;
+                }
+            }
+            if stale * 2 > reflex_list.len() {
+                reflex_list.retain(|&j| !removed[j] && reflex[j]);
             }
         }
         if ear || since_clip > remaining {
@@ -108,9 +172,15 @@ fn ear_clip(p: &[[f32; 3]], normal: [f32; 3], out: &mut Vec<[u32; 3]>) {
             out.push([pi as u32, cur as u32, ni as u32]);
             next[pi] = ni;
             prev[ni] = pi;
+            removed[cur] = true;
             remaining -= 1;
-            reflex[pi] = !convex(pi, &prev, &next);
-            reflex[ni] = !convex(ni, &prev, &next);
+            for k in [pi, ni] {
+                let was = reflex[k];
+                reflex[k] = !convex(k, &prev, &next);
+                if reflex[k] && !was {
+                    reflex_list.push(k);
+                }
+            }
             cur = pi;
             since_clip = 0;
         } else {
@@ -118,7 +188,15 @@ fn ear_clip(p: &[[f32; 3]], normal: [f32; 3], out: &mut Vec<[u32; 3]>) {
             since_clip += 1;
         }
     }
-    out.push([prev[cur] as u32, cur as u32, next[cur] as u32]);
+    // Out of work (or down to the last triangle): fan the rest from the current corner.
+    let mut a = next[cur];
+    let mut b = next[a];
+    while remaining > 2 && b != cur {
+        out.push([cur as u32, a as u32, b as u32]);
+        a = b;
+        b = next[b];
+        remaining -= 1;
+    }
 }
 
 #[cfg(test)]
@@ -191,5 +269,49 @@ mod tests {
         let mut t = Vec::new();
         triangulate(&line, newell_normal(&line), &mut t);
         assert_eq!(t.len(), 48);
+    }
+
+    #[test]
+    fn convexity_is_recognised() {
+        let square = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [2.0, 2.0, 0.0], [0.0, 2.0, 0.0]];
+        assert!(is_convex(&square, newell_normal(&square)), "a collinear corner is still convex");
+        let mut cw = square;
+        cw.reverse();
+        assert!(is_convex(&cw, newell_normal(&cw)));
+        // A pentagram turns left at every corner but goes twice around.
+        let star: Vec<[f32; 3]> =
+            (0..5).map(|k| (k * 2 % 5) as f32 / 5.0 * std::f32::consts::TAU).map(|a| [a.cos(), a.sin(), 0.0]).collect();
+        assert!(!is_convex(&star, [0.0, 0.0, 1.0]));
+        let dart = [[0.0, 0.0, 0.0], [4.0, 0.0, 0.0], [2.0, 1.0, 0.0], [4.0, 4.0, 0.0], [0.0, 4.0, 0.0]];
+        assert!(!is_convex(&dart, newell_normal(&dart)));
+        let mut t = Vec::new();
+        triangulate(&dart, newell_normal(&dart), &mut t);
+        assert!((area2(&dart, &t) - 24.0).abs() < 1e-9, "{t:?}");
+    }
+
+    #[test]
+    fn huge_faces_finish() {
+        // A convex million-gon: one pass to see it is convex, then a fan (ear clipping walked all
+        // remaining corners for every ear: hours).
+        let n = 1_000_000;
+        let p: Vec<[f32; 3]> = (0..n)
+            .map(|i| i as f64 / n as f64 * std::f64::consts::TAU)
+            .map(|a| [a.cos() as f32 * 1e3, a.sin() as f32 * 1e3, 0.0])
+            .collect();
+        let mut t = Vec::new();
+        triangulate(&p, newell_normal(&p), &mut t);
+        assert_eq!(t.len(), n - 2);
+        // A comb of 50 000 teeth (100 000 corners, half of them reflex): more than the work
+        // bound, so ear clipping stops there and fans the rest; still n − 2 triangles.
+        let teeth = 50_000;
+        let mut p = vec![[0.0f32, 0.0, 0.0], [teeth as f32, 0.0, 0.0]];
+        for k in (0..teeth).rev() {
+            p.push([k as f32 + 0.9, 2.0, 0.0]);
+            p.push([k as f32 + 0.5, 1.0, 0.0]);
+        }
+        let mut t = Vec::new();
+        triangulate(&p, newell_normal(&p), &mut t);
+        assert_eq!(t.len(), p.len() - 2);
+        assert!(t.iter().flatten().all(|&i| (i as usize) < p.len()));
     }
 }
