@@ -54,6 +54,32 @@ fn bad_indices_skip_the_face_and_keep_the_rest() {
 }
 
 #[test]
+fn bad_normal_or_texture_references_drop_the_attribute_not_the_face() {
+    let (s, w) = warnings("normal_index_missing.obj");
+    assert_eq!(s.mesh.triangle_count(), 4);
+    assert_eq!(
+        w.iter().filter(|x| x.contains("normal")).collect::<Vec<_>>(),
+        [&format!(
+            "{}:12: face refers to normal 1 but the file has 0; the face is kept with computed normals (3 faces like \
+             this in all)",
+            dir().join("normal_index_missing.obj").display()
+        )]
+    );
+    for v in &s.mesh.vertices {
+        let n = v.normal;
+        assert!(((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() - 1.0).abs() < 1e-5, "{n:?}");
+    }
+    let (s, w) = warnings("texcoord_index_past_last.obj");
+    assert_eq!(s.mesh.triangle_count(), 3);
+    has(
+        &w,
+        "texcoord_index_past_last.obj:8: face refers to texture coordinate 3 but the file has 2; the face is kept \
+         without texture coordinates (UV 0) (2 faces like this in all)",
+    );
+    assert!(s.mesh.vertices.iter().any(|v| v.uv == [1.0, 0.0]), "the good UVs stay");
+}
+
+#[test]
 fn bad_numbers_are_errors_naming_line_column_and_value() {
     for (file, want) in [
         ("vertex_nan.obj", "vertex_nan.obj:2:3: vertex `v`: `nan` is not a finite number"),

@@ -81,15 +81,29 @@ fn concat<T: Copy + Default + Send + Sync>(
     out
 }
 
-/// Turns the chunk's encoded indices into global 0-based ones; faces with an index outside the
-/// file are flagged [`SKIPPED`] and reported as (local line, message).
-pub(crate) fn resolve(c: &mut Chunk, base: [usize; 3], totals: [usize; 3]) -> Vec<(u32, String)> {
+/// Corners whose texture coordinate or normal reference was dropped (outside the file): how
+/// many faces lost one, and the first such face's (local line, message).
+#[derive(Debug, Default)]
+pub(crate) struct Dropped {
+    /// Faces that lost a texture coordinate ([0]) or a normal ([1]).
+    pub faces: [usize; 2],
+    /// The first such face per kind: (chunk-local line, message).
+    pub first: [Option<(u32, String)>; 2],
+}
+
+/// Turns the chunk's encoded indices into global 0-based ones. A face with a vertex index
+/// outside the file is flagged [`SKIPPED`] and reported as (local line, message); a texture
+/// coordinate or normal index outside the file is dropped from the corner (the UV becomes 0, the
+/// normal is computed) and counted in [`Dropped`].
+pub(crate) fn resolve(c: &mut Chunk, base: [usize; 3], totals: [usize; 3]) -> (Vec<(u32, String)>, Dropped) {
     const NAMES: [&str; 3] = ["vertex", "texture coordinate", "normal"];
     let mut problems = Vec::new();
+    let mut dropped = Dropped::default();
     let mut start = 0usize;
     for (f, len) in c.face_len.iter_mut().enumerate() {
         let n = *len as usize;
         let mut bad: Option<String> = None;
+        let mut lost = [false; 2];
         for corner in &mut c.corners[start..start + n] {
             for k in 0..3 {
                 let e = corner[k];
@@ -99,17 +113,21 @@ pub(crate) fn resolve(c: &mut Chunk, base: [usize; 3], totals: [usize; 3]) -> Ve
                 let g: i64 =
                     if e & LOCAL != 0 { base[k] as i64 + ((e & !LOCAL) as i64 - LOCAL_BIAS) } else { e as i64 };
                 if g < 0 || g as usize >= totals[k] {
-                    if bad.is_none() {
-                        bad = Some(if g < 0 {
-                            format!("face refers to a {} before the first one; face skipped", NAMES[k])
-                        } else {
-                            format!(
-                                "face refers to {} {} but the file has {}; face skipped",
-                                NAMES[k],
-                                g + 1,
-                                totals[k]
-                            )
-                        });
+                    let what = if g < 0 {
+                        format!("face refers to a {} before the first one", NAMES[k])
+                    } else {
+                        format!("face refers to {} {} but the file has {}", NAMES[k], g + 1, totals[k])
+                    };
+                    if k == 0 {
+                        if bad.is_none() {
+                            bad = Some(format!("{what}; face skipped"));
+                        }
+                    } else if !lost[k - 1] {
+                        lost[k - 1] = true;
+                        dropped.faces[k - 1] += 1;
+                        if dropped.first[k - 1].is_none() {
+                            dropped.first[k - 1] = Some((c.face_line[f], what));
+                        }
                     }
                     corner[k] = MISSING;
                 } else {
@@ -127,7 +145,7 @@ pub(crate) fn resolve(c: &mut Chunk, base: [usize; 3], totals: [usize; 3]) -> Ve
     }
     // Face lines are only needed for these messages.
     c.face_line = Vec::new();
-    problems
+    (problems, dropped)
 }
 
 /// Iterates the events of all chunks with global face numbers (used by the builder).

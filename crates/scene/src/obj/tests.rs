@@ -178,7 +178,8 @@ fn bad_faces_are_skipped_with_places() {
         "{QUAD}f 1 2 3\nf 0 1 2\nf 1 2 9\nf 1 2\nf\nf 1/1/1/1 2 3\nf -9 1 2\nf 1 2 99999999999999999999\nf a b c\nf 1//5 2 3\nl 1 2\nl 2 3\np 1\nvp 1 2\n"
     );
     let (m, w) = load(&text);
-    assert_eq!(m.mesh.triangle_count(), 1);
+    // `f 1 2 3`, and `f 1//5 2 3` kept without its bad normal.
+    assert_eq!(m.mesh.triangle_count(), 2);
     let s = w.to_strings();
     let find = |needle: &str| s.iter().find(|x| x.contains(needle)).unwrap_or_else(|| panic!("{needle} not in {s:#?}"));
     assert!(find("vertex index `0` is 0").starts_with("t.obj:11:3: "));
@@ -189,7 +190,9 @@ fn bad_faces_are_skipped_with_places() {
     assert!(find("before the first one").starts_with("t.obj:16: "));
     assert!(find("`99999999999999999999` is too large").starts_with("t.obj:17:"));
     assert!(find("`a` is not an integer").starts_with("t.obj:18:3: "));
-    assert!(find("refers to normal 5 but the file has 1").starts_with("t.obj:19: "));
+    assert!(
+        find("refers to normal 5 but the file has 1; the face is kept with computed normals").starts_with("t.obj:19: ")
+    );
     assert_eq!(s.iter().filter(|x| x.contains("`l` elements")).count(), 1, "one warning for all `l`");
     assert!(find("`p` elements").starts_with("t.obj:22:1: "));
     assert!(find("`vp` statements").starts_with("t.obj:23:1: "));
