@@ -60,14 +60,11 @@ fn info_text_names_the_scene() {
 
 #[test]
 fn bad_input_exits_1_with_a_located_error() {
-    let f = data("bad/vertex_nan.obj");
+    let f = data("bad/number_word.obj");
     let out = bin().args(["info"]).arg(&f).output().expect("runs");
     assert_eq!(out.status.code(), Some(1));
     let e = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(
-        e.trim(),
-        format!("error: {}:2:3: vertex `v`: `nan` is not a finite number (nan, inf or out of range)", f.display())
-    );
+    assert_eq!(e.trim(), format!("error: {}:2:5: vertex `v`: `zero` is not a number", f.display()));
     let out = bin().args(["info", "/no/such/place"]).output().expect("runs");
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).starts_with("error: /no/such/place: no such file, folder or scene id"));

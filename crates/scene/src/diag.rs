@@ -56,6 +56,23 @@ impl fmt::Display for Diagnostic {
     }
 }
 
+/// The most characters of a token or a line a message quotes ([`quote`]).
+pub const QUOTE_CHARS: usize = 80;
+
+/// `text` as a message quotes it: at most [`QUOTE_CHARS`] characters, then `…`.
+pub fn quote(text: &str) -> String {
+    match text.char_indices().nth(QUOTE_CHARS) {
+        Some((i, _)) => format!("{}…", &text[..i]),
+        None => text.to_string(),
+    }
+}
+
+/// Bytes as a message quotes them: invalid UTF-8 replaced, at most [`QUOTE_CHARS`] characters.
+pub fn quote_bytes(bytes: &[u8]) -> String {
+    // Four bytes per character at most: no need to decode more.
+    quote(&String::from_utf8_lossy(&bytes[..bytes.len().min(QUOTE_CHARS * 4 + 4)]))
+}
+
 /// Errors of the scene crate. Each one names the file (and the place in it where known).
 #[derive(Debug, thiserror::Error)]
 pub enum Error {

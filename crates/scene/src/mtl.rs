@@ -130,6 +130,11 @@ const IGNORED: &[&str] = &[
 
 /// Parses an MTL file's bytes. Problems are warnings naming the line; nothing is fatal.
 pub fn parse_mtl(file: &str, bytes: &[u8], warnings: &mut Warnings) -> Vec<MaterialDef> {
+    if let Some(kind) = crate::text::utf16_kind(bytes) {
+        let msg = format!("{}; its materials are not read", crate::text::utf16_message(kind));
+        warnings.push(Diagnostic::warning(file, None, None, msg));
+        return Vec::new();
+    }
     let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     let text = String::from_utf8_lossy(bytes);
     let mut out: Vec<MaterialDef> = Vec::new();

@@ -19,7 +19,7 @@ pub enum NumberError {
 impl NumberError {
     /// A message naming the token.
     pub fn describe(self, token: &[u8]) -> String {
-        let t = String::from_utf8_lossy(token);
+        let t = crate::diag::quote_bytes(token);
         match self {
             NumberError::Malformed => format!("`{t}` is not a number"),
             NumberError::NotFinite => format!("`{t}` is not a finite number (nan, inf or out of range)"),
@@ -133,6 +133,83 @@ fn slow(token: &[u8]) -> Result<f64, NumberError> {
     }
 }
 
+/// How [`parse_f64_lenient`] read a token.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Lenient {
+    /// The whole token is a number.
+    Exact(f64),
+    /// The token starts with a number followed by other characters (`3.1+e2`, `1.5f`), which
+    /// are ignored: what tinyobjloader and assimp read.
+    Prefix(f64),
+}
+
+impl Lenient {
+    /// The value read.
+    pub fn value(self) -> f64 {
+        match self {
+            Lenient::Exact(v) | Lenient::Prefix(v) => v,
+        }
+    }
+}
+
+/// Reads a number as the common OBJ readers do: the whole token when it is one
+/// ([`parse_f64`]), else its longest decimal prefix (`3.1+e2` reads 3.1, as in tinyobjloader and
+/// assimp). `nan`, `inf`, MSVC's `1.#IND` / `1.#INF` / `1.#QNAN` and decimals past the `f64`
+/// range are [`NumberError::NotFinite`]; a token that does not start with a decimal is
+/// [`NumberError::Malformed`].
+pub fn parse_f64_lenient(token: &[u8]) -> Result<Lenient, NumberError> {
+    match parse_f64(token) {
+        Ok(v) => return Ok(Lenient::Exact(v)),
+        Err(NumberError::NotFinite) => return Err(NumberError::NotFinite),
+        Err(NumberError::Malformed) => {}
+    }
+    let n = token.len();
+    let mut i = 0;
+    if i < n && (token[i] == b'-' || token[i] == b'+') {
+        i += 1;
+    }
+    let int_start = i;
+    while i < n && token[i].is_ascii_digit() {
+        i += 1;
+    }
+    let mut digits = i - int_start;
+    if i < n && token[i] == b'.' {
+        let f = i + 1;
+        let mut j = f;
+        while j < n && token[j].is_ascii_digit() {
+            j += 1;
+        }
+        digits += j - f;
+        if digits > 0 {
+            i = j;
+        }
+    }
+    if digits == 0 {
+        return Err(NumberError::Malformed);
+    }
+    if i < n && (token[i] == b'e' || token[i] == b'E') {
+        let mut j = i + 1;
+        if j < n && (token[j] == b'-' || token[j] == b'+') {
+            j += 1;
+        }
+        let e = j;
+        while j < n && token[j].is_ascii_digit() {
+            j += 1;
+        }
+        if j > e {
+            i = j;
+        }
+    }
+    let rest = &token[i..];
+    if rest.first() == Some(&b'#') {
+        let r = String::from_utf8_lossy(rest).to_ascii_uppercase();
+        if ["IND", "INF", "NAN"].iter().any(|k| r.contains(k)) {
+            return Err(NumberError::NotFinite);
+        }
+    }
+    parse_f64(&token[..i]).map(Lenient::Prefix)
+}
+
 /// Parses a whole token as a signed integer of at most `i64` range; `None` if malformed or
 /// out of range.
 pub fn parse_i64(token: &[u8]) -> Option<i64> {
@@ -231,6 +308,25 @@ mod tests {
         assert_eq!(parse_f64(b""), Err(NumberError::Malformed));
         assert_eq!(parse_f64(b"-"), Err(NumberError::Malformed));
         assert_eq!(parse_f64(b"."), Err(NumberError::Malformed));
+    }
+
+    #[test]
+    fn lenient_reading_takes_the_decimal_prefix() {
+        assert_eq!(parse_f64_lenient(b"2.5"), Ok(Lenient::Exact(2.5)));
+        // assimp's number_formats.obj: a misplaced exponent sign.
+        assert_eq!(parse_f64_lenient(b"3.1+e2"), Ok(Lenient::Prefix(3.1)));
+        assert_eq!(parse_f64_lenient(b"-3.1-e2"), Ok(Lenient::Prefix(-3.1)));
+        assert_eq!(parse_f64_lenient(b"2.e+1"), Ok(Lenient::Exact(20.0)));
+        assert_eq!(parse_f64_lenient(b"1e"), Ok(Lenient::Prefix(1.0)));
+        assert_eq!(parse_f64_lenient(b"1.5f"), Ok(Lenient::Prefix(1.5)));
+        assert_eq!(parse_f64_lenient(b"1.2.3"), Ok(Lenient::Prefix(1.2)));
+        assert_eq!(parse_f64_lenient(b"nan"), Err(NumberError::NotFinite));
+        assert_eq!(parse_f64_lenient(b"-1.#IND"), Err(NumberError::NotFinite));
+        assert_eq!(parse_f64_lenient(b"1.#QNAN0"), Err(NumberError::NotFinite));
+        assert_eq!(parse_f64_lenient(b"1e400"), Err(NumberError::NotFinite));
+        assert_eq!(parse_f64_lenient(b"-"), Err(NumberError::Malformed));
+        assert_eq!(parse_f64_lenient(b".e5"), Err(NumberError::Malformed));
+        assert_eq!(parse_f64_lenient(b"x1"), Err(NumberError::Malformed));
     }
 
     #[test]

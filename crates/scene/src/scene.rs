@@ -134,6 +134,9 @@ fn read_ini(resolver: &Resolver, opts: &LoadOptions, warnings: &mut Warnings) ->
         Error::at(resolver.display_of("scenery3d.ini"), None, None, "no scenery3d.ini in this scene folder")
     })?;
     let bytes = ini_loc.read(opts.read_limits)?;
+    if let Some(kind) = crate::text::utf16_kind(&bytes) {
+        return Err(Error::at(ini_loc.display(), None, None, crate::text::utf16_message(kind)));
+    }
     let ini = Ini::parse(&ini_loc.display(), &bytes, warnings);
     SceneInfo::from_ini(&ini, warnings).map_err(Error::At)
 }

@@ -41,6 +41,37 @@ pub fn logical_lines(text: &str) -> impl Iterator<Item = (u32, Cow<'_, str>)> {
     })
 }
 
+/// Whether `bytes` look like UTF-16 text, and which kind ("UTF-16 little-endian with a
+/// byte-order mark", ...): a byte-order mark, or, without one, text whose every other byte is
+/// NUL (ASCII written as UTF-16). Scene files must be ASCII or UTF-8; this lets the loaders say
+/// so instead of stumbling on the NULs.
+pub fn utf16_kind(bytes: &[u8]) -> Option<&'static str> {
+    match bytes {
+        [0xFF, 0xFE, ..] => return Some("UTF-16 little-endian text (with a byte-order mark)"),
+        [0xFE, 0xFF, ..] => return Some("UTF-16 big-endian text (with a byte-order mark)"),
+        _ => {}
+    }
+    let head = &bytes[..bytes.len().min(4096) & !1];
+    let pairs = head.len() / 2;
+    if pairs < 2 {
+        return None;
+    }
+    let zeros = |parity: usize| head.iter().skip(parity).step_by(2).filter(|b| **b == 0).count();
+    let (even, odd) = (zeros(0), zeros(1));
+    if odd * 10 >= pairs * 9 && even * 10 < pairs {
+        Some("UTF-16 little-endian text (without a byte-order mark)")
+    } else if even * 10 >= pairs * 9 && odd * 10 < pairs {
+        Some("UTF-16 big-endian text (without a byte-order mark)")
+    } else {
+        None
+    }
+}
+
+/// The message for a file that is UTF-16 text (see [`utf16_kind`]).
+pub fn utf16_message(kind: &str) -> String {
+    format!("the file is {kind}; scene files must be ASCII or UTF-8 (convert it, e.g. `iconv -f UTF-16 -t UTF-8`)")
+}
+
 /// The readable text of a scene's HTML description (description.<lang>.utf8, viewpoints'
 /// descriptions): line breaks for `<br>`, `</p>`, `</li>` and `</h1…6>`, other tags dropped, the
 /// common entities decoded, runs of blank lines collapsed. Not an HTML parser: enough for the
@@ -97,6 +128,17 @@ mod tests {
     fn line_ends_and_continuations() {
         let v: Vec<(u32, String)> = logical_lines("a\r\nb \\\r\nc\rd\n\ne").map(|(n, l)| (n, l.into_owned())).collect();
         assert_eq!(v, vec![(1, "a".into()), (2, "b  c".into()), (4, "d".into()), (5, "".into()), (6, "e".into())]);
+    }
+
+    #[test]
+    fn utf16_is_recognised_with_and_without_a_mark() {
+        let le: Vec<u8> = "v 1 2 3\n".encode_utf16().flat_map(|u| u.to_le_bytes()).collect();
+        let be: Vec<u8> = "v 1 2 3\n".encode_utf16().flat_map(|u| u.to_be_bytes()).collect();
+        assert_eq!(utf16_kind(&le), Some("UTF-16 little-endian text (without a byte-order mark)"));
+        assert_eq!(utf16_kind(&be), Some("UTF-16 big-endian text (without a byte-order mark)"));
+        assert!(utf16_kind(&[&[0xFF, 0xFE][..], &le].concat()).is_some_and(|k| k.contains("with a byte-order")));
+        assert_eq!(utf16_kind(b"v 1 2 3\n"), None);
+        assert_eq!(utf16_kind(&[0u8; 64]), None, "all NULs is not text");
     }
 
     #[test]

@@ -80,19 +80,47 @@ fn bad_normal_or_texture_references_drop_the_attribute_not_the_face() {
 }
 
 #[test]
-fn bad_numbers_are_errors_naming_line_column_and_value() {
-    for (file, want) in [
-        ("vertex_nan.obj", "vertex_nan.obj:2:3: vertex `v`: `nan` is not a finite number"),
-        ("vertex_inf.obj", "vertex_inf.obj:2:5: vertex `v`: `-inf` is not a finite number"),
-        ("number_malformed.obj", "number_malformed.obj:2:8: normal `vn`: `1.2.3` is not a number"),
-        (
-            "number_exponent_overflow.obj",
-            "number_exponent_overflow.obj:2:7: vertex `v`: `1e400` is not a finite number",
-        ),
-        ("number_msvc_nan.obj", "number_msvc_nan.obj:2:8: `-1.#IND` is not a number"),
+fn non_finite_numbers_are_warnings_and_skip_only_what_uses_them() {
+    // (file, warning, triangles kept): a non-finite vertex is left out with the faces that use
+    // it; a non-finite normal is computed; a non-finite texture coordinate reads as 0.
+    for (file, want, tris) in [
+        ("vertex_nan.obj", "vertex_nan.obj:2:3: vertex `v`: `nan` is not a finite number", 1),
+        ("vertex_inf.obj", "vertex_inf.obj:2:5: vertex `v`: `-inf` is not a finite number", 1),
+        ("number_exponent_overflow.obj", "number_exponent_overflow.obj:2:7: vertex `v`: `1e400` is not a finite", 1),
+        ("number_msvc_nan.obj", "number_msvc_nan.obj:2:8: texture coordinate `vt`: `-1.#IND` is not a finite", 1),
+    ] {
+        let (s, w) = warnings(file);
+        has(&w, want);
+        assert_eq!(s.mesh.triangle_count(), tris, "{file}");
+    }
+    let (_, w) = warnings("vertex_nan.obj");
+    has(&w, "vertex_nan.obj:6: face uses vertex 2, whose coordinates are not finite; face skipped");
+}
+
+#[test]
+fn number_forms_peers_read_are_read() {
+    // assimp's `3.1+e2` reads 3.1 (the characters after the number ignored, as assimp and
+    // tinyobjloader do), with one warning; `1.2.3` likewise.
+    let (s, w) = warnings("number_formats.obj");
+    assert_eq!(s.mesh.triangle_count(), 2);
+    assert_eq!(s.counts.positions, 10);
+    has(&w, "number_formats.obj:8:14: vertex `v`: `3.1+e2` read as 3.1");
+    assert_eq!(w.len(), 1, "{w:#?}");
+    let (s, w) = warnings("number_malformed.obj");
+    has(&w, "number_malformed.obj:2:8: normal `vn`: `1.2.3` read as 1.2");
+    assert_eq!(s.mesh.triangle_count(), 1);
+    let e = load("number_word.obj").expect_err("not a number");
+    assert!(e.contains("number_word.obj:2:5: vertex `v`: `zero` is not a number"), "{e}");
+}
+
+#[test]
+fn utf16_files_are_named_as_such() {
+    for (file, kind) in [
+        ("utf16_le_bom.obj", "UTF-16 little-endian text (with a byte-order mark)"),
+        ("utf16_be.obj", "UTF-16 big-endian text (without a byte-order mark)"),
     ] {
         let e = load(file).expect_err(file);
-        assert!(e.contains(want), "{e}\nwanted {want}");
+        assert!(e.contains(&format!("{file}: the file is {kind}; scene files must be ASCII or UTF-8")), "{e}");
     }
 }
 

@@ -8,7 +8,7 @@
 //! group (so faces in one group share vertices and average their normals) or the face itself
 //! (flat shading for `s off`).
 
-use super::merge::{events, resolve, Dropped, Merged, SKIPPED};
+use super::merge::{events, resolve, Dropped, Merged, NonFinite, SKIPPED};
 use super::parse::{Event, MISSING};
 use super::triangulate::{is_convex, newell_normal, triangulate};
 use super::{MtlLibRef, ObjCounts, ObjModel, ObjOptions};
@@ -237,25 +237,30 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
     // face normals.
     let positions = &m.positions;
     let totals = m.totals;
+    let any = |k: usize| m.chunks.iter().any(|c| c.nonfinite[k] > 0);
+    let nonfinite = NonFinite {
+        positions: any(0).then_some(m.positions.as_slice()),
+        normals: any(1).then_some(m.normals.as_slice()),
+    };
     type Resolved = (Vec<(u32, String)>, Dropped, Shapes);
     let results: Vec<Resolved> = m
         .chunks
         .par_iter_mut()
         .zip(m.bases.par_iter())
         .map(|(c, base)| {
-            let (problems, dropped) = resolve(c, *base, totals);
+            let (problems, dropped) = resolve(c, *base, totals, nonfinite);
             (problems, dropped, shapes(c, positions, flip, !use_file_normals))
         })
         .collect();
     let mut shapes = Vec::with_capacity(results.len());
     // Dropped attributes: one warning per kind, at the first face, with the count.
-    let mut lost_faces = [0usize; 2];
-    let mut lost_first: [Option<(u32, String)>; 2] = [None, None];
+    let mut lost_faces = [0usize; 3];
+    let mut lost_first: [Option<(u32, String)>; 3] = [None, None, None];
     for (ci, (problems, dropped, sh)) in results.into_iter().enumerate() {
         for (line, msg) in problems {
             warnings.push(Diagnostic::warning(file, Some(m.line_base[ci] + line + 1), None, msg));
         }
-        for k in 0..2 {
+        for k in 0..3 {
             lost_faces[k] += dropped.faces[k];
             if lost_first[k].is_none() {
                 lost_first[k] = dropped.first[k].clone().map(|(l, msg)| (m.line_base[ci] + l + 1, msg));
@@ -265,9 +270,14 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
     }
     for (k, first) in lost_first.into_iter().enumerate() {
         let Some((line, what)) = first else { continue };
-        let (kept, n) = (["without texture coordinates (UV 0)", "with computed normals"][k], lost_faces[k]);
+        let then = [
+            "the face is kept without texture coordinates (UV 0)",
+            "the face is kept with computed normals",
+            "face skipped",
+        ][k];
+        let n = lost_faces[k];
         let all = if n > 1 { format!(" ({n} faces like this in all)") } else { String::new() };
-        warnings.push(Diagnostic::warning(file, Some(line), None, format!("{what}; the face is kept {kept}{all}")));
+        warnings.push(Diagnostic::warning(file, Some(line), None, format!("{what}; {then}{all}")));
     }
 
     // Triangles per group.

@@ -81,21 +81,44 @@ fn concat<T: Copy + Default + Send + Sync>(
     out
 }
 
-/// Corners whose texture coordinate or normal reference was dropped (outside the file): how
-/// many faces lost one, and the first such face's (local line, message).
+/// Faces that lost a texture coordinate ([0]) or a normal ([1]) reference (outside the file,
+/// or a normal that is not finite), and faces skipped for a vertex whose coordinates are not
+/// finite ([2]): how many, and the first one's (chunk-local line, message).
 #[derive(Debug, Default)]
 pub(crate) struct Dropped {
-    /// Faces that lost a texture coordinate ([0]) or a normal ([1]).
-    pub faces: [usize; 2],
+    /// Faces per kind.
+    pub faces: [usize; 3],
     /// The first such face per kind: (chunk-local line, message).
-    pub first: [Option<(u32, String)>; 2],
+    pub first: [Option<(u32, String)>; 3],
+}
+
+impl Dropped {
+    fn count(&mut self, kind: usize, line: u32, what: impl FnOnce() -> String) {
+        self.faces[kind] += 1;
+        if self.first[kind].is_none() {
+            self.first[kind] = Some((line, what()));
+        }
+    }
+}
+
+/// Positions and normals that were not finite in the file (stored as NaN), when there are any:
+/// faces using such a position are skipped, such a normal is computed instead.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct NonFinite<'a> {
+    pub positions: Option<&'a [[f32; 3]]>,
+    pub normals: Option<&'a [[f32; 3]]>,
 }
 
 /// Turns the chunk's encoded indices into global 0-based ones. A face with a vertex index
 /// outside the file is flagged [`SKIPPED`] and reported as (local line, message); a texture
 /// coordinate or normal index outside the file is dropped from the corner (the UV becomes 0, the
 /// normal is computed) and counted in [`Dropped`].
-pub(crate) fn resolve(c: &mut Chunk, base: [usize; 3], totals: [usize; 3]) -> (Vec<(u32, String)>, Dropped) {
+pub(crate) fn resolve(
+    c: &mut Chunk,
+    base: [usize; 3],
+    totals: [usize; 3],
+    nonfinite: NonFinite<'_>,
+) -> (Vec<(u32, String)>, Dropped) {
     const NAMES: [&str; 3] = ["vertex", "texture coordinate", "normal"];
     let mut problems = Vec::new();
     let mut dropped = Dropped::default();
@@ -103,7 +126,8 @@ pub(crate) fn resolve(c: &mut Chunk, base: [usize; 3], totals: [usize; 3]) -> (V
     for (f, len) in c.face_len.iter_mut().enumerate() {
         let n = *len as usize;
         let mut bad: Option<String> = None;
-        let mut lost = [false; 2];
+        let mut lost = [false; 3];
+        let line = c.face_line[f];
         for corner in &mut c.corners[start..start + n] {
             for k in 0..3 {
                 let e = corner[k];
@@ -124,22 +148,35 @@ pub(crate) fn resolve(c: &mut Chunk, base: [usize; 3], totals: [usize; 3]) -> (V
                         }
                     } else if !lost[k - 1] {
                         lost[k - 1] = true;
-                        dropped.faces[k - 1] += 1;
-                        if dropped.first[k - 1].is_none() {
-                            dropped.first[k - 1] = Some((c.face_line[f], what));
-                        }
+                        dropped.count(k - 1, line, || what);
                     }
                     corner[k] = MISSING;
-                } else {
-                    corner[k] = g as u32;
+                    continue;
+                }
+                corner[k] = g as u32;
+                let g = g as usize;
+                if k == 0 && nonfinite.positions.is_some_and(|p| p[g][0].is_nan()) {
+                    if bad.is_none() && !lost[2] {
+                        lost[2] = true;
+                        dropped
+                            .count(2, line, || format!("face uses vertex {}, whose coordinates are not finite", g + 1));
+                    }
+                } else if k == 2 && nonfinite.normals.is_some_and(|p| p[g][0].is_nan()) {
+                    corner[k] = MISSING;
+                    if !lost[1] {
+                        lost[1] = true;
+                        dropped.count(1, line, || format!("face uses normal {}, which is not finite", g + 1));
+                    }
                 }
             }
         }
         if let Some(msg) = bad {
             *len |= SKIPPED;
             if problems.len() < 200 {
-                problems.push((c.face_line[f], msg));
+                problems.push((line, msg));
             }
+        } else if lost[2] {
+            *len |= SKIPPED;
         }
         start += n;
     }

@@ -6,9 +6,14 @@
 //! `v/t`, `v/t/n`, `v//n` with positive or negative indices, polygons of any size (concave
 //! ones too), `o`, `g`, `usemtl`, `mtllib`, `s`, `\` line continuation, LF/CRLF/CR line ends,
 //! a UTF-8 byte-order mark. A face may have at most [`MAX_FACE_CORNERS`] corners; a longer one
-//! is an error naming its line and the column where the limit is passed. `l` and `p` are skipped with one warning; so are free-form
-//! geometry statements. Faces with bad indices are skipped with a warning naming the line;
-//! malformed numbers in `v`/`vt`/`vn` are errors (every later index would be wrong).
+//! is an error naming its line and the column where the limit is passed. `l` and `p` are
+//! skipped with one warning; so are free-form geometry statements. Faces with bad vertex indices are skipped with a warning naming the
+//! line; a bad texture coordinate or normal index only drops that attribute (UV 0, computed
+//! normal). Numbers are read as tinyobjloader and assimp read them: a token with characters
+//! after a decimal (`3.1+e2`) gives that decimal and a warning; `nan`, `inf` and values past the
+//! `f64` range are warnings (the vertex is left out with the faces that use it, a normal is
+//! computed, a texture coordinate reads 0); a token that is no number at all is an error, and so
+//! is UTF-16 text.
 
 mod build;
 mod merge;
@@ -83,6 +88,9 @@ pub struct ObjModel {
 /// Loads the OBJ text `data` (the content of `file`, used in messages). Warnings go to
 /// `warnings`; an unusable file gives an error `FILE:LINE:COL: message`.
 pub fn load_obj(file: &str, data: &Bytes, opts: &ObjOptions, warnings: &mut Warnings) -> Result<ObjModel> {
+    if let Some(kind) = crate::text::utf16_kind(data) {
+        return Err(crate::diag::Error::at(file, None, None, crate::text::utf16_message(kind)));
+    }
     let ranges = split_chunks(data, opts.chunk_bytes);
     let chunks: Vec<parse::Chunk> = ranges
         .par_iter()

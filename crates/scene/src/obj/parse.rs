@@ -7,7 +7,8 @@
 
 use super::MAX_FACE_CORNERS;
 use crate::coords::ModelTransform;
-use crate::number::{parse_f64, parse_i64};
+use crate::diag::quote_bytes;
+use crate::number::{parse_f64_lenient, parse_i64, Lenient, NumberError};
 
 /// An index as stored between parsing and merging: either a 0-based global index (high bit
 /// clear) or a chunk-local one (high bit set, biased by [`LOCAL_BIAS`]) that came from a
@@ -66,6 +67,8 @@ pub(crate) struct Chunk {
     pub error: Option<LocalDiag>,
     /// Physical lines in the chunk.
     pub lines: u32,
+    /// Positions and normals stored as NaN because the file's value was not finite.
+    pub nonfinite: [usize; 2],
 }
 
 const MAX_CHUNK_WARNINGS: usize = 200;
@@ -445,11 +448,17 @@ fn parse_line(c: &mut Chunk, line: &[u8], ln: u32, t: &ModelTransform) {
     let col = kcol as u32 + 1;
     match kw {
         b"v" => {
-            let Some(p) = numbers::<3>(c, &mut tk, ln, "vertex `v`", 3) else { return };
+            let Some((p, finite)) = numbers::<3>(c, &mut tk, ln, Elem::V, 3) else { return };
             let extra = count_rest(&mut tk);
             // x y z [w] or x y z r g b [a] (vertex colours, as MeshLab writes): accepted, ignored.
             if !matches!(extra, 0 | 1 | 3 | 4) {
                 c.warn_once("v-extra", ln, col, format!("vertex with {} values; only x y z are used", 3 + extra));
+            }
+            if !finite {
+                // Kept as NaN so that later indices stay right; faces using it are skipped.
+                c.nonfinite[0] += 1;
+                c.positions.push([f32::NAN; 3]);
+                return;
             }
             let w = t.position(p);
             c.positions.push([w[0] as f32, w[1] as f32, w[2] as f32]);
@@ -464,28 +473,26 @@ fn parse_line(c: &mut Chunk, line: &[u8], ln: u32, t: &ModelTransform) {
                 });
                 return;
             };
-            let u = match parse_f64(u) {
-                Ok(v) => v,
-                Err(e) => {
-                    c.error = Some(LocalDiag { line: ln, col: ucol as u32 + 1, message: e.describe(u), once: None });
-                    return;
+            let Some(u) = number(c, u, ln, ucol as u32 + 1, Elem::Vt) else { return };
+            let v = match tk.next() {
+                None => Some(0.0),
+                Some((tok, tcol)) => {
+                    let Some(v) = number(c, tok, ln, tcol as u32 + 1, Elem::Vt) else { return };
+                    v
                 }
             };
-            let v = match tk.next() {
-                None => 0.0,
-                Some((tok, tcol)) => match parse_f64(tok) {
-                    Ok(v) => v,
-                    Err(e) => {
-                        c.error =
-                            Some(LocalDiag { line: ln, col: tcol as u32 + 1, message: e.describe(tok), once: None });
-                        return;
-                    }
-                },
-            };
-            c.texcoords.push([u as f32, v as f32]);
+            match (u, v) {
+                (Some(u), Some(v)) => c.texcoords.push([u as f32, v as f32]),
+                _ => c.texcoords.push([0.0, 0.0]),
+            }
         }
         b"vn" => {
-            let Some(n) = numbers::<3>(c, &mut tk, ln, "normal `vn`", 3) else { return };
+            let Some((n, finite)) = numbers::<3>(c, &mut tk, ln, Elem::Vn, 3) else { return };
+            if !finite {
+                c.nonfinite[1] += 1;
+                c.normals.push([f32::NAN; 3]);
+                return;
+            }
             let w = t.normal(n);
             c.normals.push([w[0] as f32, w[1] as f32, w[2] as f32]);
         }
@@ -554,23 +561,79 @@ fn count_rest(tk: &mut Tokens<'_>) -> usize {
     n
 }
 
-/// Reads N numbers; a missing or bad one is an error (the rest of the file would be misindexed).
+/// The element a number belongs to, for messages and for what a non-finite value means.
+#[derive(Clone, Copy)]
+enum Elem {
+    V,
+    Vt,
+    Vn,
+}
+
+impl Elem {
+    fn what(self) -> &'static str {
+        match self {
+            Elem::V => "vertex `v`",
+            Elem::Vt => "texture coordinate `vt`",
+            Elem::Vn => "normal `vn`",
+        }
+    }
+}
+
+/// Reads one number leniently ([`parse_f64_lenient`]) for `what` at line `ln`, column `col`.
+/// `Some(Some(v))`: a value (a token with trailing characters gives a once-per-file warning);
+/// `Some(None)`: not finite (a once-per-file warning saying what happens to the element);
+/// `None`: not a number, which is an error (recorded in the chunk).
+fn number(c: &mut Chunk, tok: &[u8], ln: u32, col: u32, elem: Elem) -> Option<Option<f64>> {
+    let what = elem.what();
+    match parse_f64_lenient(tok) {
+        Ok(Lenient::Exact(v)) => Some(Some(v)),
+        Ok(Lenient::Prefix(v)) => {
+            c.warn_once(
+                "number-prefix",
+                ln,
+                col,
+                format!(
+                    "{what}: `{}` read as {v}: the characters after the number are ignored (as tinyobjloader and \
+                     assimp read it)",
+                    quote_bytes(tok)
+                ),
+            );
+            Some(Some(v))
+        }
+        Err(NumberError::NotFinite) => {
+            let (key, then) = match elem {
+                Elem::V => ("nonfinite-v", "the vertex is left out and the faces that use it are skipped"),
+                Elem::Vn => ("nonfinite-vn", "the faces that use this normal get computed normals"),
+                Elem::Vt => ("nonfinite-vt", "read as 0"),
+            };
+            c.warn_once(key, ln, col, format!("{what}: {}; {then}", NumberError::NotFinite.describe(tok)));
+            Some(None)
+        }
+        Err(e) => {
+            c.error = Some(LocalDiag { line: ln, col, message: format!("{what}: {}", e.describe(tok)), once: None });
+            None
+        }
+    }
+}
+
+/// Reads N numbers, and whether all of them are finite; a missing or malformed one is an error
+/// (the rest of the file would be misindexed).
 #[inline]
-fn numbers<const N: usize>(c: &mut Chunk, tk: &mut Tokens<'_>, ln: u32, what: &str, need: usize) -> Option<[f64; N]> {
+fn numbers<const N: usize>(
+    c: &mut Chunk,
+    tk: &mut Tokens<'_>,
+    ln: u32,
+    elem: Elem,
+    need: usize,
+) -> Option<([f64; N], bool)> {
+    let what = elem.what();
     let mut out = [0.0f64; N];
+    let mut finite = true;
     for (k, slot) in out.iter_mut().enumerate() {
         match tk.next() {
-            Some((tok, tcol)) => match parse_f64(tok) {
-                Ok(v) => *slot = v,
-                Err(e) => {
-                    c.error = Some(LocalDiag {
-                        line: ln,
-                        col: tcol as u32 + 1,
-                        message: format!("{what}: {}", e.describe(tok)),
-                        once: None,
-                    });
-                    return None;
-                }
+            Some((tok, tcol)) => match number(c, tok, ln, tcol as u32 + 1, elem)? {
+                Some(v) => *slot = v,
+                None => finite = false,
             },
             None => {
                 c.error = Some(LocalDiag {
@@ -583,7 +646,7 @@ fn numbers<const N: usize>(c: &mut Chunk, tk: &mut Tokens<'_>, ln: u32, what: &s
             }
         }
     }
-    Some(out)
+    Some((out, finite))
 }
 
 /// Encodes a 1-based (positive) or relative (negative) OBJ index given how many elements of

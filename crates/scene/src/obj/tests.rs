@@ -201,16 +201,44 @@ fn bad_faces_are_skipped_with_places() {
 #[test]
 fn bad_numbers_are_errors_with_places() {
     for (text, want) in [
-        ("v 0 0 0\nv 1 nan 0\n", "t.obj:2:5: vertex `v`: `nan` is not a finite number"),
-        ("v 0 0 1e999\n", "t.obj:1:7: vertex `v`: `1e999` is not a finite number"),
         ("v 0 0\n", "t.obj:1:6: vertex `v` has 2 values, needs 3"),
         ("vn 1 0 x\n", "t.obj:1:8: normal `vn`: `x` is not a number"),
-        ("vt inf\n", "t.obj:1:4: `inf` is not a finite number"),
-        ("v 1.0.0 0 0\n", "t.obj:1:3: vertex `v`: `1.0.0` is not a number"),
+        ("v 0 0 0\nvt .\n", "t.obj:2:4: texture coordinate `vt`: `.` is not a number"),
     ] {
         let (r, _) = load_with(text, &ObjOptions::default());
         let e = r.expect_err(text).to_string();
         assert!(e.starts_with(want), "{e}\nwanted {want}");
+    }
+}
+
+#[test]
+fn non_finite_and_sloppy_numbers_are_warnings() {
+    for (text, want, tris) in [
+        ("v 0 0 0\nv 1 nan 0\n", "t.obj:2:5: vertex `v`: `nan` is not a finite number", 0),
+        ("v 0 0 1e999\n", "t.obj:1:7: vertex `v`: `1e999` is not a finite number", 0),
+        (
+            "vt inf\n",
+            "t.obj:1:4: texture coordinate `vt`: `inf` is not a finite number (nan, inf or out of range); read as 0",
+            0,
+        ),
+        ("v 1.0.0 0 0\n", "t.obj:1:3: vertex `v`: `1.0.0` read as 1", 0),
+        // The NaN vertex keeps its index: the face after it still finds vertices 1, 3, 4.
+        (
+            "v 0 0 0\nv nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n",
+            "t.obj:5: face uses vertex 2, whose coordinates are not finite; face skipped",
+            1,
+        ),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn nan 0 1\nf 1//1 2//1 3//1\n",
+            "t.obj:5: face uses normal 1, which is not finite; the face is kept with computed normals",
+            1,
+        ),
+    ] {
+        let (m, w) = load(text);
+        let s = w.to_strings();
+        assert!(s.iter().any(|x| x.starts_with(want)), "{s:#?}\nwanted {want}");
+        assert_eq!(m.mesh.triangle_count(), tris, "{text}");
+        assert!(m.mesh.vertices.iter().all(|v| v.position.iter().chain(&v.normal).all(|c| c.is_finite())));
     }
 }
 
