@@ -79,14 +79,14 @@ pub enum Error {
     /// Input data that cannot be used, at a known place.
     #[error("{0}")]
     At(Diagnostic),
-    /// A file could not be read.
-    #[error("{path}: {source}")]
+    /// A file could not be read. The operating system's error is part of the message and not
+    /// also a `source`, so that printing the error with its causes does not say it twice.
+    #[error("{path}: {error}")]
     Io {
         /// The file as the user would name it.
         path: String,
         /// The operating system's error.
-        #[source]
-        source: std::io::Error,
+        error: std::io::Error,
     },
 }
 
@@ -94,6 +94,14 @@ impl Error {
     /// An error at `file:line:col`.
     pub fn at(file: impl Into<String>, line: Option<u32>, col: Option<u32>, message: impl Into<String>) -> Self {
         Error::At(Diagnostic::error(file, line, col, message))
+    }
+
+    /// What is wrong, without the file's name (for messages that name the file already).
+    pub fn message(&self) -> String {
+        match self {
+            Error::At(d) => d.message.clone(),
+            Error::Io { error, .. } => error.to_string(),
+        }
     }
 }
 
@@ -157,5 +165,33 @@ impl Warnings {
             v.push(format!("... and {} more warnings not shown", self.suppressed));
         }
         v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn io_errors_say_the_os_error_once() {
+        let e = Error::Io { path: "scene/big.png".into(), error: std::io::Error::from_raw_os_error(13) };
+        // As `anyhow` prints it with `{:#}`: the message, then each source.
+        let mut full = e.to_string();
+        let mut src = std::error::Error::source(&e);
+        while let Some(s) = src {
+            full = format!("{full}: {s}");
+            src = s.source();
+        }
+        assert_eq!(full.matches("os error 13").count(), 1, "{full}");
+        assert!(full.starts_with("scene/big.png: "), "{full}");
+        assert!(!e.message().contains("big.png"), "{}", e.message());
+    }
+
+    #[test]
+    fn quotes_are_capped() {
+        let long = "x".repeat(500);
+        assert_eq!(quote(&long).chars().count(), QUOTE_CHARS + 1);
+        assert_eq!(quote("short"), "short");
+        assert_eq!(quote_bytes(&[b'a'; 1000]).chars().count(), QUOTE_CHARS + 1);
     }
 }

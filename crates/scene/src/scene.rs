@@ -131,6 +131,12 @@ pub fn load_description(source: SceneSource, opts: &LoadOptions) -> Result<Strin
 /// Reads and interprets the root's scenery3d.ini.
 fn read_ini(resolver: &Resolver, opts: &LoadOptions, warnings: &mut Warnings) -> Result<SceneInfo> {
     let ini_loc = resolver.find("", "scenery3d.ini").ok_or_else(|| {
+        // A folder that cannot be listed (no permission, gone) says why, not "no ini".
+        if let SceneRoot::Dir(dir) = resolver.root() {
+            if let Err(error) = std::fs::read_dir(dir) {
+                return Error::Io { path: dir.display().to_string(), error };
+            }
+        }
         Error::at(resolver.display_of("scenery3d.ini"), None, None, "no scenery3d.ini in this scene folder")
     })?;
     let bytes = ini_loc.read(opts.read_limits)?;

@@ -121,7 +121,7 @@ impl Located {
     pub fn read(&self, limits: ReadLimits) -> Result<Bytes> {
         let raw = match self {
             Located::Disk(p) => {
-                let io = |source| Error::Io { path: p.display().to_string(), source };
+                let io = |error| Error::Io { path: p.display().to_string(), error };
                 let f = std::fs::File::open(p).map_err(io)?;
                 let len = f.metadata().map_err(io)?.len();
                 if len == 0 {

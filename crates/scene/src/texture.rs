@@ -41,27 +41,26 @@ pub struct TextureImage {
     pub has_alpha: bool,
 }
 
-/// Decodes the files in parallel. Each result is the image or a message naming the file and
-/// what went wrong.
+/// Decodes the files in parallel. Each result is the image or a message saying what went wrong
+/// (without the file's name, which the caller puts in front).
 pub fn decode_all(files: &[Located], limits: TextureLimits) -> Vec<Result<TextureImage, String>> {
     files.par_iter().map(|f| decode(f, limits)).collect()
 }
 
 fn decode(f: &Located, limits: TextureLimits) -> Result<TextureImage, String> {
     let name = f.display();
-    let bytes = f.read(ReadLimits::default()).map_err(|e| e.to_string())?;
-    let mut reader = image::ImageReader::new(std::io::Cursor::new(&*bytes))
-        .with_guessed_format()
-        .map_err(|e| format!("{name}: {e}"))?;
+    let bytes = f.read(ReadLimits::default()).map_err(|e| e.message())?;
+    let mut reader =
+        image::ImageReader::new(std::io::Cursor::new(&*bytes)).with_guessed_format().map_err(|e| e.to_string())?;
     let mut l = image::Limits::default();
     l.max_image_width = Some(limits.max_width);
     l.max_image_height = Some(limits.max_height);
     l.max_alloc = Some(limits.max_alloc);
     reader.limits(l);
     if reader.format().is_none() {
-        return Err(format!("{name}: not an image format scenery3d reads (PNG, JPEG, BMP, TGA)"));
+        return Err("not an image format scenery3d reads (PNG, JPEG, BMP, TGA)".to_string());
     }
-    let img = reader.decode().map_err(|e| format!("{name}: cannot decode: {e}"))?;
+    let img = reader.decode().map_err(|e| format!("cannot decode: {e}"))?;
     let channel_alpha = img.color().has_alpha();
     let rgba = img.into_rgba8();
     let (width, height) = rgba.dimensions();
@@ -84,8 +83,8 @@ mod tests {
         let files = [Located::Disk(big.clone()), Located::Disk(junk)];
         let small = TextureLimits { max_width: 256, ..Default::default() };
         let r = decode_all(&files, small);
-        assert!(r[0].as_ref().is_err_and(|e| e.contains("big.png")), "{:?}", r[0].as_ref().err());
-        assert!(r[1].as_ref().is_err_and(|e| e.contains("junk.png: cannot decode")), "{:?}", r[1].as_ref().err());
+        assert!(r[0].as_ref().is_err_and(|e| e.contains("cannot decode")), "{:?}", r[0].as_ref().err());
+        assert!(r[1].as_ref().is_err_and(|e| e.starts_with("cannot decode")), "{:?}", r[1].as_ref().err());
         let ok = decode_all(&files[..1], TextureLimits::default());
         let t = ok[0].as_ref().expect("decodes");
         assert_eq!((t.width, t.height), (300, 10));

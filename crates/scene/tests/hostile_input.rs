@@ -100,3 +100,55 @@ fn a_face_past_the_corner_limit_is_an_error_with_its_place() {
         &e[..e.len().min(300)]
     );
 }
+
+/// Writes a scene folder: a minimal scenery3d.ini naming `model.obj`, and the given files.
+fn scene_folder(dir: &Path, files: &[(&str, &[u8])]) {
+    let ini = "[model]\nname = Test\nscenery = model.obj\n[location]\nlatitude = 48\nlongitude = 16\n";
+    std::fs::write(dir.join("scenery3d.ini"), ini).unwrap_or_else(|e| panic!("write ini: {e}"));
+    for (name, bytes) in files {
+        let p = dir.join(name);
+        if let Some(parent) = p.parent() {
+            std::fs::create_dir_all(parent).unwrap_or_else(|e| panic!("mkdir {}: {e}", parent.display()));
+        }
+        std::fs::write(&p, bytes).unwrap_or_else(|e| panic!("write {name}: {e}"));
+    }
+}
+
+fn load_folder(dir: &Path, opts: &LoadOptions) -> Result<Scene, String> {
+    load_scene(SceneSource::Folder(SceneRoot::Dir(dir.to_path_buf())), opts).map_err(|e| e.to_string())
+}
+
+const TRIANGLE: &[u8] = b"mtllib model.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl m\nf 1/1 2/1 3/1\n";
+
+#[test]
+fn messages_name_the_file_once_and_say_why_a_folder_cannot_be_read() {
+    let d = tempfile::tempdir().expect("tempdir");
+    scene_folder(
+        d.path(),
+        &[("model.obj", TRIANGLE), ("model.mtl", b"newmtl m\nmap_Kd junk.png\n"), ("junk.png", b"\x89PNG\r\n\x1a\nno")],
+    );
+    let s = load_folder(d.path(), &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    let w = s.warnings.to_strings();
+    let junk = w.iter().find(|x| x.contains("junk.png")).unwrap_or_else(|| panic!("{w:#?}"));
+    assert_eq!(junk.matches("junk.png").count(), 1, "{junk}");
+    assert!(junk.starts_with(&format!("{}: cannot decode", d.path().join("junk.png").display())), "{junk}");
+    // A folder that cannot be listed says why, not "no scenery3d.ini".
+    let gone = d.path().join("no-such-folder");
+    let e = load_folder(&gone, &LoadOptions::default()).expect_err("no folder");
+    assert!(e.contains("No such file or directory (os error 2)") && !e.contains("no scenery3d.ini"), "{e}");
+    assert_eq!(e.matches("os error").count(), 1, "{e}");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let locked = d.path().join("locked");
+        std::fs::create_dir(&locked).expect("mkdir");
+        scene_folder(&locked, &[("model.obj", TRIANGLE)]);
+        std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o000)).expect("chmod");
+        // Root reads it anyway: then there is nothing to check.
+        if std::fs::read_dir(&locked).is_err() {
+            let e = load_folder(&locked, &LoadOptions::default()).expect_err("locked");
+            assert!(e.contains("Permission denied") && !e.contains("no scenery3d.ini"), "{e}");
+        }
+        std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o755)).expect("chmod back");
+    }
+}
