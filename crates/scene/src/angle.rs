@@ -48,11 +48,19 @@ pub fn parse_degrees(text: &str) -> Result<f64, String> {
                 None
             }
             ' ' => None,
-            _ => return Err(format!("`{text}` is not an angle; expected degrees like `48.1466` or `+48d31'30.4\"`")),
+            _ => {
+                return Err(format!(
+                    "`{}` is not an angle; expected degrees like `48.1466` or `+48d31'30.4\"`",
+                    crate::diag::quote(text)
+                ))
+            }
         };
         if let Some(u) = unit {
             if u < idx || num.is_empty() {
-                return Err(format!("`{text}` is not an angle; expected degrees like `48.1466` or `+48d31'30.4\"`"));
+                return Err(format!(
+                    "`{}` is not an angle; expected degrees like `48.1466` or `+48d31'30.4\"`",
+                    crate::diag::quote(text)
+                ));
             }
             parts[u] = parse_f64_str(&num).map_err(|e| e.describe(num.as_bytes()))?;
             num.clear();
@@ -62,12 +70,12 @@ pub fn parse_degrees(text: &str) -> Result<f64, String> {
     if !num.is_empty() {
         // A trailing number without unit: the next unit after the last one seen.
         if idx > 2 {
-            return Err(format!("`{text}` is not an angle"));
+            return Err(format!("`{}` is not an angle", crate::diag::quote(text)));
         }
         parts[idx] = parse_f64_str(&num).map_err(|e| e.describe(num.as_bytes()))?;
     }
     if parts[1] >= 60.0 || parts[2] >= 60.0 {
-        return Err(format!("`{text}`: minutes and seconds must be below 60"));
+        return Err(format!("`{}`: minutes and seconds must be below 60", crate::diag::quote(text)));
     }
     Ok(sign * (parts[0] + parts[1] / 60.0 + parts[2] / 3600.0))
 }

@@ -76,7 +76,7 @@ impl Ini {
                         file,
                         Some(line_no),
                         Some(1),
-                        format!("section header `{trimmed}` has no closing `]`; line ignored"),
+                        format!("section header `{}` has no closing `]`; line ignored", shorten(trimmed)),
                     )),
                 }
                 continue;

@@ -130,7 +130,7 @@ impl Material {
             Some(kd) => kd,
             None => {
                 if maps.kd.is_none() && !def.name.is_empty() {
-                    warnings.push(format!("material `{}` has no Kd; 0.8 grey is used", def.name));
+                    warnings.push(format!("material `{}` has no Kd; 0.8 grey is used", crate::diag::quote(&def.name)));
                 }
                 [0.8; 3]
             }

@@ -7,7 +7,7 @@
 //! `vis_fadeIn`, `vis_fadeOut`. Keys are matched without regard to case. Paths may use
 //! backslashes and contain spaces.
 
-use crate::diag::{Diagnostic, Warnings};
+use crate::diag::{quote, Diagnostic, Warnings};
 use crate::number::parse_f64_str;
 
 /// Options written before a texture's file name (MTL specification, "Texture map statements").
@@ -161,7 +161,7 @@ pub fn parse_mtl(file: &str, bytes: &[u8], warnings: &mut Warnings) -> Vec<Mater
         let Some(m) = out.last_mut() else {
             if !warned_before {
                 warned_before = true;
-                warn(warnings, 1, format!("`{key}` before any `newmtl`; ignored (and any more such lines)"));
+                warn(warnings, 1, format!("`{}` before any `newmtl`; ignored (and any more such lines)", quote(key)));
             }
             continue;
         };
@@ -204,7 +204,7 @@ pub fn parse_mtl(file: &str, bytes: &[u8], warnings: &mut Warnings) -> Vec<Mater
             },
             "illum" => match rest.parse::<i32>() {
                 Ok(v) if (0..=10).contains(&v) => m.illum = Some(v),
-                _ => warn(warnings, value_col, format!("illum: `{rest}` is not a model number 0–10; ignored")),
+                _ => warn(warnings, value_col, format!("illum: `{}` is not a model number 0–10; ignored", quote(rest))),
             },
             "balphatest" | "bbackface" => match boolean(rest) {
                 Some(b) => {
@@ -214,7 +214,11 @@ pub fn parse_mtl(file: &str, bytes: &[u8], warnings: &mut Warnings) -> Vec<Mater
                         m.backface = Some(b)
                     }
                 }
-                None => warn(warnings, value_col, format!("{key}: `{rest}` is not 0/1/true/false; ignored")),
+                None => warn(
+                    warnings,
+                    value_col,
+                    format!("{}: `{}` is not 0/1/true/false; ignored", quote(key), quote(rest)),
+                ),
             },
             "vis_fadein" | "vis_fadeout" => {
                 let nums: Vec<Result<f64, _>> = rest
@@ -230,9 +234,11 @@ pub fn parse_mtl(file: &str, bytes: &[u8], warnings: &mut Warnings) -> Vec<Mater
                             m.vis_fade_out = Some([*a, *b])
                         }
                     }
-                    _ => {
-                        warn(warnings, value_col, format!("{key}: `{rest}` is not two Julian dates in order; ignored"))
-                    }
+                    _ => warn(
+                        warnings,
+                        value_col,
+                        format!("{}: `{}` is not two Julian dates in order; ignored", quote(key), quote(rest)),
+                    ),
                 }
             }
             "map_ka" | "map_kd" | "map_ks" | "map_ke" | "map_d" | "map_bump" | "bump" | "norm" | "map_norm"
@@ -257,7 +263,7 @@ pub fn parse_mtl(file: &str, bytes: &[u8], warnings: &mut Warnings) -> Vec<Mater
             _ => {
                 if !warned_unknown.contains(&lkey) {
                     warned_unknown.push(lkey.clone());
-                    warn(warnings, 1, format!("unknown material statement `{key}`; ignored"));
+                    warn(warnings, 1, format!("unknown material statement `{}`; ignored", quote(key)));
                 }
             }
         }
@@ -277,7 +283,7 @@ fn boolean(s: &str) -> Option<bool> {
 fn color(rest: &str) -> Result<[f32; 3], String> {
     let parts: Vec<&str> = rest.split_whitespace().collect();
     if parts.first().is_some_and(|p| *p == "spectral" || *p == "xyz") {
-        return Err(format!("`{}` colours are not supported", parts[0]));
+        return Err(format!("`{}` colours are not supported", quote(parts[0])));
     }
     let vals: Result<Vec<f64>, _> = parts.iter().map(|p| parse_f64_str(p)).collect();
     match vals {
@@ -318,7 +324,7 @@ fn texture(rest: &str, ln: u32, col0: usize, file: &str, warnings: &mut Warnings
                 file,
                 Some(ln),
                 Some(col as u32),
-                format!("texture option `{opt}`: {what}"),
+                format!("texture option `{}`: {what}", quote(opt)),
             ));
         };
         match lopt.as_str() {

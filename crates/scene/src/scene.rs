@@ -3,6 +3,7 @@
 
 use crate::aabb::Aabb;
 use crate::coords::ModelTransform;
+use crate::diag::quote;
 use crate::diag::{Diagnostic, Error, Result, Warnings};
 use crate::heightmap::Heightmap;
 use crate::ini::Ini;
@@ -11,7 +12,7 @@ use crate::mesh::Mesh;
 use crate::mtl::{parse_mtl, MaterialDef, TextureRef};
 use crate::obj::{load_obj, ObjCounts, ObjModel, ObjOptions};
 use crate::scene_info::{Altitude, GroundSpec, SceneInfo};
-use crate::source::{parent_of, Located, ReadLimits, Resolver, SceneRoot};
+use crate::source::{parent_of, Located, Lookup, ReadLimits, Resolver, SceneRoot, OUTSIDE};
 use crate::texture::{decode_all, TextureImage, TextureLimits};
 use crate::viewpoints::{parse_viewpoints, Viewpoint};
 use std::collections::HashMap;
@@ -38,6 +39,29 @@ pub struct LoadOptions {
     pub texture_limits: TextureLimits,
     /// Skip decoding textures (they are still looked up and reported when missing).
     pub skip_textures: bool,
+    /// Follow names that lead outside the scene folder (absolute paths, `..` above it, links
+    /// out of it) in scenery3d.ini, `mtllib` and `map_*`; off by default, since scenes are shared
+    /// (`--allow-outside-paths`).
+    pub allow_outside_paths: bool,
+}
+
+fn resolver_for(root: SceneRoot, opts: &LoadOptions) -> Resolver {
+    Resolver::new(root).allow_outside(opts.allow_outside_paths)
+}
+
+/// Looks up a file the ini names (the model, the ground): missing or outside the folder is an
+/// error at the ini's line.
+fn ini_file(resolver: &Resolver, info: &SceneInfo, line: Option<u32>, what: &str, name: &str) -> Result<Located> {
+    match resolver.locate("", name) {
+        Lookup::Found(l) => Ok(l),
+        Lookup::Missing => Err(Error::at(
+            &info.ini_file,
+            line,
+            None,
+            format!("{what} `{}` not found (looked for {})", quote(name), quote(&resolver.display_of(name))),
+        )),
+        Lookup::Outside => Err(Error::at(&info.ini_file, line, None, format!("{what} `{}` {OUTSIDE}", quote(name)))),
+    }
 }
 
 /// Where the viewer starts.
@@ -108,7 +132,7 @@ fn ms(t: Instant) -> f64 {
 pub fn load_info(source: SceneSource, opts: &LoadOptions) -> Result<(SceneInfo, Warnings)> {
     let mut warnings = Warnings::default();
     let info = match source {
-        SceneSource::Folder(root) => read_ini(&Resolver::new(root), opts, &mut warnings)?,
+        SceneSource::Folder(root) => read_ini(&resolver_for(root, opts), opts, &mut warnings)?,
         SceneSource::ModelFile(_, file) => SceneInfo::for_model_file(&file),
     };
     Ok((info, warnings))
@@ -120,7 +144,7 @@ pub fn load_info(source: SceneSource, opts: &LoadOptions) -> Result<(SceneInfo, 
 pub fn load_description(source: SceneSource, opts: &LoadOptions) -> Result<String> {
     match source {
         SceneSource::Folder(root) => {
-            let resolver = Resolver::new(root);
+            let resolver = resolver_for(root, opts);
             let info = read_ini(&resolver, opts, &mut Warnings::default())?;
             Ok(description(&resolver, &info, opts))
         }
@@ -155,7 +179,7 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     let bare_model = matches!(source, SceneSource::ModelFile(..));
     let (resolver, info, id) = match source {
         SceneSource::Folder(root) => {
-            let resolver = Resolver::new(root);
+            let resolver = resolver_for(root, opts);
             let info = read_ini(&resolver, opts, &mut warnings)?;
             let id = match resolver.root() {
                 SceneRoot::Dir(p) => p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
@@ -166,7 +190,7 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
         SceneSource::ModelFile(root, file) => {
             let info = SceneInfo::for_model_file(&file);
             let id = info.name.clone();
-            (Resolver::new(root), info, id)
+            (resolver_for(root, opts), info, id)
         }
     };
     let path = resolver.root_display();
@@ -174,14 +198,7 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     let transform = ModelTransform::new(info.obj_order, info.obj2grid, frame.convergence_rad);
 
     // The model.
-    let model_loc = resolver.find("", &info.scenery).ok_or_else(|| {
-        Error::at(
-            &info.ini_file,
-            info.scenery_line,
-            None,
-            format!("scenery file `{}` not found (looked for {})", info.scenery, resolver.display_of(&info.scenery)),
-        )
-    })?;
+    let model_loc = ini_file(&resolver, &info, info.scenery_line, "scenery file", &info.scenery)?;
     let model_name = model_loc.display();
     let bytes = model_loc.read(opts.read_limits)?;
     let obj_opts = ObjOptions { transform, generate_normals: info.scenery_generate_normals, chunk_bytes: 0 };
@@ -208,30 +225,32 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
         for (k, r) in refs.iter().enumerate() {
             let Some(r) = r else { continue };
             let base = parent_of(&def.file_rel);
-            match resolver.find(&base, &r.path) {
-                Some(loc) => {
+            let why = match resolver.locate(&base, &r.path) {
+                Lookup::Found(loc) => {
                     let key = loc.display();
                     let i = *file_index.entry(key).or_insert_with(|| {
                         files.push(loc);
                         files.len() - 1
                     });
                     slots[k] = Some(i);
+                    continue;
                 }
-                None => {
-                    if !missing_textures.contains(&r.path) {
-                        missing_textures.push(r.path.clone());
-                    }
-                    warnings.push(Diagnostic::warning(
-                        &def.def.file,
-                        Some(r.line),
-                        None,
-                        format!(
-                            "texture `{}` not found; material `{}` falls back to its colours",
-                            r.path, def.def.name
-                        ),
-                    ));
-                }
+                Lookup::Missing => "not found",
+                Lookup::Outside => OUTSIDE,
+            };
+            if !missing_textures.contains(&r.path) {
+                missing_textures.push(r.path.clone());
             }
+            warnings.push(Diagnostic::warning(
+                &def.def.file,
+                Some(r.line),
+                None,
+                format!(
+                    "texture `{}` {why}; material `{}` falls back to its colours",
+                    quote(&r.path),
+                    quote(&def.def.name)
+                ),
+            ));
         }
         material_maps.push(slots);
     }
@@ -302,14 +321,7 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
             (Some(Heightmap::new(mesh.vertices.iter().map(|v| v.position).collect(), &mesh.indices, 0.0)), mesh.bounds)
         }
         GroundSpec::File(f) => {
-            let loc = resolver.find("", f).ok_or_else(|| {
-                Error::at(
-                    &info.ini_file,
-                    info.ground_line,
-                    None,
-                    format!("ground file `{f}` not found (looked for {})", resolver.display_of(f)),
-                )
-            })?;
+            let loc = ini_file(&resolver, &info, info.ground_line, "ground file", f)?;
             let bytes = loc.read(opts.read_limits)?;
             let gopts = ObjOptions { transform, generate_normals: true, chunk_bytes: 0 };
             let g = load_obj(&loc.display(), &bytes, &gopts, &mut warnings)?;
@@ -416,15 +428,22 @@ fn load_material_libraries(
             lib.text.split_whitespace().map(str::to_string).collect()
         };
         for name in candidates {
-            let Some(loc) = resolver.find(model_dir, &name) else {
-                warnings.push(Diagnostic::warning(
-                    model_name,
-                    Some(lib.line),
-                    None,
-                    format!("material library `{name}` not found; its materials fall back to defaults"),
-                ));
-                continue;
+            let why = match resolver.locate(model_dir, &name) {
+                Lookup::Found(loc) => Some(loc),
+                Lookup::Missing => {
+                    let msg =
+                        format!("material library `{}` not found; its materials fall back to defaults", quote(&name));
+                    warnings.push(Diagnostic::warning(model_name, Some(lib.line), None, msg));
+                    None
+                }
+                Lookup::Outside => {
+                    let msg =
+                        format!("material library `{}` {OUTSIDE}; its materials fall back to defaults", quote(&name));
+                    warnings.push(Diagnostic::warning(model_name, Some(lib.line), None, msg));
+                    None
+                }
             };
+            let Some(loc) = why else { continue };
             let display = loc.display();
             if seen_files.contains(&display) {
                 continue;
@@ -446,7 +465,9 @@ fn load_material_libraries(
                         None,
                         format!(
                             "material `{}` is defined again (first at {}:{}); the first is used",
-                            def.name, prev.def.file, prev.def.line
+                            quote(&def.name),
+                            prev.def.file,
+                            prev.def.line
                         ),
                     ));
                     continue;
@@ -468,7 +489,10 @@ fn load_material_libraries(
                     model_name,
                     None,
                     None,
-                    format!("material `{n}` is used but not defined in any material library; default colours are used"),
+                    format!(
+                        "material `{}` is used but not defined in any material library; default colours are used",
+                        quote(n)
+                    ),
                 ));
             }
             found

@@ -3,7 +3,7 @@
 
 use crate::angle::parse_degrees;
 use crate::coords::{convergence_from_meridian, utm_central_meridian, utm_zone, GridFrame, ObjOrder};
-use crate::diag::{Diagnostic, Warnings};
+use crate::diag::{quote, Diagnostic, Warnings};
 use crate::ini::{Entry, Ini};
 use crate::number::parse_f64_str;
 use glam::DMat4;
@@ -228,8 +228,10 @@ impl Reader<'_> {
         let e = self.entry(section, key)?.clone();
         let parts: Vec<&str> = e.value.split(',').collect();
         if parts.len() != count {
-            let msg =
-                format!("[{section}] {key}: expected {count} comma-separated numbers, got `{}`; ignored", e.value);
+            let msg = format!(
+                "[{section}] {key}: expected {count} comma-separated numbers, got `{}`; ignored",
+                quote(&e.value)
+            );
             self.warn(&e, msg);
             return None;
         }
@@ -273,7 +275,7 @@ impl SceneInfo {
                         &ini.file,
                         Some(e.line),
                         Some(1),
-                        format!("{what} `[{}] {}` ignored", section.name, e.key),
+                        format!("{what} `[{}] {}` ignored", quote(&section.name), quote(&e.key)),
                     ));
                 }
             }
@@ -301,7 +303,10 @@ impl SceneInfo {
             Some(e) => ObjOrder::parse(&e.value).unwrap_or_else(|| {
                 r.warn(
                     &e,
-                    format!("[model] obj_order: `{}` is not one of XYZ, XZY, YXZ, YZX, ZXY, ZYX; XYZ is used", e.value),
+                    format!(
+                        "[model] obj_order: `{}` is not one of XYZ, XZY, YXZ, YZX, ZXY, ZYX; XYZ is used",
+                        quote(&e.value)
+                    ),
                 );
                 ObjOrder::Xyz
             }),

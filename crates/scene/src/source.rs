@@ -195,18 +195,50 @@ pub fn normalize_rel(path: &str) -> String {
     p
 }
 
+/// What looking up a file name in a scene root found.
+#[derive(Debug, Clone)]
+pub enum Lookup {
+    /// The file.
+    Found(Located),
+    /// No such file (inside the root).
+    Missing,
+    /// The name leads outside the scene folder (an absolute path, `..` above the root, or a
+    /// symbolic link out of it) and outside paths are not allowed: not looked at.
+    Outside,
+}
+
+/// The message part for a path refused by [`Lookup::Outside`].
+pub const OUTSIDE: &str = "is outside the scene folder and was not read (scenes are shared: only files in \
+                           the folder and its subfolders are read unless you pass --allow-outside-paths)";
+
 /// Resolves file names against a root, caching folder listings for the case-insensitive
-/// fallback (scenes exported on Windows name `Texture.JPG` for `texture.jpg`).
+/// fallback (scenes exported on Windows name `Texture.JPG` for `texture.jpg`). Names are
+/// confined to the root and its subfolders unless [`Resolver::allow_outside`] is set.
 #[derive(Debug)]
 pub struct Resolver {
     root: SceneRoot,
     listings: Mutex<HashMap<PathBuf, Vec<std::ffi::OsString>>>,
+    allow_outside: bool,
+    /// The root folder with symbolic links resolved, once asked for.
+    canonical_root: std::sync::OnceLock<Option<PathBuf>>,
 }
 
 impl Resolver {
-    /// A resolver for `root`.
+    /// A resolver for `root` that reads only inside it.
     pub fn new(root: SceneRoot) -> Resolver {
-        Resolver { root, listings: Mutex::new(HashMap::new()) }
+        Resolver {
+            root,
+            listings: Mutex::new(HashMap::new()),
+            allow_outside: false,
+            canonical_root: std::sync::OnceLock::new(),
+        }
+    }
+
+    /// Whether names may lead outside the root (absolute paths, `..` above it, links out of
+    /// it): the command line's `--allow-outside-paths`.
+    pub fn allow_outside(mut self, allow: bool) -> Resolver {
+        self.allow_outside = allow;
+        self
     }
 
     /// The root.
@@ -232,13 +264,47 @@ impl Resolver {
     }
 
     /// Finds `rel` (relative to `base`, a folder inside the root given as a relative path, or
-    /// ""), exactly or else by a case-insensitive match of each component.
+    /// ""), exactly or else by a case-insensitive match of each component; `None` when it is
+    /// missing or outside the root (see [`Resolver::locate`]).
     pub fn find(&self, base: &str, rel: &str) -> Option<Located> {
+        match self.locate(base, rel) {
+            Lookup::Found(l) => Some(l),
+            Lookup::Missing | Lookup::Outside => None,
+        }
+    }
+
+    /// Looks `rel` up as [`Resolver::find`] does, saying whether a name that is not found was
+    /// refused for leading outside the root.
+    pub fn locate(&self, base: &str, rel: &str) -> Lookup {
         let rel = normalize_rel(rel);
         if rel.is_empty() {
-            return None;
+            return Lookup::Missing;
         }
         let joined = if base.is_empty() || rel.starts_with('/') { rel.clone() } else { format!("{base}/{rel}") };
+        if !self.allow_outside && (is_absolute_name(&joined) || climbs_out(&joined)) {
+            return Lookup::Outside;
+        }
+        let found = self.find_joined(&joined);
+        match found {
+            Some(Located::Disk(p)) if !self.allow_outside && !self.inside(&p) => Lookup::Outside,
+            Some(l) => Lookup::Found(l),
+            None => Lookup::Missing,
+        }
+    }
+
+    /// Whether the file `p` (found under a folder root) lies in the root once symbolic links are
+    /// resolved.
+    fn inside(&self, p: &Path) -> bool {
+        let SceneRoot::Dir(dir) = &self.root else { return true };
+        let root = self.canonical_root.get_or_init(|| std::fs::canonicalize(dir).ok());
+        match (root, std::fs::canonicalize(p)) {
+            (Some(root), Ok(real)) => real.starts_with(root),
+            _ => false,
+        }
+    }
+
+    fn find_joined(&self, joined: &str) -> Option<Located> {
+        let joined = joined.to_string();
         match &self.root {
             SceneRoot::Embedded(e) => {
                 let want = collapse_dots(&joined);
@@ -295,6 +361,30 @@ impl Resolver {
     }
 }
 
+/// An absolute name: `/…`, or a Windows drive (`C:/…`) or share (`//server/…`).
+fn is_absolute_name(p: &str) -> bool {
+    let b = p.as_bytes();
+    p.starts_with('/') || (b.len() >= 2 && b[0].is_ascii_alphabetic() && b[1] == b':')
+}
+
+/// Whether a `/`-separated relative path goes above its starting folder at some point.
+fn climbs_out(p: &str) -> bool {
+    let mut depth = 0i64;
+    for c in p.split('/') {
+        match c {
+            "" | "." => {}
+            ".." => {
+                depth -= 1;
+                if depth < 0 {
+                    return true;
+                }
+            }
+            _ => depth += 1,
+        }
+    }
+    false
+}
+
 /// Removes `.` and `a/..` pairs from a `/`-separated relative path.
 fn collapse_dots(p: &str) -> String {
     let mut out: Vec<&str> = Vec::new();
@@ -334,6 +424,34 @@ mod tests {
         assert!(f.display().ends_with("Tex/Stone.PNG"), "{}", f.display());
         assert!(r.find("", "tex/missing.png").is_none());
         assert!(r.find("Tex", "../tex/STONE.png").is_some());
+    }
+
+    #[test]
+    fn names_stay_inside_the_root_unless_allowed() {
+        let top = tempfile::tempdir().expect("tempdir");
+        let root = top.path().join("scene");
+        std::fs::create_dir_all(root.join("models")).expect("mkdir");
+        std::fs::write(root.join("models/a.mtl"), b"x").expect("write");
+        std::fs::write(top.path().join("secret.txt"), b"x").expect("write");
+        let r = Resolver::new(SceneRoot::Dir(root.clone()));
+        assert!(matches!(r.locate("models", "a.mtl"), Lookup::Found(_)));
+        assert!(matches!(r.locate("models", "../models/./a.mtl"), Lookup::Found(_)), "subfolders and back");
+        assert!(matches!(r.locate("models", "../../secret.txt"), Lookup::Outside));
+        assert!(matches!(r.locate("", "..\\secret.txt"), Lookup::Outside));
+        assert!(matches!(r.locate("", "models/../../scene/models/a.mtl"), Lookup::Outside), "leaves, then returns");
+        let abs = top.path().join("secret.txt").display().to_string();
+        assert!(matches!(r.locate("", &abs), Lookup::Outside));
+        assert!(matches!(r.locate("", "C:\\Windows\\win.ini"), Lookup::Outside));
+        assert!(matches!(r.locate("", "../nothing.txt"), Lookup::Outside), "refused before looking");
+        assert!(matches!(r.locate("", "models/none.mtl"), Lookup::Missing));
+        #[cfg(unix)]
+        {
+            std::os::unix::fs::symlink(top.path().join("secret.txt"), root.join("link.txt")).expect("symlink");
+            assert!(matches!(r.locate("", "link.txt"), Lookup::Outside), "a link out of the folder");
+        }
+        let open = Resolver::new(SceneRoot::Dir(root)).allow_outside(true);
+        assert!(matches!(open.locate("models", "../../secret.txt"), Lookup::Found(_)));
+        assert!(matches!(open.locate("", &abs), Lookup::Found(_)));
     }
 
     #[test]

@@ -68,7 +68,10 @@ pub fn parse_viewpoints(ini: &Ini, warnings: &mut Warnings) -> Vec<Viewpoint> {
                         &ini.file,
                         Some(e.line),
                         Some(e.value_col),
-                        format!("`{}` is not {count} comma-separated numbers; view {i} skipped", e.value),
+                        format!(
+                            "`{}` is not {count} comma-separated numbers; view {i} skipped",
+                            crate::diag::quote(&e.value)
+                        ),
                     ));
                     None
                 }

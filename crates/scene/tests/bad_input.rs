@@ -151,6 +151,30 @@ fn missing_material_library_and_textures_are_warnings() {
 }
 
 #[test]
+fn paths_outside_the_scene_folder_are_refused_unless_allowed() {
+    let root = dir().join("escape_scene");
+    let load = |allow: bool| {
+        let opts = LoadOptions { allow_outside_paths: allow, ..Default::default() };
+        load_scene(SceneSource::Folder(SceneRoot::Dir(root.clone())), &opts).unwrap_or_else(|e| panic!("{e}"))
+    };
+    let s = load(false);
+    let w = s.warnings.to_strings();
+    let obj = root.join("model.obj").display().to_string();
+    has(&w, &format!("{obj}:1: material library `../properties_before_newmtl.mtl` is outside the scene folder"));
+    has(&w, &format!("{obj}:2: material library `/nonexistent/scenery3d-test.mtl` is outside the scene folder"));
+    has(&w, "inner.mtl:3: texture `../../../scenes/mini/textures/stone.PNG` is outside the scene folder");
+    assert!(!w.iter().any(|x| x.contains("before any `newmtl`")), "the outside file was read: {w:#?}");
+    // The texture in a sibling subfolder (sub/../tex) is inside: read.
+    assert_eq!(s.textures.len(), 1);
+    assert!(s.textures[0].path.ends_with("tex/glow.png"), "{}", s.textures[0].path);
+    let s = load(true);
+    let w = s.warnings.to_strings();
+    has(&w, "properties_before_newmtl.mtl:1:1: `Kd` before any `newmtl`");
+    has(&w, &format!("{obj}:2: material library `/nonexistent/scenery3d-test.mtl` not found"));
+    assert_eq!(s.textures.len(), 2, "{w:#?}");
+}
+
+#[test]
 fn broken_gzip_files_are_errors() {
     let e = load("truncated.obj.gz").expect_err("truncated");
     assert!(e.contains("truncated.obj.gz: corrupt or truncated gzip data"), "{e}");

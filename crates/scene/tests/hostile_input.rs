@@ -152,3 +152,29 @@ fn messages_name_the_file_once_and_say_why_a_folder_cannot_be_read() {
         std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o755)).expect("chmod back");
     }
 }
+
+#[test]
+fn an_ini_naming_a_model_outside_its_folder_is_refused() {
+    let top = tempfile::tempdir().expect("tempdir");
+    let root = top.path().join("scene");
+    std::fs::create_dir(&root).expect("mkdir");
+    std::fs::write(top.path().join("model.obj"), TRIANGLE).expect("write");
+    let long = "x".repeat(300);
+    for (scenery, quoted) in
+        [("../model.obj", "../model.obj".to_string()), (&*format!("/{long}.obj"), format!("/{}…", "x".repeat(79)))]
+    {
+        let ini = format!("[model]\nname = T\nscenery = {scenery}\n[location]\nlatitude = 1\nlongitude = 2\n");
+        std::fs::write(root.join("scenery3d.ini"), ini).expect("write");
+        let e = load_folder(&root, &LoadOptions::default()).expect_err("refused");
+        assert!(e.contains(&format!("scenery3d.ini:3: scenery file `{quoted}` is outside the scene folder")), "{e}");
+        assert!(!e.contains(&long), "quotes at most 80 characters: {e}");
+    }
+    std::fs::write(
+        root.join("scenery3d.ini"),
+        "[model]\nscenery = ../model.obj\n[location]\nlatitude = 1\nlongitude = 2\n",
+    )
+    .expect("write");
+    let opts = LoadOptions { allow_outside_paths: true, ..Default::default() };
+    let s = load_folder(&root, &opts).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.mesh.triangle_count(), 1);
+}

@@ -522,11 +522,9 @@ fn parse_line(c: &mut Chunk, line: &[u8], ln: u32, t: &ModelTransform) {
             };
             match s {
                 Some(s) => c.events.push((c.face_len.len() as u32, Event::Smooth(s), ln)),
-                None => c.warn(
-                    ln,
-                    col,
-                    format!("smoothing group `{}` is not `off` or a number; ignored", String::from_utf8_lossy(v)),
-                ),
+                None => {
+                    c.warn(ln, col, format!("smoothing group `{}` is not `off` or a number; ignored", quote_bytes(v)))
+                }
             }
         }
         b"l" | b"p" => {
@@ -698,7 +696,7 @@ fn face(c: &mut Chunk, tk: &mut Tokens<'_>, ln: u32, fcol: u32) {
         let pt = parts.next();
         let pn = parts.next();
         if parts.next().is_some() {
-            bad = Some((col, format!("face corner `{}` has too many `/` parts", String::from_utf8_lossy(tok))));
+            bad = Some((col, format!("face corner `{}` has too many `/` parts", quote_bytes(tok))));
             continue;
         }
         let mut corner = [MISSING; 3];
@@ -707,7 +705,7 @@ fn face(c: &mut Chunk, tk: &mut Tokens<'_>, ln: u32, fcol: u32) {
             let Some(part) = part else { continue };
             if part.is_empty() {
                 if k == 0 {
-                    bad = Some((col, format!("face corner `{}` has no vertex index", String::from_utf8_lossy(tok))));
+                    bad = Some((col, format!("face corner `{}` has no vertex index", quote_bytes(tok))));
                 }
                 continue;
             }
@@ -718,7 +716,7 @@ fn face(c: &mut Chunk, tk: &mut Tokens<'_>, ln: u32, fcol: u32) {
                     } else {
                         "is not an integer"
                     };
-                    bad = Some((col, format!("{name} index `{}` {what}", String::from_utf8_lossy(part))));
+                    bad = Some((col, format!("{name} index `{}` {what}", quote_bytes(part))));
                 }
                 Some(i) => match encode(i, count) {
                     Ok(e) => corner[k] = e,
