@@ -51,6 +51,7 @@ enum Command {
 
 fn main() -> ExitCode {
     reset_sigpipe();
+    private_runtime_dir();
     let cli = Cli::parse();
     let result = match cli.command {
         None => viewer::run(cli.view),
@@ -84,3 +85,30 @@ fn reset_sigpipe() {
 
 #[cfg(not(unix))]
 fn reset_sigpipe() {}
+
+/// Mesa's EGL and Vulkan loaders print `error: XDG_RUNTIME_DIR is invalid or not set` (twice)
+/// when there is no runtime directory, which reads as a failure of scenery3d. Where
+/// `$XDG_RUNTIME_DIR` is unset or not a directory, point it at a private one
+/// (`$TMPDIR/scenery3d-runtime-<uid>`, mode 0700), before any thread or adapter exists.
+#[cfg(unix)]
+fn private_runtime_dir() {
+    use std::os::unix::fs::{DirBuilderExt, MetadataExt, PermissionsExt};
+    let valid = std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| std::path::Path::new(&d).is_dir());
+    if valid {
+        return;
+    }
+    // SAFETY: getuid has no preconditions.
+    let uid = unsafe { libc::getuid() };
+    let dir = std::env::temp_dir().join(format!("scenery3d-runtime-{uid}"));
+    let _ = std::fs::DirBuilder::new().mode(0o700).create(&dir);
+    // Use it only if it is ours and private (another user could have made it first).
+    let ours = std::fs::symlink_metadata(&dir)
+        .is_ok_and(|m| m.is_dir() && m.uid() == uid && m.permissions().mode() & 0o077 == 0);
+    if ours {
+        // Called first in `main`, before any thread exists (set_var is unsafe from edition 2024).
+        std::env::set_var("XDG_RUNTIME_DIR", &dir);
+    }
+}
+
+#[cfg(not(unix))]
+fn private_runtime_dir() {}

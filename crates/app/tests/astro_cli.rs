@@ -117,7 +117,6 @@ fn events_json_and_table() {
 #[test]
 fn bad_input_names_the_value_and_the_form() {
     for (args, needle) in [
-        (vec!["sky", "--lat", "95", "--lon", "0", "--at", "2026-01-01T00:00Z"], "latitude 95° is beyond ±90°"),
         (vec!["sky", "--lat", "51", "--lon", "0", "--at", "2026-13-01T00:00Z"], "month 13 does not exist"),
         (vec!["sky", "--lat", "51", "--lon", "0", "--at", "yesterday"], "expected ISO 8601"),
         (vec!["sky", "--lat", "51", "--lon", "0", "--at", "-9000-01-01T00:00Z"], "outside the supported span"),
@@ -153,7 +152,53 @@ fn bad_input_names_the_value_and_the_form() {
         }
         assert_eq!(code, 1, "{args:?}: {out}");
         assert!(err.starts_with("error: ") && err.contains(needle), "{args:?}: {err}");
+        // Said once: a chain of errors must not repeat its text.
+        let first = err.lines().next().unwrap_or("");
+        assert_eq!(first.matches(needle).count(), 1, "{args:?}: {err}");
     }
+}
+
+/// Values that used to be accepted silently (wrapped, clamped or turned into NaN) are refused
+/// with one line that names the option, the value and the valid range (exit 2, a usage error),
+/// and negative values are taken after an option without `=`.
+#[test]
+fn out_of_range_options_are_refused_with_the_range() {
+    for (extra, flag, range) in [
+        (vec!["--lon", "400"], "--lon", "-180 … 360"),
+        (vec!["--lon", "1e300"], "--lon", "-180 … 360"),
+        (vec!["--lat", "95"], "--lat", "-90 … 90"),
+        (vec!["--height", "-1e7"], "--height", "-500 … 100000"),
+        (vec!["--height", "1e9"], "--height", "-500 … 100000"),
+        (vec!["--temperature", "-300"], "--temperature", "-100 … 60"),
+        (vec!["--pressure", "NaN"], "--pressure", "0 … 1200"),
+        (vec!["--pressure", "-5"], "--pressure", "0 … 1200"),
+        (vec!["--delta-t", "NaN"], "--delta-t", "-1000000 … 1000000"),
+        (vec!["--delta-t", "1e12"], "--delta-t", "-1000000 … 1000000"),
+    ] {
+        let mut args = vec!["sky", "--at", "2026-01-01T00:00Z"];
+        for (k, v) in [("--lat", "51"), ("--lon", "11")] {
+            if extra[0] != k {
+                args.extend([k, v]);
+            }
+        }
+        args.extend(extra.iter().copied());
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        let first = err.lines().next().unwrap_or("");
+        assert!(first.contains(flag) && first.contains(extra[1]) && first.contains(range), "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?} printed {out}");
+    }
+    // Negative values without `=`.
+    let (code, _, err) = run(&["sky", "--lat", "51", "--lon", "-1", "--jd", "-1", "--pressure", "0"]);
+    assert_eq!(code, 0, "{err}");
+    // A JD out of range is named with the range, not printed with 309 digits.
+    let (code, _, err) = run(&["sky", "--lat", "51", "--lon", "11", "--jd", "1e308"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.len() < 400 && err.contains("-105205 … 3547660"), "{err}");
+    // A year out of range is reported as the year given.
+    let (code, _, err) = run(&["sky", "--lat", "51", "--lon", "11", "--at", "99999-01-01T00:00Z"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("year 99999") && !err.contains("99997"), "{err}");
 }
 
 /// `scenery3d events … | head -1`: the reader closes the pipe early; the program must not panic.

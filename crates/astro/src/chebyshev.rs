@@ -36,6 +36,25 @@ impl<const N: usize> Segment<N> {
         Segment { a, b, c }
     }
 
+    /// Value at `t` in [a, b] (Clenshaw's recurrence), without the derivative.
+    #[inline]
+    pub fn value(&self, t: f64) -> [f64; 3] {
+        let x = (2.0 * t - self.a - self.b) / (self.b - self.a);
+        let x2 = 2.0 * x;
+        let mut out = [0.0; 3];
+        for (axis, c) in self.c.iter().enumerate() {
+            // b_k = c_k + 2x b_{k+1} − b_{k+2}; f = b_0 − x b_1 − c_0/2 (NR §5.8 with c_0/2).
+            let (mut b1, mut b2) = (0.0, 0.0);
+            for &ck in c[1..].iter().rev() {
+                let b0 = ck + x2 * b1 - b2;
+                b2 = b1;
+                b1 = b0;
+            }
+            out[axis] = 0.5 * c[0] + x * b1 - b2;
+        }
+        out
+    }
+
     /// Value and time derivative (per unit of t) at `t` in [a, b] (Clenshaw's recurrence).
     #[inline]
     pub fn eval(&self, t: f64) -> ([f64; 3], [f64; 3]) {

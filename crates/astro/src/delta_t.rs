@@ -115,6 +115,12 @@ fn tables() -> &'static Tables {
     })
 }
 
+/// The TT Julian date of the last observed (IERS) value of ΔT in the table: after it, ΔT is
+/// the join toward the long-term parabola.
+pub fn observed_end_jd_tt() -> f64 {
+    tables().observed.last().map_or(2_441_714.5, |&(year, _)| 2_451_545.0 + (year - 2000.0) * 365.25)
+}
+
 /// Julian epoch of a TT Julian date.
 fn julian_year(jd_tt: f64) -> f64 {
     2000.0 + (jd_tt - 2_451_545.0) / 365.25

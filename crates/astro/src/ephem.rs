@@ -145,6 +145,14 @@ impl Epoch {
         Epoch { jd_tt, orientation: Orientation::interpolated(jd_tt), earth, earth_velocity }
     }
 
+    /// The orientation computed exactly at `jd_tt` (one evaluation, where the quarter-day cache
+    /// of [`Epoch::at`] computes two nodes), the Earth from the per-thread Chebyshev cache: for
+    /// callers that visit each instant once (the nodes of a [`crate::track::Track`]).
+    pub fn at_exact_orientation(jd_tt: f64) -> Epoch {
+        let (earth, earth_velocity) = Vsop87::get().earth_cached(jd_tt);
+        Epoch { jd_tt, orientation: Orientation::at(jd_tt), earth, earth_velocity }
+    }
+
     /// As [`Epoch::at`] but with everything computed from the series and models directly.
     pub fn exact(jd_tt: f64) -> Epoch {
         let (earth, earth_velocity) = Vsop87::get().xyz_and_velocity(Planet::Earth, jd_tt);

@@ -18,13 +18,17 @@
 //! Search: coarse steps (30 minutes for rise, set, transit and twilights; 5 days for seasons;
 //! 1 day for the Moon's declination) that cannot miss an event separated from the next by more
 //! than the step, then bisection to 0.1 s (golden section for extremes). Times are computed in
-//! UT with ΔT from the chosen model.
+//! UT with ΔT from the chosen model. Rise, set, transit, twilights and standstills read the
+//! body's place from a [`Track`] fitted once over the span (Chebyshev segments of the
+//! geocentric apparent place, < 0.001″ from the direct computation), so each of the ~100 000
+//! evaluations of a year costs tens of nanoseconds instead of a series evaluation.
 
 use crate::delta_t::DeltaTModel;
 use crate::ephem::{apparent, Body, Epoch};
-use crate::search::{crossings, maxima};
+use crate::search::{crossings, crossings_sampled, maxima};
 use crate::sky::topocentric;
 use crate::topocentric::{Atmosphere, Observer};
+use crate::track::{Site, Track, TrackPoint};
 
 /// The kind of an event (CONVENTIONS.md names via [`EventKind::name`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -129,15 +133,19 @@ impl Ctx<'_> {
         jd_ut + self.opts.delta_t.at_ut(jd_ut).seconds / 86_400.0
     }
 
-    /// (azimuth, airless altitude, topocentric distance, east component) at UT.
+    /// (azimuth, airless altitude, topocentric distance, east component) at UT, computed
+    /// directly (no track): the tests' reference for the tracked searches.
+    #[cfg(test)]
     fn topo(&self, body: Body, jd_ut: f64) -> (f64, f64, f64, f64) {
         let e = Epoch::at(self.tt(jd_ut));
         let (_, az, alt, dist) = topocentric(body, &e, self.obs, jd_ut);
         (az, alt, dist, az.sin() * alt.cos())
     }
 
+    /// An event at `jd_ut` with the place of the direct computation ([`topocentric`]).
     fn event(&self, body: Body, kind: EventKind, jd_ut: f64) -> Event {
-        let (az, alt, _, _) = self.topo(body, jd_ut);
+        let e = Epoch::at(self.tt(jd_ut));
+        let (_, az, alt, _) = topocentric(body, &e, self.obs, jd_ut);
         Event {
             jd_ut,
             body,
@@ -147,51 +155,93 @@ impl Ctx<'_> {
             value: None,
         }
     }
+
+    /// An event at `jd_ut` with the place from `track`.
+    fn event_on(&self, track: &Track, kind: EventKind, jd_ut: f64) -> Event {
+        let p = track.topocentric(self.obs, jd_ut);
+        Event {
+            jd_ut,
+            body: track.body(),
+            kind,
+            azimuth: p.azimuth(),
+            altitude: p.altitude() + self.opts.atmosphere.refraction_from_true(p.altitude()),
+            value: None,
+        }
+    }
+}
+
+/// Margin of a search's track beyond its span, days (the last coarse step may reach past it).
+const TRACK_MARGIN: f64 = 1.0;
+
+/// The coarse step of rise, set, transit and twilight searches, days (30 minutes).
+const STEP: f64 = 1.0 / 48.0;
+
+/// The track of `body` for a search over `from` … `to`, shared by the searches of one span.
+fn track_for(body: Body, from: f64, to: f64, opts: &EventOptions) -> std::rc::Rc<Track> {
+    Track::cached(body, from - TRACK_MARGIN, to + TRACK_MARGIN, opts.delta_t)
 }
 
 /// Rise, set and transit of `body` between `from` and `to` (UT Julian dates).
 pub fn rise_set_transit(body: Body, obs: &Observer, from: f64, to: f64, opts: &EventOptions) -> Vec<Event> {
+    let mut out = rise_set(body, obs, from, to, opts);
+    out.extend(transits(body, obs, from, to, opts));
+    out
+}
+
+/// Rise and set of `body` between `from` and `to` (UT Julian dates).
+pub fn rise_set(body: Body, obs: &Observer, from: f64, to: f64, opts: &EventOptions) -> Vec<Event> {
+    let track = track_for(body, from, to, opts);
     let c = Ctx { obs, opts };
-    let step = 1.0 / 48.0;
+    let site = Site::new(obs);
     let limb = matches!(body, Body::Sun | Body::Moon);
     // The upper limb's apparent altitude: refraction is that of the limb's own altitude.
-    let horizon = |t: f64| {
-        let (_, alt, dist, _) = c.topo(body, t);
-        let s = if limb { (body.radius_km() / dist).asin() } else { 0.0 };
-        let limb_alt = alt + s;
+    let limb_alt = |p: TrackPoint| {
+        let s = if limb { (body.radius_km() / p.distance_km).asin() } else { 0.0 };
+        let limb_alt = p.altitude() + s;
         limb_alt + opts.atmosphere.refraction_from_true(limb_alt)
     };
-    let mut out: Vec<Event> = crossings(horizon, from, to, step, TOL)
+    let samples: Vec<f64> = track.scan(&site, from, to, STEP).iter().map(|&p| limb_alt(p)).collect();
+    crossings_sampled(&samples, |t| limb_alt(track.topocentric_at(&site, t)), from, to, STEP, TOL)
         .into_iter()
-        .map(|x| c.event(body, if x.rising { EventKind::Rise } else { EventKind::Set }, x.t))
-        .collect();
-    let east = |t: f64| c.topo(body, t).3;
-    for x in crossings(east, from, to, step, TOL) {
-        if !x.rising {
-            out.push(c.event(body, EventKind::Transit, x.t));
-        }
-    }
-    out
+        .map(|x| c.event_on(&track, if x.rising { EventKind::Rise } else { EventKind::Set }, x.t))
+        .collect()
+}
+
+/// Upper transits of `body` between `from` and `to` (UT Julian dates).
+pub fn transits(body: Body, obs: &Observer, from: f64, to: f64, opts: &EventOptions) -> Vec<Event> {
+    let track = track_for(body, from, to, opts);
+    let c = Ctx { obs, opts };
+    let site = Site::new(obs);
+    let east = |t: f64| track.topocentric_at(&site, t).east();
+    let samples: Vec<f64> = track.scan(&site, from, to, STEP).iter().map(|p| p.east()).collect();
+    crossings_sampled(&samples, east, from, to, STEP, TOL)
+        .into_iter()
+        .filter(|x| !x.rising)
+        .map(|x| c.event_on(&track, EventKind::Transit, x.t))
+        .collect()
 }
 
 /// Civil, nautical and astronomical dawn and dusk between `from` and `to` (UT).
 pub fn twilights(obs: &Observer, from: f64, to: f64, opts: &EventOptions) -> Vec<Event> {
-    let c = Ctx { obs, opts };
+    let track = track_for(Body::Sun, from, to, opts);
+    let site = Site::new(obs);
     let mut out = Vec::new();
     for (deg, dawn, dusk) in [
         (-6.0f64, EventKind::CivilDawn, EventKind::CivilDusk),
         (-12.0, EventKind::NauticalDawn, EventKind::NauticalDusk),
         (-18.0, EventKind::AstronomicalDawn, EventKind::AstronomicalDusk),
     ] {
-        let f = |t: f64| c.topo(Body::Sun, t).1 - deg.to_radians();
-        for x in crossings(f, from, to, 1.0 / 48.0, TOL) {
-            let (az, alt, _, _) = c.topo(Body::Sun, x.t);
+        let f = |t: f64| track.topocentric_at(&site, t).altitude() - deg.to_radians();
+        let samples: Vec<f64> =
+            track.scan(&site, from, to, STEP).iter().map(|p| p.altitude() - deg.to_radians()).collect();
+        for x in crossings_sampled(&samples, f, from, to, STEP, TOL) {
+            let p = track.topocentric_at(&site, x.t);
             out.push(Event {
                 jd_ut: x.t,
                 body: Body::Sun,
                 kind: if x.rising { dawn } else { dusk },
-                azimuth: az,
-                altitude: alt,
+                azimuth: p.azimuth(),
+                altitude: p.altitude(),
                 value: None,
             });
         }
@@ -231,10 +281,14 @@ const HALF_ECLIPSE_YEAR: f64 = 173.310038;
 /// by a least-squares parabola through the smoothed points within ±1 year. The event's
 /// `value` is the envelope's |declination| at the vertex.
 pub fn lunar_standstills(obs: &Observer, from: f64, to: f64, opts: &EventOptions) -> Vec<Event> {
+    if !node_at_an_equinox_near(from, to) {
+        return Vec::new();
+    }
     let c = Ctx { obs, opts };
     let year = 365.25;
     let pad = 3.0 * year + HALF_ECLIPSE_YEAR + 30.0;
-    let dec = |t: f64| apparent(Body::Moon, &Epoch::at(c.tt(t))).dec;
+    let track = Track::new(Body::Moon, from - pad - TRACK_MARGIN, to + pad + TRACK_MARGIN, opts.delta_t);
+    let dec = |t: f64| track.declination(t);
     // Monthly extremes: (instant, |declination|).
     let mut ext: Vec<(f64, f64)> = maxima(dec, from - pad, to + pad, 1.0, 1.0 / 1440.0)
         .into_iter()
@@ -274,6 +328,29 @@ pub fn lunar_standstills(obs: &Observer, from: f64, to: f64, opts: &EventOptions
         out.push(e);
     }
     out
+}
+
+/// Whether the mean ascending node of the Moon's orbit passes the March (major standstill) or the
+/// September equinox (minor) within a quarter of a year (plus 0.01 year per century from
+/// J2000, for the polynomial's growing error) of `from` … `to` (UT Julian dates). The envelope
+/// of the declination extremes peaks within days of those passages (2006-06-22 major:
+/// Ω = 0 at 2006-06-21; 2015-10-09 minor: Ω = 180° on 10-12; 2025-01-25 major: Ω = 0 on 01-30),
+/// so a span far from them holds no standstill and the search (the costliest of the events,
+/// as it needs three years of the Moon either side) is skipped. Ω from Meeus, *Astronomical
+/// Algorithms*, 2nd ed., eq. 47.7.
+fn node_at_an_equinox_near(from: f64, to: f64) -> bool {
+    let omega_deg = |jd: f64| {
+        let t = (jd - 2_451_545.0) / 36_525.0;
+        125.044_547_9 - 1_934.136_289_1 * t + 0.002_075_4 * t * t + t * t * t / 467_441.0 - t * t * t * t / 60_616_000.0
+    };
+    if !(from.is_finite() && to.is_finite()) {
+        return false;
+    }
+    let centuries = ((0.5 * (from + to) - 2_451_545.0) / 36_525.0).abs();
+    let margin = (0.25 + 0.01 * centuries) * 365.25;
+    // Ω decreases monotonically (by 19.3° a year): a multiple of 180° between the two ends.
+    let (hi, lo) = (omega_deg(from - margin), omega_deg(to + margin));
+    (lo / 180.0).ceil() <= (hi / 180.0).floor()
 }
 
 /// Vertex (x, y) of the least-squares parabola through `pts`, if it is one and lies within them.

@@ -23,5 +23,7 @@ pub mod sky;
 pub mod stars;
 pub mod time;
 pub mod topocentric;
+pub mod track;
 pub mod trig;
+pub mod utc;
 pub mod vsop_correction;

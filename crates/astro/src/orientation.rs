@@ -9,8 +9,11 @@
 //!   era; its periodic terms stay bounded (±17″) over ±5000 years, while the slow drift of their
 //!   arguments makes them only approximately right in the far past.
 //! - Sidereal time: the Earth rotation angle (IERS 2003, `iauEra00`, from UT1) minus the
-//!   equation of the origins of the long-term precession–nutation matrix (`iauEors`, with the
-//!   CIO locator s neglected: |s| < 0.1″ over the span), so GAST = ERA − EO holds for any epoch.
+//!   equation of the origins (`iauEors`) of the long-term precession–nutation matrix, with the
+//!   CIO locator s of [`cio_locator`] (from its defining integral along the long-term
+//!   precession, not the IAU 2006 series `iauS06`, which holds only for a few centuries), so
+//!   GAST = ERA − EO holds at every epoch of the span. s grows to −3 220″ at −2500 and
+//!   −11 100″ at −4900: without it the ancient sky would be turned by up to 3°.
 //!
 //! Frames: vectors of the J2000 dynamical mean equator and equinox (what VSOP87/ELP give after
 //! their ecliptic → equator rotation) go through [`Orientation::true_of_date`] to the true
@@ -97,7 +100,7 @@ impl Orientation {
         let (dpsi, deps) = sofars::pnp::nut00b(2_451_545.0, jd_tt - 2_451_545.0);
         let nutation = sofars::pnp::numat(eps_mean, dpsi, deps);
         let true_of_date = mxm(&nutation, &precession);
-        let eo = sofars::pnp::eors(&true_of_date, 0.0);
+        let eo = sofars::pnp::eors(&true_of_date, cio_locator(epj, &precession, &true_of_date));
         Orientation { jd_tt, precession, nutation, true_of_date, eps_mean, dpsi, deps, eo }
     }
 
@@ -165,6 +168,106 @@ impl Orientation {
     pub fn gmst(&self, jd_ut1: f64) -> f64 {
         (self.gast(jd_ut1) - self.dpsi * self.eps_true().cos()).rem_euclid(std::f64::consts::TAU)
     }
+}
+
+/// Julian epochs (TT) of the first and last node of the table of [`cio_locator`]; between them
+/// lies the engine's span (−5000 … +5001) with a margin.
+const CIO_TABLE_YEARS: (f64, f64) = (-6000.0, 7000.0);
+
+/// Spacing of the nodes of the CIO locator's precession part, Julian years.
+const CIO_TABLE_STEP: f64 = 10.0;
+
+/// The CIO locator s (radians) at Julian epoch `epj` (TT), given the long-term precession
+/// matrix `precession` and the precession–nutation matrix `true_of_date` of that instant
+/// (J2000 mean equator → mean / true equator of date).
+///
+/// s is defined by Capitaine, Chapront, Lambert & Wallace (2003, A&A 400, 1145, eq. 4; IERS
+/// Conventions 2010, eq. 5.12) as s(t) = −∫ (X dY/dt − Y dX/dt) / (1 + Z) dt from J2000, with
+/// (X, Y, Z) the celestial intermediate pole in the J2000 frame (the third row of
+/// `true_of_date`). Its IAU 2006 series (`iauS06`) is a polynomial fitted over a few centuries;
+/// it drifts by minutes of arc in the far past. Here the pole is split into its precession part
+/// (Xp, Yp, Zp; Vondrák et al. 2011) and the nutation δX, δY:
+/// - the precession part sp(t) = −∫ (Xp Ẏp − Yp Ẋp) / (1 + Zp) dt is integrated once
+///   (five-point Gauss–Legendre over 10-year steps from J2000, rates by central differences)
+///   into a table with values and rates at every node, read by cubic Hermite interpolation
+///   (error < 1 µas against a 1-year step);
+/// - the nutation adds, integrating by parts, −(Xp δY − Yp δX) / (1 + Zp) (up to ±10″ in the
+///   far past, where Xp, Yp reach 0.5) plus terms that stay below 0.01″ (products of the slow
+///   precession rate and the periodic nutation) and a secular nutation-by-nutation term of
+///   about 5 mas per century (below 0.4″ over the whole span), both neglected;
+/// - plus the constant 94 µas of IAU 2006 (Capitaine et al. 2003, eq. 36), the value at J2000.
+///
+/// Accuracy against ERFA `iauS06a`, where that series holds (1000 … 3000): see
+/// docs/ASTRONOMY.md; the long-term values agree with an independent integration of the full
+/// pole (tools/astro-reference/make_earth_rotation.py).
+pub fn cio_locator(epj: f64, precession: &Mat3, true_of_date: &Mat3) -> f64 {
+    let (xp, yp, zp) = (precession[2][0], precession[2][1], precession[2][2]);
+    let (dx, dy) = (true_of_date[2][0] - xp, true_of_date[2][1] - yp);
+    0.000_094 * ARCSEC + cio_precession_part(epj) - (xp * dy - yp * dx) / (1.0 + zp)
+}
+
+/// The rate ds/dt (radians per Julian year) of the precession part of the CIO locator at `epj`.
+fn cio_precession_rate(epj: f64) -> f64 {
+    const H: f64 = 0.5;
+    let pole = |t: f64| {
+        let m = sofars::pnp::ltp(t);
+        [m[2][0], m[2][1], m[2][2]]
+    };
+    let (a, b, c) = (pole(epj - H), pole(epj), pole(epj + H));
+    let (xd, yd) = ((c[0] - a[0]) / (2.0 * H), (c[1] - a[1]) / (2.0 * H));
+    -(b[0] * yd - b[1] * xd) / (1.0 + b[2])
+}
+
+/// The precession part of the CIO locator (radians) at Julian epoch `epj`, from the table.
+/// Outside [`CIO_TABLE_YEARS`] (beyond the supported span) the end value is continued with
+/// the end rate.
+fn cio_precession_part(epj: f64) -> f64 {
+    use std::sync::OnceLock;
+    // (value, rate per year) at the nodes CIO_TABLE_YEARS.0 + i·STEP.
+    static TABLE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        let n = ((CIO_TABLE_YEARS.1 - CIO_TABLE_YEARS.0) / CIO_TABLE_STEP).round() as usize;
+        let year = |i: usize| CIO_TABLE_YEARS.0 + i as f64 * CIO_TABLE_STEP;
+        // Five-point Gauss–Legendre nodes and weights on [−1, 1].
+        const GL: [(f64, f64); 5] = [
+            (0.0, 0.568_888_888_888_888_9),
+            (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+            (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+            (0.906_179_845_938_664, 0.236_926_885_056_189_1),
+            (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+        ];
+        let integral = |a: f64, b: f64| {
+            let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+            GL.iter().map(|&(x, w)| w * cio_precession_rate(m + h * x)).sum::<f64>() * h
+        };
+        let i0 = ((2000.0 - CIO_TABLE_YEARS.0) / CIO_TABLE_STEP).round() as usize;
+        let mut values = vec![0.0; n + 1];
+        for i in i0 + 1..=n {
+            values[i] = values[i - 1] + integral(year(i - 1), year(i));
+        }
+        for i in (0..i0).rev() {
+            values[i] = values[i + 1] - integral(year(i), year(i + 1));
+        }
+        values.iter().enumerate().map(|(i, &v)| (v, cio_precession_rate(year(i)))).collect()
+    });
+    let u = (epj - CIO_TABLE_YEARS.0) / CIO_TABLE_STEP;
+    let last = table.len() - 1;
+    if !u.is_finite() {
+        return f64::NAN;
+    }
+    if u <= 0.0 {
+        return table[0].0 + table[0].1 * (epj - CIO_TABLE_YEARS.0);
+    }
+    if u >= last as f64 {
+        return table[last].0 + table[last].1 * (epj - CIO_TABLE_YEARS.1);
+    }
+    let i = (u.floor() as usize).min(last - 1);
+    let f = u - i as f64;
+    let ((p0, m0), (p1, m1)) = (table[i], table[i + 1]);
+    let (m0, m1) = (m0 * CIO_TABLE_STEP, m1 * CIO_TABLE_STEP);
+    // Cubic Hermite basis.
+    let (f2, f3) = (f * f, f * f * f);
+    (2.0 * f3 - 3.0 * f2 + 1.0) * p0 + (f3 - 2.0 * f2 + f) * m0 + (-2.0 * f3 + 3.0 * f2) * p1 + (f3 - f2) * m1
 }
 
 /// A J2000 ecliptic vector (VSOP87B, ELP/MPP02 frame) in the J2000 mean equatorial frame.
@@ -244,6 +347,92 @@ mod tests {
         );
         let gast = sofars::erst::gst06a(2400000.5, 54388.0, 2400000.5, 54388.0 + 65.0 / 86400.0);
         assert!(((o.gast(ut) - gast + 1.0).rem_euclid(std::f64::consts::TAU) - 1.0).abs() < 0.01 * ARCSEC * 15.0);
+    }
+
+    /// The difference a − b of two angles (radians), wrapped to ±π, in arcseconds.
+    fn diff_arcsec(a: f64, b: f64) -> f64 {
+        ((a - b + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI) / ARCSEC
+    }
+
+    /// The numeric rows of a reference CSV (after its `#` comments and header row).
+    fn rows(text: &str) -> Vec<Vec<f64>> {
+        text.lines()
+            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+            .skip(1)
+            .map(|l| l.split(',').map(|x| x.trim().parse::<f64>().unwrap_or(f64::NAN)).collect())
+            .collect()
+    }
+
+    #[test]
+    fn sidereal_time_against_erfa_where_its_series_hold() {
+        // ERFA's gst06a (IAU 2006/2000A, pyerfa; tools/astro-reference/make_earth_rotation.py)
+        // at 40 instants from −2500 to 3000, with the ΔT of the file. Within 1″ over 1000 … 3000.
+        // Further back ERFA's own polynomials drift (its s06 series is 321″ off the defining
+        // integral at −2500: cio_locator_longterm.csv), so there the difference must be ERFA's
+        // drift of s and of its precession polynomials (the IAU 2006 pole is 13″ off the
+        // long-term one at −2500) and no more: ours − gst06a + (s_integral − s06a) within 15″.
+        let longterm = rows(include_str!("../tests/data/cio_locator_longterm.csv"));
+        let s_integral =
+            |year: f64| longterm.iter().find(|r| (r[0] - year).abs() < 1e-9).map(|r| r[2]).unwrap_or(f64::NAN);
+        let mut n = 0;
+        for r in rows(include_str!("../tests/data/gast_erfa.csv")) {
+            let (ut, tt, gast, s06a) = (r[0], r[1], r[2], r[5]);
+            let year = julian_epoch_of(ut);
+            let d = diff_arcsec(Orientation::at(tt).gast(ut), gast);
+            if (1000.0..=3001.0).contains(&year) {
+                assert!(d.abs() < 1.0, "{year:.1}: GAST − gst06a = {d:.3}″");
+            }
+            // Rows of the whole years that the long-term file has.
+            let whole = year.floor();
+            if (-2500.0..=-1000.0).contains(&whole) && (year - whole) < 1.0 {
+                let drift = s_integral(whole) - s06a;
+                if drift.is_finite() {
+                    // s changes by < 0.2″ within the year between the file's rows.
+                    assert!((d + drift).abs() < 15.0, "{year:.1}: GAST − gst06a = {d:.1}″, s drift {drift:.1}″");
+                    n += 1;
+                }
+            }
+        }
+        assert!(n >= 4, "{n} ancient rows checked");
+    }
+
+    fn julian_epoch_of(jd: f64) -> f64 {
+        2000.0 + (jd - 2_451_545.0) / 365.25
+    }
+
+    #[test]
+    fn cio_locator_and_sidereal_time_against_the_long_term_integral() {
+        // An independent integration of s along the full long-term pole (Vondrák 2011 + IAU
+        // 2000A nutation, 1-day steps, pyerfa), −5000 … +5000 every 250 years: s and GAST − ERA.
+        let mut worst_s: f64 = 0.0;
+        let mut worst_g: f64 = 0.0;
+        for r in rows(include_str!("../tests/data/cio_locator_longterm.csv")) {
+            let (year, tt, s_ref, gast_minus_era) = (r[0], r[1], r[2], r[3]);
+            let o = Orientation::at(tt);
+            let s = cio_locator(julian_epoch_of(tt), &o.precession, &o.true_of_date) / ARCSEC;
+            let ds = s - s_ref;
+            let dg = diff_arcsec(-o.eo, gast_minus_era);
+            // IAU 2000B instead of 2000A and the neglected secular nutation term: < 1″ in s.
+            assert!(ds.abs() < 1.0, "{year}: s = {s:.3}″ vs {s_ref:.3}″");
+            // GAST − ERA: the nutation (IAU 2000B here, 2000A there) differs by up to 2.5″ in
+            // the equation of the equinoxes at −5000 (0.6″ at −2500, 0.02″ near 2000).
+            let bound = if (1000.0..=3000.0).contains(&year) { 0.1 } else { 3.0 };
+            assert!(dg.abs() < bound, "{year}: GAST − ERA differs by {dg:.3}″");
+            worst_s = worst_s.max(ds.abs());
+            worst_g = worst_g.max(dg.abs());
+        }
+        eprintln!("s: worst {worst_s:.3}″; GAST − ERA: worst {worst_g:.3}″");
+    }
+
+    #[test]
+    fn cio_locator_matches_iau_2006_near_j2000() {
+        for year in [1800.0, 1900.0, 1950.0, 2050.0, 2100.0, 2200.0] {
+            let jd = 2_451_545.0 + (year - 2000.0) * 365.25;
+            let o = Orientation::at(jd);
+            let s = cio_locator(year, &o.precession, &o.true_of_date) / ARCSEC;
+            let iau = sofars::pnp::s06a(jd, 0.0) / ARCSEC;
+            assert!((s - iau).abs() < 0.01, "{year}: {s} vs s06a {iau}");
+        }
     }
 
     #[test]

@@ -3,7 +3,8 @@
 //! Accepted: ISO 8601 with astronomical years of four or more digits and an optional sign,
 //! `-4799-12-21T07:45:00Z`, `2026-06-21T04:30:00+02:00`, `+12000-01-01T00:00Z`, a space for the
 //! `T`, seconds optional and fractional, `Z`, `±HH:MM`, `±HHMM` or `±HH` offsets; no offset means
-//! UT. The suffixes ` LMST` and ` LAST` (local mean / apparent solar time) need a longitude, and
+//! `Z`. A clock time with `Z` or an offset is civil time: UTC from 1972 on, UT1 before
+//! ([`crate::utc`]). The suffixes ` LMST` and ` LAST` (local mean / apparent solar time) need a longitude, and
 //! LAST the equation of time, to become UT ([`CivilTime::to_jd_ut`]).
 
 use crate::calendar::{Calendar, Date, DateError};
@@ -11,7 +12,7 @@ use crate::calendar::{Calendar, Date, DateError};
 /// The clock a time string is written in.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Offset {
-    /// UT plus this many seconds (`Z` = 0, `+02:00` = 7200).
+    /// Civil time (UTC from 1972, UT1 before) plus this many seconds (`Z` = 0, `+02:00` = 7200).
     Utc(i32),
     /// Local mean solar time: UT + longitude / 15°·h.
     Lmst,
@@ -42,19 +43,18 @@ pub enum TimeError {
         reason: String,
     },
     /// The date does not exist in the calendar.
-    #[error("time `{input}`: {source}")]
+    #[error("time `{input}`: {reason}")]
     Date {
         /// The text as given.
         input: String,
-        /// Why.
-        #[source]
-        source: DateError,
+        /// Why (in the message; not a separate source, so that a chain prints it once).
+        reason: DateError,
     },
     /// Local solar time without a place.
     #[error("time `{0}` is local solar time: it needs a location (--scene or --lat/--lon)")]
     NeedsLongitude(String),
     /// The instant is outside the supported span.
-    #[error("{what} JD {jd:.3} (year {year:.0}) is outside the supported span, 5001 BCE … 5000 CE (Julian epochs −5000.0 … +5001.0; JD −105 205 … 3 547 660)")]
+    #[error("{what} JD {} ({}) is outside the supported span, 5001 BCE … 5000 CE (Julian epochs −5000.0 … +5001.0; JD −105 205 … 3 547 660)", short_number(*jd), year_text(*jd, *year))]
     OutOfRange {
         /// What kind of JD.
         what: &'static str,
@@ -63,6 +63,28 @@ pub enum TimeError {
         /// Its Julian epoch.
         year: f64,
     },
+}
+
+/// A number for a message: three decimals, or scientific notation when it is huge.
+fn short_number(x: f64) -> String {
+    if x.is_finite() && x.abs() < 1e9 {
+        format!("{x:.3}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// The year of a Julian date for a message: the calendar year (Julian before 1582, Gregorian
+/// after) where the date is representable, else the Julian epoch.
+fn year_text(jd: f64, epoch: f64) -> String {
+    if jd.is_finite() && jd.abs() < 1e11 {
+        let d = Calendar::Standard.date((jd + 0.5).floor() as i64);
+        format!("year {}", d.year)
+    } else if epoch.is_finite() {
+        format!("Julian epoch {epoch:e}")
+    } else {
+        "not a date".to_string()
+    }
 }
 
 fn malformed(input: &str, reason: impl Into<String>) -> TimeError {
@@ -152,12 +174,13 @@ pub fn parse_time(input: &str, calendar: Calendar) -> Result<CivilTime, TimeErro
         seconds = h as f64 * 3600.0 + m as f64 * 60.0 + sec;
     }
     let date = Date { year, month, day };
-    calendar.jdn(date).map_err(|source| TimeError::Date { input: input.to_string(), source })?;
+    calendar.jdn(date).map_err(|reason| TimeError::Date { input: input.to_string(), reason })?;
     Ok(CivilTime { date, seconds, offset: offset.unwrap_or(Offset::Utc(0)) })
 }
 
 impl CivilTime {
-    /// The Julian date in UT. `longitude_deg` (east positive) is needed for LMST and LAST;
+    /// The Julian date in UT1 (a clock time with `Z` or an offset is first read as UTC from 1972
+    /// on, [`crate::utc::civil_to_ut1`]; solar times are UT1-based). `longitude_deg` (east positive) is needed for LMST and LAST;
     /// `equation_of_time_s(jd_ut)` (apparent minus mean solar time, seconds) for LAST.
     pub fn to_jd_ut(
         &self,
@@ -168,10 +191,10 @@ impl CivilTime {
     ) -> Result<f64, TimeError> {
         let local = calendar
             .jd(self.date, self.seconds)
-            .map_err(|source| TimeError::Date { input: input.to_string(), source })?;
+            .map_err(|reason| TimeError::Date { input: input.to_string(), reason })?;
         let lon = || longitude_deg.ok_or_else(|| TimeError::NeedsLongitude(input.to_string()));
         Ok(match self.offset {
-            Offset::Utc(s) => local - s as f64 / 86_400.0,
+            Offset::Utc(s) => crate::utc::civil_to_ut1(local - s as f64 / 86_400.0),
             Offset::Lmst => local - lon()? / 360.0,
             Offset::Last => {
                 // LAST = UT + λ/15h + EoT(UT): solve by iteration (EoT changes by < 30 s/day).
@@ -205,11 +228,19 @@ pub fn check_range(jd: f64, what: &'static str) -> Result<f64, TimeError> {
     }
 }
 
-/// Formats a Julian date (UT) as `YYYY-MM-DDTHH:MM:SSZ`, rounded to the second: four-digit
-/// astronomical years with a `-` sign before year 0 and a `+` after 9999 (ISO 8601 expanded).
+/// Formats a Julian date (UT1) as civil time `YYYY-MM-DDTHH:MM:SSZ` (UTC from 1972 on, UT1
+/// before: [`crate::utc::ut1_to_civil`]; the string parses back to the same instant), rounded to
+/// the second: four-digit astronomical years with a `-` sign before year 0 and a `+` after 9999
+/// (ISO 8601 expanded).
 pub fn format_utc(jd_ut: f64, calendar: Calendar) -> String {
-    let j = (jd_ut + 0.5).floor();
-    let mut secs = ((jd_ut + 0.5 - j) * 86_400.0).round() as i64;
+    format_clock(crate::utc::ut1_to_civil(jd_ut).0, calendar)
+}
+
+/// Formats a Julian date of any clock as `YYYY-MM-DDTHH:MM:SSZ` without converting it (for
+/// local mean time and other readings already on their clock), rounded to the second.
+pub fn format_clock(jd: f64, calendar: Calendar) -> String {
+    let j = (jd + 0.5).floor();
+    let mut secs = ((jd + 0.5 - j) * 86_400.0).round() as i64;
     let mut jdn = j as i64;
     if secs >= 86_400 {
         secs -= 86_400;
@@ -237,12 +268,16 @@ mod tests {
 
     #[test]
     fn forms_and_offsets() {
-        assert_eq!(jd("2000-01-01T12:00:00Z"), 2_451_545.0);
-        assert_eq!(jd("2000-01-01T12:00:00"), 2_451_545.0, "no offset = UT");
-        assert_eq!(jd("2000-01-01 13:00+01:00"), 2_451_545.0);
-        assert_eq!(jd("2000-01-01T07:30:00-0430"), 2_451_545.0);
-        assert_eq!(jd("2000-01-01T14:00:00+02"), 2_451_545.0);
-        assert_eq!(jd("2000-01-01"), 2_451_544.5);
+        // 2000-01-01T12:00Z is UTC: UT1 − UTC was +0.3554 s then (IERS Bulletin B).
+        let noon = jd("2000-01-01T12:00:00Z");
+        assert!(((noon - 2_451_545.0) * 86_400.0 - 0.3554).abs() < 0.05, "{noon}");
+        assert_eq!(jd("2000-01-01T12:00:00"), noon, "no offset = Z");
+        assert_eq!(jd("2000-01-01 13:00+01:00"), noon);
+        assert_eq!(jd("2000-01-01T07:30:00-0430"), noon);
+        assert_eq!(jd("2000-01-01T14:00:00+02"), noon);
+        // Before 1972 the clock is UT1.
+        assert_eq!(jd("1900-01-01T12:00:00Z"), 2_415_021.0);
+        assert_eq!(jd("1900-01-01"), 2_415_020.5);
         // Meeus example 7.a: 1957 October 4.81 = JD 2436116.31.
         assert!((jd("1957-10-04T19:26:24Z") - 2_436_116.31).abs() < 1e-8);
         // Meeus example 7.b: −584 May 28.63 (Julian calendar) = JD 1507900.13.
@@ -252,7 +287,7 @@ mod tests {
         // −4712-01-01 00:00 (JD −0.5); 07:45 = 0.322917 d.
         assert!((jd("-4799-12-21T07:45:00Z") - (-31_422.5 + 7.75 / 24.0)).abs() < 1e-8);
         assert!(jd("+10000-01-01T00:00Z") > 5_000_000.0);
-        // LMST at 15° E is UT + 1 h; LAST adds the equation of time (here 10 min).
+        // LMST at 15° E is UT1 + 1 h; LAST adds the equation of time (here 10 min).
         assert!((jd("2000-01-01T13:00:00 LMST") - 2_451_545.0).abs() < 1e-9);
         assert!((jd("2000-01-01T13:10:00 LAST") - 2_451_545.0).abs() < 1e-9);
         let t = parse_time("2000-01-01T13:00:00 LMST", Calendar::Standard).expect("parses");
@@ -273,7 +308,10 @@ mod tests {
             assert_eq!(format_utc(jd(s), Calendar::Standard), s);
         }
         // Rounding up to the next day.
-        assert_eq!(format_utc(2_451_545.0 - 0.2e-5 + 0.5, Calendar::Standard), "2000-01-02T00:00:00Z");
+        assert_eq!(format_clock(2_451_545.0 - 0.2e-5 + 0.5, Calendar::Standard), "2000-01-02T00:00:00Z");
+        // A UT1 instant is printed in UTC from 1972 on: UT1 2000-01-01T12:00:00 is 11:59:59.64 UTC.
+        assert_eq!(format_utc(2_451_545.0, Calendar::Standard), "2000-01-01T12:00:00Z");
+        assert_eq!(format_utc(2_451_545.0 - 0.5 / 86_400.0, Calendar::Standard), "2000-01-01T11:59:59Z");
     }
 
     #[test]

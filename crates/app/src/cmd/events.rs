@@ -4,7 +4,9 @@
 use super::place::{instant_at, observer, ModelArgs, PlaceArgs};
 use anyhow::{bail, Result};
 use astro::ephem::Body;
-use astro::events::{lunar_standstills, rise_set_transit, seasons, twilights, EventOptions};
+use astro::events::{
+    lunar_standstills, rise_set, rise_set_transit, seasons, transits, twilights, EventKind, EventOptions,
+};
 use astro::time::format_utc;
 use serde_json::json;
 
@@ -22,11 +24,35 @@ pub struct EventsArgs {
     /// Bodies whose rise, set and transit are listed (comma list, or `all`).
     #[arg(long, default_value = "sun,moon")]
     pub body: String,
+    /// What is searched (comma list): rise, set, transit, twilight (civil, nautical and
+    /// astronomical dawn and dusk), season (equinoxes and solstices), standstill (lunar, spans
+    /// of a month or more), or `all`. Fewer kinds are faster: `--kinds rise` for sunrises only.
+    #[arg(long, default_value = "all", value_delimiter = ',', value_enum)]
+    pub kinds: Vec<Kind>,
     #[command(flatten)]
     pub model: ModelArgs,
     /// Print JSON (the format of CONVENTIONS.md) instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// A kind of event to search (`--kinds`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Kind {
+    /// Every kind below.
+    All,
+    /// Rise of the upper limb (the centre for planets).
+    Rise,
+    /// Set of the upper limb.
+    Set,
+    /// Upper culmination.
+    Transit,
+    /// Civil, nautical and astronomical dawn and dusk.
+    Twilight,
+    /// Equinoxes and solstices.
+    Season,
+    /// Major and minor lunar standstills.
+    Standstill,
 }
 
 /// Longest span listed at once, days (100 years).
@@ -48,15 +74,32 @@ pub fn run(a: EventsArgs) -> Result<()> {
         a.body.split(',').map(Body::parse).collect::<Result<_, _>>()?
     };
     let opts = EventOptions { atmosphere: a.model.atmosphere(), delta_t: a.model.delta_t() };
+    let wants = |k: Kind| a.kinds.contains(&Kind::All) || a.kinds.contains(&k);
     let mut ev = Vec::new();
-    for b in &bodies {
-        ev.extend(rise_set_transit(*b, &obs, from, to, &opts));
+    let horizon = wants(Kind::Rise) || wants(Kind::Set);
+    for &b in &bodies {
+        // One track of the body serves both searches when both are wanted.
+        let found = match (horizon, wants(Kind::Transit)) {
+            (true, true) => rise_set_transit(b, &obs, from, to, &opts),
+            (true, false) => rise_set(b, &obs, from, to, &opts),
+            (false, true) => transits(b, &obs, from, to, &opts),
+            (false, false) => Vec::new(),
+        };
+        ev.extend(found.into_iter().filter(|e| match e.kind {
+            EventKind::Rise => wants(Kind::Rise),
+            EventKind::Set => wants(Kind::Set),
+            _ => true,
+        }));
     }
-    ev.extend(twilights(&obs, from, to, &opts));
-    ev.extend(seasons(&obs, from, to, &opts));
+    if wants(Kind::Twilight) {
+        ev.extend(twilights(&obs, from, to, &opts));
+    }
+    if wants(Kind::Season) {
+        ev.extend(seasons(&obs, from, to, &opts));
+    }
     // A standstill is a property of a month's declination extreme: spans shorter than a
     // month are not searched.
-    if to - from >= 27.3 {
+    if wants(Kind::Standstill) && to - from >= 27.3 {
         ev.extend(lunar_standstills(&obs, from, to, &opts));
     }
     ev.sort_by(|x, y| x.jd_ut.total_cmp(&y.jd_ut));
@@ -66,7 +109,7 @@ pub fn run(a: EventsArgs) -> Result<()> {
         let list: Vec<serde_json::Value> = ev
             .iter()
             .map(|e| {
-                json!({"time": format_utc(e.jd_ut, cal), "jd_ut": e.jd_ut, "body": e.body.name(), "kind": e.kind.name(),
+                json!({"time": format_utc(e.jd_ut, cal), "scale": astro::utc::ut1_to_civil(e.jd_ut).1.name(), "jd_ut": e.jd_ut, "body": e.body.name(), "kind": e.kind.name(),
                        "azimuth_deg": e.azimuth.to_degrees(), "altitude_deg": e.altitude.to_degrees()})
             })
             .collect();
@@ -74,7 +117,8 @@ pub fn run(a: EventsArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
-    println!("{:<22} {:<8} {:<18} {:>9} {:>9}", "time (UT)", "body", "event", "az °", "alt °");
+    println!("time: {}", astro::utc::civil_scale_label(from, to));
+    println!("{:<22} {:<8} {:<18} {:>9} {:>9}", "time", "body", "event", "az °", "alt °");
     for e in &ev {
         let extra = e.value.map(|v| format!("   |dec| {:.4}° (envelope)", v.to_degrees())).unwrap_or_default();
         println!(

@@ -125,7 +125,7 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
     // Local mean time from the longitude: the scene's civil time zone is not known for the past.
     let lmt_offset_s = obs.lon.to_degrees() / 15.0 * 3600.0;
     let lmt = |jd: f64| {
-        let t = format_utc(jd + lmt_offset_s / 86_400.0, cal);
+        let t = astro::time::format_clock(jd + lmt_offset_s / 86_400.0, cal);
         t.trim_end_matches('Z').to_string()
     };
     if a.each_day {
@@ -182,6 +182,7 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
             .iter()
             .map(|i| {
                 json!({"start": format_utc(i.start_jd_ut, cal), "end": format_utc(i.end_jd_ut, cal),
+                       "scale": astro::utc::ut1_to_civil(i.start_jd_ut).1.name(),
                        "start_lmt": lmt(i.start_jd_ut), "end_lmt": lmt(i.end_jd_ut),
                        "duration_s": i.duration_s, "start_lit_fraction": i.start_lit_fraction, "end_lit_fraction": i.end_lit_fraction,
                        "max_altitude_deg": i.max_altitude_deg, "max_altitude_time": format_utc(i.max_altitude_jd_ut, cal),

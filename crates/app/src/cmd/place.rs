@@ -14,14 +14,15 @@ pub struct PlaceArgs {
     /// Take the location from this scene's scenery3d.ini (folder, ini, or scene id).
     #[arg(long, conflicts_with_all = ["lat", "lon"])]
     pub scene: Option<String>,
-    /// Geodetic latitude in degrees, north positive.
-    #[arg(long, allow_hyphen_values = true, requires = "lon")]
+    /// Geodetic latitude in degrees, north positive (−90 … 90).
+    #[arg(long, allow_negative_numbers = true, requires = "lon", value_parser = latitude)]
     pub lat: Option<f64>,
-    /// Longitude in degrees, east positive.
-    #[arg(long, allow_hyphen_values = true, requires = "lat")]
+    /// Longitude in degrees, east positive (−180 … 360; 180 … 360 are west longitudes
+    /// counted eastward).
+    #[arg(long, allow_negative_numbers = true, requires = "lat", value_parser = longitude)]
     pub lon: Option<f64>,
-    /// Height above sea level (the WGS 84 ellipsoid), metres.
-    #[arg(long, allow_hyphen_values = true)]
+    /// Height above sea level (the WGS 84 ellipsoid), metres (−500 … 100 000).
+    #[arg(long, allow_negative_numbers = true, value_parser = height)]
     pub height: Option<f64>,
 }
 
@@ -32,14 +33,15 @@ pub struct ModelArgs {
     /// (proleptic) or `julian`.
     #[arg(long, default_value = "standard", value_parser = ["standard", "gregorian", "julian"])]
     pub calendar: String,
-    /// Use this ΔT (TT − UT1) in seconds instead of the model.
-    #[arg(long, allow_hyphen_values = true)]
+    /// Use this ΔT (TT − UT1) in seconds instead of the model (−10⁶ … 10⁶ s; the model
+    /// gives about 150 000 s at 5000 BCE).
+    #[arg(long, allow_negative_numbers = true, value_parser = delta_t)]
     pub delta_t: Option<f64>,
-    /// Air pressure for refraction, hPa (0 switches refraction off).
-    #[arg(long, default_value_t = 1010.0)]
+    /// Air pressure for refraction, hPa (0 … 1200; 0 switches refraction off).
+    #[arg(long, default_value_t = 1010.0, allow_negative_numbers = true, value_parser = pressure)]
     pub pressure: f64,
-    /// Air temperature for refraction, °C.
-    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+    /// Air temperature for refraction, °C (−100 … 60).
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true, value_parser = temperature)]
     pub temperature: f64,
     /// Switch atmospheric refraction off.
     #[arg(long)]
@@ -66,6 +68,51 @@ impl ModelArgs {
             Atmosphere { pressure_hpa: self.pressure, temperature_c: self.temperature }
         }
     }
+}
+
+/// A number within `lo ..= hi` for a clap value parser: the error names the value and the
+/// range (clap adds the option).
+fn number_in(s: &str, lo: f64, hi: f64, what: &str) -> Result<f64, String> {
+    let v: f64 = s.trim().parse().map_err(|_| format!("`{s}` is not a number ({what}: {lo} … {hi})"))?;
+    if !v.is_finite() || v < lo || v > hi {
+        return Err(format!("{s} is outside the valid range of the {what}, {lo} … {hi}"));
+    }
+    Ok(v)
+}
+
+/// `--lat`: degrees, −90 … 90.
+pub fn latitude(s: &str) -> Result<f64, String> {
+    number_in(s, -90.0, 90.0, "latitude in degrees")
+}
+
+/// `--lon`: degrees east, −180 … 360.
+pub fn longitude(s: &str) -> Result<f64, String> {
+    number_in(s, -180.0, 360.0, "longitude in degrees east")
+}
+
+/// `--height`: metres above the ellipsoid, −500 … 100 000.
+pub fn height(s: &str) -> Result<f64, String> {
+    number_in(s, -500.0, 100_000.0, "height in metres")
+}
+
+/// `--pressure`: hPa, 0 … 1200.
+fn pressure(s: &str) -> Result<f64, String> {
+    number_in(s, 0.0, 1200.0, "air pressure in hPa")
+}
+
+/// `--temperature`: °C, −100 … 60.
+fn temperature(s: &str) -> Result<f64, String> {
+    number_in(s, -100.0, 60.0, "air temperature in °C")
+}
+
+/// `--delta-t`: seconds, ±10⁶.
+fn delta_t(s: &str) -> Result<f64, String> {
+    number_in(s, -1.0e6, 1.0e6, "ΔT in seconds")
+}
+
+/// `--jd`, `--jd-tt`: the supported span (astro::time::SUPPORTED_YEARS) as Julian dates.
+fn julian_date(s: &str) -> Result<f64, String> {
+    number_in(s, -105_205.0, 3_547_660.0, "Julian date (5001 BCE … 5000 CE)")
 }
 
 /// The observer of the arguments.
@@ -95,11 +142,11 @@ pub struct InstantArgs {
     /// ` LMST`/` LAST` for local mean/apparent solar time at the observer's longitude).
     #[arg(long, allow_hyphen_values = true)]
     pub at: Option<String>,
-    /// The instant as a Julian date in UT.
-    #[arg(long)]
+    /// The instant as a Julian date in UT1 (−105 205 … 3 547 660: 5001 BCE … 5000 CE).
+    #[arg(long, allow_negative_numbers = true, value_parser = julian_date)]
     pub jd: Option<f64>,
-    /// The instant as a Julian date in TT.
-    #[arg(long)]
+    /// The instant as a Julian date in TT (the same span).
+    #[arg(long, allow_negative_numbers = true, value_parser = julian_date)]
     pub jd_tt: Option<f64>,
 }
 

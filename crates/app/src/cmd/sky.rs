@@ -48,7 +48,7 @@ pub fn run(a: SkyArgs) -> Result<()> {
             })
             .collect();
         let v = json!({
-            "time": {"utc": format_utc(s.jd_ut, cal), "jd_ut": s.jd_ut, "jd_tt": s.jd_tt,
+            "time": {"utc": format_utc(s.jd_ut, cal), "scale": astro::utc::ut1_to_civil(s.jd_ut).1.name(), "jd_ut": s.jd_ut, "jd_tt": s.jd_tt,
                      "delta_t_s": s.delta_t.seconds, "delta_t_sigma_s": s.delta_t.sigma_s},
             "observer": {"lat_deg": obs.lat.to_degrees(), "lon_deg": obs.lon.to_degrees(), "height_m": obs.height_m},
             "bodies": bodies,
@@ -59,8 +59,9 @@ pub fn run(a: SkyArgs) -> Result<()> {
         return Ok(());
     }
     println!(
-        "{}  (JD {:.6} UT, {:.6} TT; ΔT {:.1} s ± {:.1} s)",
+        "{} {}  (JD {:.6} UT1, {:.6} TT; ΔT {:.1} s ± {:.1} s)",
         format_utc(s.jd_ut, cal),
+        astro::utc::ut1_to_civil(s.jd_ut).1.name(),
         s.jd_ut,
         s.jd_tt,
         s.delta_t.seconds,

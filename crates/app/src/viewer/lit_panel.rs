@@ -5,11 +5,11 @@
 use super::lit::{day_segments, day_start, lit_at, LitState, BODIES, SPANS};
 use super::ui::{Action, Status};
 use astro::calendar::Calendar;
-use astro::time::format_utc;
+use astro::time::format_clock;
 
 /// A JD UT as local mean time, `YYYY-MM-DD HH:MM:SS`.
 pub fn lmt_text(jd_ut: f64, offset_days: f64, cal: Calendar) -> String {
-    format_utc(jd_ut + offset_days, cal).trim_end_matches('Z').replacen('T', " ", 1)
+    format_clock(jd_ut + offset_days, cal).trim_end_matches('Z').replacen('T', " ", 1)
 }
 
 /// Seconds as `3 h 04 min 05 s` (no hours under one hour).

@@ -482,7 +482,7 @@ impl Viewer {
             light: (source, laz, lalt),
             delta_t: (self.sky.delta_t.seconds, self.sky.delta_t.sigma_s),
             utc: format_utc(self.clock.jd_ut, cal),
-            lmst: format_utc(self.clock.jd_ut + lon / 360.0, cal).replace('Z', " LMST"),
+            lmst: astro::time::format_clock(self.clock.jd_ut + lon / 360.0, cal).replace('Z', " LMST"),
             jd_ut: self.clock.jd_ut,
             rate: self.clock.rate_text(),
             stats: self.stats,

@@ -211,3 +211,79 @@ fn continuous_in_the_far_past() {
         }
     }
 }
+
+/// Topocentric (azimuth, airless altitude) in degrees of `body` from `o` at UT1 `ut1` and TT `tt`,
+/// through the same path as `scenery3d sky`.
+fn topo_deg(body: Body, o: &crate::topocentric::Observer, ut1: f64, tt: f64) -> (f64, f64) {
+    let (_, az, alt, _) = crate::sky::topocentric(body, &Epoch::at(tt), o, ut1);
+    (az.to_degrees(), alt.to_degrees())
+}
+
+/// The angular distance (degrees) between two (azimuth, altitude) pairs in degrees, small-angle.
+fn sky_error(a: (f64, f64), b: (f64, f64)) -> f64 {
+    let daz = ((a.0 - b.0 + 540.0).rem_euclid(360.0) - 180.0) * b.1.to_radians().cos();
+    (daz * daz + (a.1 - b.1).powi(2)).sqrt()
+}
+
+/// The ancient sky at a given UT1: Earth rotation with the long-term CIO locator. Reference:
+/// DE406 through ERFA's CIO-based rotation with s integrated along the long-term pole
+/// (tools/astro-reference/make_earth_rotation.py), 60 instants × Sun and Moon in −2900 … −500 at
+/// six random sites, with the file's TT (no ΔT model enters). With s = 0 they were up to 1.1° off.
+#[test]
+fn ancient_topocentric_against_de406() {
+    use crate::topocentric::Observer;
+    let text = include_str!("../../tests/data/topo_ancient_de406.csv");
+    let (mut worst_sun, mut worst_moon, mut n) = (0.0f64, 0.0f64, 0);
+    for l in text.lines().filter(|l| !l.starts_with('#') && !l.starts_with("body")) {
+        let f: Vec<&str> = l.split(',').collect();
+        let Ok(body) = Body::parse(f[0]) else { continue };
+        let num = |i: usize| f[i].parse::<f64>().unwrap_or(f64::NAN);
+        let o = Observer::from_degrees(num(1), num(2), num(3)).expect("valid site");
+        let err = sky_error(topo_deg(body, &o, num(4), num(5)), (num(6), num(7)));
+        if body == Body::Sun {
+            worst_sun = worst_sun.max(err);
+        } else {
+            worst_moon = worst_moon.max(err);
+        }
+        n += 1;
+    }
+    eprintln!("ancient topocentric vs DE406 (deg): Sun {worst_sun:.5}, Moon {worst_moon:.5}, {n} rows");
+    assert!(n >= 100, "{n} rows");
+    assert!(worst_sun <= 0.01, "Sun {worst_sun:.5}°");
+    assert!(worst_moon <= 0.02, "Moon {worst_moon:.5}°");
+}
+
+/// Modern positions at a clock time in UTC, read as UTC (leap seconds, UT1 − UTC from the
+/// engine's IERS ΔT): skyfield 1.55 + DE421 with its own leap-second and UT1 tables, 1980–2025.
+#[test]
+fn modern_topocentric_at_utc_against_skyfield() {
+    use crate::calendar::Calendar;
+    use crate::delta_t::DeltaTModel;
+    use crate::time::parse_time;
+    use crate::topocentric::Observer;
+    let text = include_str!("../../tests/data/topo_utc_skyfield.csv");
+    let (mut worst_sun, mut worst_moon, mut worst_ut1_s, mut n) = (0.0f64, 0.0f64, 0.0f64, 0);
+    for l in text.lines().filter(|l| !l.starts_with('#') && !l.starts_with("body")) {
+        let f: Vec<&str> = l.split(',').collect();
+        let Ok(body) = Body::parse(f[0]) else { continue };
+        let num = |i: usize| f[i].parse::<f64>().unwrap_or(f64::NAN);
+        let o = Observer::from_degrees(num(1), num(2), num(3)).expect("valid site");
+        let t = parse_time(f[4], Calendar::Standard).expect("ISO time");
+        let ut1 = t.to_jd_ut(Calendar::Standard, f[4], None, |_| 0.0).expect("instant");
+        worst_ut1_s = worst_ut1_s.max((ut1 - num(6)).abs() * 86_400.0);
+        let tt = ut1 + DeltaTModel::Smh2016.at_ut(ut1).seconds / 86_400.0;
+        let err = sky_error(topo_deg(body, &o, ut1, tt), (num(8), num(9)));
+        if body == Body::Sun {
+            worst_sun = worst_sun.max(err);
+        } else {
+            worst_moon = worst_moon.max(err);
+        }
+        n += 1;
+    }
+    eprintln!("UTC topocentric vs skyfield (deg): Sun {worst_sun:.5}, Moon {worst_moon:.5}; UT1 within {worst_ut1_s:.3} s; {n} rows");
+    assert!(n >= 40, "{n} rows");
+    // skyfield interpolates IERS daily values; the engine samples ΔT monthly: 0.05 s.
+    assert!(worst_ut1_s < 0.05, "UT1 differs by {worst_ut1_s:.3} s");
+    assert!(worst_sun <= 0.001, "Sun {worst_sun:.5}°");
+    assert!(worst_moon <= 0.001, "Moon {worst_moon:.5}°");
+}

@@ -144,3 +144,26 @@ fn lunar_standstills_against_skyfield() {
     }
     assert_eq!(n, 3);
 }
+
+#[test]
+fn standstill_search_is_skipped_only_far_from_the_node_passages() {
+    // The node passes the equinoxes at the standstills of the reference (2006-06-22, 2015-10-09,
+    // 2025-01-25): a span holding one is searched; 2020 and 2026 (a year from each) are not.
+    let jd = |y: f64| 2_451_545.0 + (y - 2000.0) * 365.25;
+    for (y, searched) in [(2006.47, true), (2015.77, true), (2025.07, true), (2020.0, false), (2026.2, false)] {
+        let (from, to) = (jd(y) - 30.0, jd(y) + 30.0);
+        assert_eq!(node_at_an_equinox_near(from, to), searched, "{y}");
+    }
+    // The major standstill of −2500 found by the search (a two-year span around the passage of
+    // the node that Meeus's polynomial gives) lies inside the gated window.
+    let found = lunar_standstills(
+        &Observer::from_degrees(51.2, 11.9, 0.0).expect("site"),
+        jd(-2500.0) - 365.25 * 5.0,
+        jd(-2500.0) + 365.25 * 5.0,
+        &EventOptions::default(),
+    );
+    assert!(!found.is_empty(), "a standstill within 5 years of −2500");
+    for e in &found {
+        assert!(node_at_an_equinox_near(e.jd_ut - 1.0, e.jd_ut + 1.0), "{e:?}");
+    }
+}
