@@ -21,6 +21,32 @@ pub enum Calendar {
     Julian,
 }
 
+impl Calendar {
+    /// The name of the calendar a date at Julian day number `jdn` is written in: `Julian` or
+    /// `Gregorian` (for [`Calendar::Standard`], which one depends on the date), or
+    /// `proleptic Gregorian` / `proleptic Julian` where that calendar is used outside its era.
+    pub fn name_at(self, jdn: i64) -> &'static str {
+        match self {
+            Calendar::Standard if jdn < GREGORIAN_START_JDN => "Julian",
+            Calendar::Standard => "Gregorian",
+            Calendar::Gregorian if jdn < GREGORIAN_START_JDN => "proleptic Gregorian",
+            Calendar::Gregorian => "Gregorian",
+            Calendar::Julian if jdn >= GREGORIAN_START_JDN => "proleptic Julian",
+            Calendar::Julian => "Julian",
+        }
+    }
+}
+
+/// A year in the historians' form beside the astronomical one: `4900 BCE` for −4899, `1 BCE`
+/// for 0, `2026 CE` for 2026 (there is no year 0 in that count).
+pub fn era_year(year: i64) -> String {
+    if year <= 0 {
+        format!("{} BCE", 1 - year)
+    } else {
+        format!("{year} CE")
+    }
+}
+
 /// A civil date.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub struct Date {
@@ -179,6 +205,17 @@ impl Calendar {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn era_years_and_calendar_names() {
+        assert_eq!(era_year(-4899), "4900 BCE");
+        assert_eq!(era_year(0), "1 BCE");
+        assert_eq!(era_year(1), "1 CE");
+        assert_eq!(Calendar::Standard.name_at(GREGORIAN_START_JDN - 1), "Julian");
+        assert_eq!(Calendar::Standard.name_at(GREGORIAN_START_JDN), "Gregorian");
+        assert_eq!(Calendar::Gregorian.name_at(0), "proleptic Gregorian");
+        assert_eq!(Calendar::Julian.name_at(2_461_000), "proleptic Julian");
+    }
 
     fn d(year: i64, month: u32, day: u32) -> Date {
         Date { year, month, day }

@@ -236,6 +236,32 @@ pub fn format_utc(jd_ut: f64, calendar: Calendar) -> String {
     format_clock(crate::utc::ut1_to_civil(jd_ut).0, calendar)
 }
 
+/// A civil time for people: [`format_utc`] with its scale, the calendar and, before 1 CE or for
+/// any year before 1000, the historians' year: `-4898-01-26T07:52:00Z UT1, Julian calendar,
+/// 4899 BCE`; `2026-06-21T04:30:00Z UTC, Gregorian calendar`.
+pub fn format_readable(jd_ut: f64, calendar: Calendar) -> String {
+    let (civil, scale) = crate::utc::ut1_to_civil(jd_ut);
+    let iso = format_clock(civil, calendar);
+    format!("{iso} {}", date_note(civil, calendar, scale.name()))
+}
+
+/// What [`format_readable`] adds after the time: the scale (if any), the calendar and the
+/// historians' year where it differs from the number written, for a clock reading `jd`.
+pub fn date_note(jd: f64, calendar: Calendar, scale: &str) -> String {
+    if !jd.is_finite() || jd.abs() > 1e11 {
+        return String::new();
+    }
+    let jdn = (jd + 0.5).floor() as i64;
+    let year = calendar.date(jdn).year;
+    let cal = calendar.name_at(jdn);
+    let sep = if scale.is_empty() { "" } else { ", " };
+    if year < 1000 {
+        format!("{scale}{sep}{cal} calendar, {}", crate::calendar::era_year(year))
+    } else {
+        format!("{scale}{sep}{cal} calendar")
+    }
+}
+
 /// Formats a Julian date of any clock as `YYYY-MM-DDTHH:MM:SSZ` without converting it (for
 /// local mean time and other readings already on their clock), rounded to the second.
 pub fn format_clock(jd: f64, calendar: Calendar) -> String {
@@ -312,6 +338,23 @@ mod tests {
         // A UT1 instant is printed in UTC from 1972 on: UT1 2000-01-01T12:00:00 is 11:59:59.64 UTC.
         assert_eq!(format_utc(2_451_545.0, Calendar::Standard), "2000-01-01T12:00:00Z");
         assert_eq!(format_utc(2_451_545.0 - 0.5 / 86_400.0, Calendar::Standard), "2000-01-01T11:59:59Z");
+    }
+
+    #[test]
+    fn readable_times_say_scale_calendar_and_era() {
+        assert_eq!(
+            format_readable(jd("-4899-12-21T07:45:00Z"), Calendar::Standard),
+            "-4899-12-21T07:45:00Z UT1, Julian calendar, 4900 BCE"
+        );
+        assert_eq!(
+            format_readable(jd("2026-06-21T04:30:00Z"), Calendar::Standard),
+            "2026-06-21T04:30:00Z UTC, Gregorian calendar"
+        );
+        // 1500-03-01 of the Julian calendar is 03-11 of the proleptic Gregorian.
+        assert_eq!(
+            format_readable(jd("1500-03-01T00:00:00Z"), Calendar::Gregorian),
+            "1500-03-11T00:00:00Z UT1, proleptic Gregorian calendar"
+        );
     }
 
     #[test]
