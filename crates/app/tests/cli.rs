@@ -100,3 +100,26 @@ fn list_finds_scenes_on_the_search_path() {
     assert_eq!(v["name"], "Mini test scene");
     assert_eq!(v["objects"], 2);
 }
+
+#[test]
+fn info_loading_options_reach_the_loader() {
+    // Issue 14: paths outside the scene folder are refused unless --allow-outside-paths; the
+    // texture budget and what was downscaled are reported.
+    let scene = data("bad/escape_scene");
+    let json = |extra: &[&str]| -> serde_json::Value {
+        let out = bin().arg("info").arg(&scene).args(["--json"]).args(extra).output().expect("runs");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).expect("JSON")
+    };
+    let v = json(&["--texture-budget", "64M"]);
+    assert_eq!(v["textures"]["loaded"], 1);
+    assert_eq!(v["textures"]["budget_bytes"], 64u64 << 20);
+    assert!(v["textures"]["downscaled"].as_array().is_some_and(|a| a.is_empty()));
+    let w = v["warnings"].to_string();
+    assert!(w.contains("is outside the scene folder"), "{w}");
+    let v = json(&["--allow-outside-paths"]);
+    assert_eq!(v["textures"]["loaded"], 2);
+    let out = bin().arg("info").arg(&scene).args(["--texture-budget", "lots"]).output().expect("runs");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--texture-budget lots"));
+}

@@ -179,8 +179,15 @@ fn upload_texture(gpu: &Gpu, img: &TextureImage, srgb: bool, downscaled: &mut Ve
 }
 
 fn white(gpu: &Gpu) -> wgpu::TextureView {
-    let img =
-        TextureImage { path: "white".into(), width: 1, height: 1, rgba: vec![255, 255, 255, 255], has_alpha: false };
+    let img = TextureImage {
+        path: "white".into(),
+        width: 1,
+        height: 1,
+        rgba: vec![255, 255, 255, 255],
+        has_alpha: false,
+        source_size: [1, 1],
+        downscaled: None,
+    };
     upload_texture(gpu, &img, false, &mut Vec::new())
 }
 

@@ -13,7 +13,7 @@ use crate::mtl::{parse_mtl, MaterialDef, TextureRef};
 use crate::obj::{load_obj, ObjCounts, ObjModel, ObjOptions};
 use crate::scene_info::{Altitude, GroundSpec, SceneInfo};
 use crate::source::{parent_of, Located, Lookup, ReadLimits, Resolver, SceneRoot, OUTSIDE};
-use crate::texture::{decode_all, TextureImage, TextureLimits};
+use crate::texture::{decode_all, Downscale, TextureImage, TextureLimits};
 use crate::viewpoints::{parse_viewpoints, Viewpoint};
 use std::collections::HashMap;
 use std::time::Instant;
@@ -260,6 +260,20 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     for (i, r) in decoded.into_iter().enumerate() {
         match r {
             Ok(img) => {
+                if let Some(why) = img.downscaled {
+                    let why = match why {
+                        Downscale::GpuLimit => {
+                            format!("the GPU's largest texture is {}", opts.texture_limits.max_dimension)
+                        }
+                        Downscale::Budget => format!(
+                            "the scene's textures would exceed the texture budget of {} MiB",
+                            opts.texture_limits.budget_bytes >> 20
+                        ),
+                    };
+                    let [w, h] = img.source_size;
+                    let msg = format!("{w}×{h} texture downscaled to {}×{} ({why})", img.width, img.height);
+                    warnings.push(Diagnostic::warning(&img.path, None, None, msg));
+                }
                 texture_of_file[i] = Some(textures.len());
                 textures.push(img);
             }

@@ -178,3 +178,38 @@ fn an_ini_naming_a_model_outside_its_folder_is_refused() {
     let s = load_folder(&root, &opts).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(s.mesh.triangle_count(), 1);
 }
+
+#[test]
+fn large_textures_are_downscaled_while_decoding_within_one_budget() {
+    // Issue 14: six 16384² PNGs took 6.1 GiB. Here a 16384 × 2048 PNG (128 MiB decoded at full
+    // size) loads with a decoder allocation limit of 32 MiB: it is downscaled row by row to the
+    // GPU's 8192 and never exists at full size; the budget then halves the largest again.
+    let d = tempfile::tempdir().expect("tempdir");
+    let wide = image::RgbImage::from_fn(16384, 2048, |x, _| image::Rgb([(x % 2 * 200) as u8, 50, 50]));
+    wide.save(d.path().join("wide.png")).expect("save");
+    image::RgbImage::from_pixel(256, 256, image::Rgb([9, 9, 9])).save(d.path().join("small.png")).expect("save");
+    scene_folder(d.path(), &[("model.obj", TRIANGLE), ("model.mtl", b"newmtl m\nmap_Kd wide.png\nmap_Ke small.png\n")]);
+    let mut opts = LoadOptions::default();
+    opts.texture_limits.max_alloc = 32 << 20;
+    let s = load_folder(d.path(), &opts).unwrap_or_else(|e| panic!("{e}"));
+    let w = s.warnings.to_strings();
+    let t = &s.textures[0];
+    assert_eq!((t.width, t.height, t.source_size), (8192, 1024, [16384, 2048]), "{w:#?}");
+    assert_eq!(t.downscaled, Some(scene::texture::Downscale::GpuLimit));
+    assert_eq!(&t.rgba[..4], &[100, 50, 50, 255], "pairs of columns averaged");
+    assert!(
+        w.iter()
+            .any(|x| x
+                .ends_with("wide.png: 16384×2048 texture downscaled to 8192×1024 (the GPU's largest texture is 8192)")),
+        "{w:#?}"
+    );
+    assert_eq!((s.textures[1].width, s.textures[1].downscaled), (256, None));
+    // A 4 MiB budget for both: the wide one is halved until the two fit.
+    opts.texture_limits.budget_bytes = 4 << 20;
+    let s = load_folder(d.path(), &opts).unwrap_or_else(|e| panic!("{e}"));
+    let total: usize = s.textures.iter().map(|t| t.rgba.len()).sum();
+    assert!(total <= 4 << 20, "{total}");
+    assert_eq!(s.textures[0].downscaled, Some(scene::texture::Downscale::Budget));
+    assert_eq!(s.textures[0].width, 2048);
+    assert!(s.warnings.to_strings().iter().any(|x| x.contains("would exceed the texture budget of 4 MiB")));
+}

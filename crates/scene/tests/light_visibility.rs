@@ -161,7 +161,15 @@ fn holes() -> TextureImage {
             rgba[(row * 4 + col) * 4 + 3] = if hole { 0 } else { 255 };
         }
     }
-    TextureImage { path: "holes.png".into(), width: 4, height: 4, rgba, has_alpha: true }
+    TextureImage {
+        path: "holes.png".into(),
+        width: 4,
+        height: 4,
+        rgba,
+        has_alpha: true,
+        source_size: [4, 4],
+        downscaled: None,
+    }
 }
 
 fn leaves(alpha_test: bool) -> Material {

@@ -1,5 +1,6 @@
 //! `scenery3d info [SCENE] [--json]`.
 
+use crate::cmd::load_args::LoadArgs;
 use anyhow::Result;
 use scene::aabb::Aabb;
 use scene::discover::resolve_scene_arg;
@@ -18,17 +19,73 @@ pub struct InfoArgs {
     /// Do not decode textures (they are still looked up and reported when missing).
     #[arg(long)]
     pub no_textures: bool,
+    #[command(flatten)]
+    pub load: LoadArgs,
 }
 
 pub fn run(a: InfoArgs) -> Result<()> {
     let source = resolve_scene_arg(a.scene.as_deref())?;
-    let scene = load_scene(source, &LoadOptions { skip_textures: a.no_textures, ..Default::default() })?;
+    let opts = LoadOptions { skip_textures: a.no_textures, ..a.load.options()? };
+    let scene = load_scene(source, &opts)?;
+    let budget = opts.texture_limits.budget_bytes;
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&to_json(&scene))?);
+        println!("{}", serde_json::to_string_pretty(&to_json_with_budget(&scene, budget))?);
     } else {
-        print!("{}", to_text(&scene));
+        print!("{}", to_text_with_budget(&scene, budget));
     }
     Ok(())
+}
+
+/// What the textures take and which were downscaled: the `textures` object's extra fields.
+fn texture_report(s: &Scene, budget: u64) -> serde_json::Value {
+    let down: Vec<serde_json::Value> = s
+        .textures
+        .iter()
+        .filter_map(|t| {
+            let why = t.downscaled?;
+            Some(json!({"path": t.path, "from": t.source_size, "to": [t.width, t.height], "reason": why}))
+        })
+        .collect();
+    let bytes: usize = s.textures.iter().map(|t| t.rgba.len()).sum();
+    json!({"downscaled": down, "bytes": bytes, "budget_bytes": budget})
+}
+
+/// [`to_json`] with the texture budget the scene was loaded under.
+pub fn to_json_with_budget(s: &Scene, budget: u64) -> serde_json::Value {
+    let mut v = to_json(s);
+    if let (Some(t), serde_json::Value::Object(extra)) = (v["textures"].as_object_mut(), texture_report(s, budget)) {
+        t.extend(extra);
+    }
+    v
+}
+
+/// [`to_text`] with a line on the texture memory and what was downscaled.
+pub fn to_text_with_budget(s: &Scene, budget: u64) -> String {
+    let mut text = to_text(s);
+    let bytes: usize = s.textures.iter().map(|t| t.rgba.len()).sum();
+    let mib = |b: f64| b / f64::from(1 << 20);
+    let mut line =
+        format!("            {:.1} MiB decoded of a {:.0} MiB budget", mib(bytes as f64), mib(budget as f64));
+    let down: Vec<String> = s
+        .textures
+        .iter()
+        .filter_map(|t| {
+            let why = match t.downscaled? {
+                scene::texture::Downscale::GpuLimit => "GPU limit",
+                scene::texture::Downscale::Budget => "budget",
+            };
+            let name = std::path::Path::new(&t.path).file_name().map(|n| n.to_string_lossy().into_owned());
+            let [w, h] = t.source_size;
+            Some(format!("{} {w}×{h} → {}×{} ({why})", name.unwrap_or_default(), t.width, t.height))
+        })
+        .collect();
+    if !down.is_empty() {
+        line.push_str(&format!("; {} downscaled: {}", down.len(), down.join(", ")));
+    }
+    if let Some(i) = text.find("Textures    ").and_then(|i| text[i..].find('\n').map(|j| i + j + 1)) {
+        text.insert_str(i, &format!("{line}\n"));
+    }
+    text
 }
 
 fn bounds_json(b: &Aabb) -> serde_json::Value {

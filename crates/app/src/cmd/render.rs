@@ -16,7 +16,7 @@ use render::projection::Projection;
 use render::shadow::{ShadowFilter, ShadowSettings};
 use render::sky::compose::Exposure;
 use scene::discover::resolve_scene_arg;
-use scene::{load_scene, LoadOptions, Scene};
+use scene::{load_scene, Scene};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `render`.
@@ -26,6 +26,8 @@ pub struct RenderArgs {
     pub scene: Option<String>,
     #[command(flatten)]
     pub time: InstantArgs,
+    #[command(flatten)]
+    pub load: crate::cmd::load_args::LoadArgs,
     /// Start of a series of frames (with --to and --step): numbered PNGs `OUT_0000.png`, …
     #[arg(long, allow_hyphen_values = true, requires_all = ["to", "step"], conflicts_with_all = ["at", "jd", "jd_tt"])]
     pub from: Option<String>,
@@ -250,7 +252,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
     if a.samples.is_some_and(|s| s != 1 && s != 4) {
         bail!("--samples {}: use 1 or 4", a.samples.unwrap_or(1));
     }
-    let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &LoadOptions::default())?;
+    let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &a.load.options()?)?;
     for warn in sc.warnings.to_strings() {
         eprintln!("warning: {warn}");
     }

@@ -24,7 +24,7 @@ use anyhow::{anyhow, Context, Result};
 use astro::events::{rise_set_transit, seasons, EventKind, EventOptions};
 use astro::topocentric::Observer;
 use scene::discover::resolve_scene_arg;
-use scene::{load_scene, LoadOptions, Scene};
+use scene::{load_scene, Scene};
 use state::{Init, Viewer};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -59,6 +59,8 @@ pub struct ViewArgs {
     pub benchmark: Option<f64>,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub load: crate::cmd::load_args::LoadArgs,
 }
 
 /// Opens the viewer and runs until the window closes.
@@ -66,7 +68,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
     let started = Instant::now();
     let model = a.model.clone();
     let (w, h) = crate::cmd::render::parse_size(&a.size)?;
-    let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &LoadOptions::default())?;
+    let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &a.load.options()?)?;
     for warn in sc.warnings.to_strings() {
         eprintln!("warning: {warn}");
     }
