@@ -359,13 +359,15 @@ def enu_altaz(w, lat, lon):
 
 
 def hand_topo_altaz(src, body, lat, lon, h, jd_ut1, jd_tt, cio=None, s_zero=False,
-                    diurnal=True, deflection=True, npb=None):
+                    diurnal=True, deflection=True, npb=None, with_distance=False):
     """Topocentric apparent azimuth / airless altitude (degrees) from a JPL ephemeris.
 
     GCRS -> TIRS = R3(ERA(UT1)) . C(X, Y, s) with X, Y from the long-term NPB (eraLtpb,
     eraNut00a, long-term eps_A) and s from the integral (`cio`); C = eraC2ixys.  This is
     identical to R3(GAST) . NPB with GAST = ERA - eraEors(NPB, s).  Polar motion and the
-    TIO locator s' are ignored (TIRS = ITRS).  Observer: eraGd2gc(WGS84)."""
+    TIO locator s' are ignored (TIRS = ITRS).  Observer: eraGd2gc(WGS84).
+    with_distance=True also returns the topocentric distance |B(t - tau) - O(t)| in km
+    (light-time corrected, before deflection and aberration): (az, alt, dist_km)."""
     ut_frac = (jd_ut1 + 0.5) % 1.0
     tdb = jd_tt + erfa.dtdb(jd_tt, 0.0, ut_frac, 0.0, 0.0, 0.0) / DAY_S
     c_km_d = src.c_km_s * DAY_S
@@ -408,6 +410,8 @@ def hand_topo_altaz(src, body, lat, lon, h, jd_ut1, jd_tt, cio=None, s_zero=Fals
     bm1 = math.sqrt(1.0 - float(np.dot(v, v)))
     u = erfa.ab(u, v, s_au, bm1)
     w = rc2t @ u
+    if with_distance:
+        return enu_altaz(w, lat, lon) + (float(np.linalg.norm(p)),)
     return enu_altaz(w, lat, lon)
 
 
