@@ -1,6 +1,7 @@
 //! End to end: the viewer on the built-in scene under a virtual X display (Xvfb), driven by
 //! xdotool: walk, open the time panel, speed the clock up, take the viewer's own F12
-//! screenshot, check it is a picture and not a blank, and quit with Escape. It fails (never
+//! screenshot, check it is a picture and not a blank, close the panel with Escape and quit with
+//! two more. It fails (never
 //! skips) when Xvfb, xdotool or a graphics adapter is missing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -156,9 +157,14 @@ fn walk_screenshot_and_quit_under_xvfb() {
         colours.len()
     );
 
-    // The settings panel's state went to $XDG_CONFIG_HOME (F3 switched the overlay on).
+    // Escape closes the open panel (F5) first and does not quit; with no panel open it asks,
+    // and a second Escape within 2 s quits. The settings panel's state went to
+    // $XDG_CONFIG_HOME (F3 switched the overlay on).
     xdotool(&display, &["key", "Escape"]);
-    let status = wait_for("the viewer to quit on Escape", &log, 30, || viewer.0.try_wait().ok().flatten());
+    std::thread::sleep(Duration::from_millis(1500));
+    assert!(viewer.0.try_wait().unwrap().is_none(), "Escape with a panel open quit the viewer:\n{}", said());
+    xdotool(&display, &["key", "Escape", "Escape"]);
+    let status = wait_for("the viewer to quit on a second Escape", &log, 60, || viewer.0.try_wait().ok().flatten());
     assert!(status.success(), "the viewer exited with {status}:\n{}", said());
     let settings = std::fs::read_to_string(config.join("scenery3d").join("viewer.json")).unwrap_or_default();
     assert!(settings.contains("\"debug_overlay\": true"), "settings not saved: {settings}");

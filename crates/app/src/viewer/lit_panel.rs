@@ -12,6 +12,12 @@ pub fn lmt_text(jd_ut: f64, offset_days: f64, cal: Calendar) -> String {
     format_clock(jd_ut + offset_days, cal).trim_end_matches('Z').replacen('T', " ", 1)
 }
 
+/// The calendar of a local-mean-time date (and, before 1000 CE, the historians' year):
+/// `Julian calendar, 4899 BCE`.
+pub fn lmt_calendar(jd_ut: f64, offset_days: f64, cal: Calendar) -> String {
+    astro::time::date_note(jd_ut + offset_days, cal, "")
+}
+
 /// Seconds as `3 h 04 min 05 s` (no hours under one hour).
 pub fn duration_text(s: f64) -> String {
     let t = s.max(0.0).round() as u64;
@@ -90,10 +96,11 @@ pub fn lit_panel(ui: &mut egui::Ui, st: &mut LitState, s: &Status, actions: &mut
     ui.separator();
     let off = s.lmt_offset_days;
     ui.label(format!(
-        "{} intervals from {} to {} (local mean time), times ± {:.0} s (ΔT {:.0} ± {:.0} s)",
+        "{} intervals from {} to {} (local mean time, {}), times ± {:.0} s (ΔT {:.0} ± {:.0} s)",
         r.intervals.len(),
         lmt_text(r.from_jd_ut, off, s.calendar),
         lmt_text(r.to_jd_ut, off, s.calendar),
+        lmt_calendar(r.from_jd_ut, off, s.calendar),
         r.time_uncertainty_s,
         r.delta_t_s,
         r.delta_t_sigma_s
@@ -157,11 +164,12 @@ pub fn time_bar(ui: &mut egui::Ui, st: &LitState, s: &Status, actions: &mut Vec<
                 None => "not computed for this day",
             };
             ui.monospace(format!(
-                "{} on E {:.2} N {:.2} H {:.2}  {date} (LMT)  {state}",
+                "{} on E {:.2} N {:.2} H {:.2}  {date} (LMT, {})  {state}",
                 st.body.name(),
                 t.grid.x,
                 t.grid.y,
-                t.grid.z
+                t.grid.z,
+                lmt_calendar(day, s.lmt_offset_days, s.calendar)
             ));
         });
         let width = ui.available_width().max(50.0);

@@ -3,11 +3,15 @@
 //! are pure logic, the event loop here turns keys and the mouse into their inputs.
 
 pub mod background;
+pub mod bench;
 pub mod clock;
 pub mod collide;
 pub mod cube;
+pub mod dynres;
+pub mod keys;
 pub mod lit;
 pub mod lit_panel;
+pub mod motion;
 pub mod pick;
 pub mod scenes;
 pub mod settings;
@@ -32,7 +36,7 @@ use ui::Action;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, KeyEvent, MouseButton, MouseScrollDelta, StartCause, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::keyboard::{Key, KeyCode, ModifiersState, NamedKey, PhysicalKey};
+use winit::keyboard::{Key, ModifiersState, NamedKey, PhysicalKey};
 use winit::window::{Window, WindowId};
 
 /// Arguments of `view` (and of `scenery3d` without a subcommand).
@@ -57,6 +61,12 @@ pub struct ViewArgs {
     /// measurement; the time does not run).
     #[arg(long, hide = true)]
     pub benchmark: Option<f64>,
+    /// Walk a built-in route for this many seconds (3 s forward, stop until the full-quality
+    /// frame, 3 s back, …) through the viewer's own input and print the frames per second while
+    /// walking, the median frame time and the time from stopping to full quality (a
+    /// measurement: the time does not run, vsync is off, the settings are not saved).
+    #[arg(long, value_name = "SECONDS")]
+    pub bench_walk: Option<f64>,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
@@ -96,6 +106,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
         title,
         fullscreen: a.fullscreen,
         benchmark: a.benchmark,
+        bench_walk: a.bench_walk,
         cursor: None,
         drag: false,
         modifiers: ModifiersState::empty(),
@@ -105,6 +116,9 @@ pub fn run(a: ViewArgs) -> Result<()> {
         v.save_settings();
         if let Some(fps) = v.fps() {
             eprintln!("{} frames, {fps:.1} frames per second", v.frames);
+        }
+        if let Some(b) = &v.bench {
+            println!("{}", b.report());
         }
     }
     app.error.map_or(Ok(()), Err)
@@ -148,6 +162,7 @@ struct App {
     title: String,
     fullscreen: bool,
     benchmark: Option<f64>,
+    bench_walk: Option<f64>,
     cursor: Option<(f64, f64)>,
     drag: bool,
     modifiers: ModifiersState,
@@ -169,9 +184,14 @@ impl App {
         }
         let window = Arc::new(event_loop.create_window(attrs).context("creating the window")?);
         let mut v = Viewer::new(window, instance, init)?;
-        if self.benchmark.is_some() {
+        if self.benchmark.is_some() || self.bench_walk.is_some() {
             v.clock.stop();
             v.settings.vsync = false;
+            v.no_save = true;
+        }
+        if let Some(s) = self.bench_walk {
+            v.bench = Some(bench::BenchWalk::new(s));
+            eprintln!("bench-walk: adapter {}, window {}×{}", v.adapter_name(), self.size.0, self.size.1);
         }
         v.window.request_redraw();
         self.viewer = Some(v);
@@ -182,7 +202,7 @@ impl App {
 /// The action of a key press that is not a motion key (`ctrl`: Control held).
 fn key_action(key: &Key, ctrl: bool) -> Option<Action> {
     Some(match key {
-        Key::Named(NamedKey::Escape) => Action::Quit,
+        Key::Named(NamedKey::Escape) => Action::Escape,
         Key::Named(NamedKey::F11) => Action::ToggleFullscreen,
         Key::Named(NamedKey::F12) => Action::Screenshot,
         Key::Character(c) => match (c.to_lowercase().as_str(), ctrl) {
@@ -235,69 +255,69 @@ impl ApplicationHandler for App {
             }
             WindowEvent::ModifiersChanged(m) => {
                 self.modifiers = m.state();
-                v.held.shift = self.modifiers.shift_key();
-                v.held.alt = self.modifiers.alt_key();
+                v.shift = self.modifiers.shift_key();
+                v.alt = self.modifiers.alt_key();
             }
+            WindowEvent::Focused(false) => v.keys.release_all(Instant::now()),
             WindowEvent::KeyboardInput { event: KeyEvent { physical_key, logical_key, state, repeat, .. }, .. } => {
+                // Stamped as it arrives: the walk follows the time between press and release.
+                let at = Instant::now();
                 let down = *state == ElementState::Pressed;
-                // Releases always count, so that no key sticks while a text field has focus.
-                if !response.consumed || !down {
-                    let h = &mut v.held;
-                    let motion = match physical_key {
-                        PhysicalKey::Code(KeyCode::KeyW | KeyCode::ArrowUp) => Some(&mut h.forward),
-                        PhysicalKey::Code(KeyCode::KeyS | KeyCode::ArrowDown) if !self.modifiers.control_key() => {
-                            Some(&mut h.back)
-                        }
-                        PhysicalKey::Code(KeyCode::KeyA | KeyCode::ArrowLeft) => Some(&mut h.left),
-                        PhysicalKey::Code(KeyCode::KeyD | KeyCode::ArrowRight) => Some(&mut h.right),
-                        PhysicalKey::Code(KeyCode::PageUp) => Some(&mut h.up),
-                        PhysicalKey::Code(KeyCode::PageDown) => Some(&mut h.down),
-                        _ => None,
-                    };
-                    if let Some(m) = motion {
-                        *m = down;
-                        v.window.request_redraw();
-                    } else if down && !response.consumed && !repeat {
-                        action = match logical_key {
-                            Key::Named(NamedKey::F1) => {
-                                v.ui.help ^= true;
-                                None
-                            }
-                            Key::Named(NamedKey::F3) => {
-                                v.settings.debug_overlay ^= true;
-                                None
-                            }
-                            Key::Named(NamedKey::F4) => {
-                                v.ui.settings ^= true;
-                                None
-                            }
-                            Key::Named(NamedKey::F5) => {
-                                v.ui.time ^= true;
-                                None
-                            }
-                            Key::Named(NamedKey::F6) => {
-                                v.ui.viewpoints ^= true;
-                                None
-                            }
-                            Key::Named(NamedKey::F7) => {
-                                v.ui.lit ^= true;
-                                None
-                            }
-                            Key::Named(NamedKey::F8) => {
-                                v.ui.scenes ^= true;
-                                v.ui.scenes.then_some(Action::RescanScenes)
-                            }
-                            Key::Character(c) if c.as_str() == "," || c.as_str() == "." => {
-                                Some(Action::Jump(v.last_jump, c.as_str() == "."))
-                            }
-                            Key::Character(c) if c.eq_ignore_ascii_case("t") && !self.modifiers.control_key() => {
-                                v.settings.torch ^= true;
-                                None
-                            }
-                            k => key_action(k, self.modifiers.control_key()),
-                        };
+                let code = match physical_key {
+                    PhysicalKey::Code(c) => Some(*c),
+                    PhysicalKey::Unidentified(_) => None,
+                };
+                let motion = code.and_then(|c| v.settings.navigation().motion(c, self.modifiers.control_key()));
+                if !down {
+                    // Releases always count, so that no key sticks while a text field has focus.
+                    if code.is_some_and(|c| v.keys.release(c, at)) {
                         v.window.request_redraw();
                     }
+                } else if let (false, Some(c), Some(m)) = (response.consumed, code, motion) {
+                    v.keys.press(c, m, at);
+                    v.window.request_redraw();
+                } else if !response.consumed && !repeat {
+                    action = match logical_key {
+                        Key::Named(NamedKey::F1) => {
+                            v.ui.help ^= true;
+                            v.settings.keys_seen = true;
+                            v.ui.hint_until = None;
+                            None
+                        }
+                        Key::Named(NamedKey::F3) => {
+                            v.settings.debug_overlay ^= true;
+                            None
+                        }
+                        Key::Named(NamedKey::F4) => {
+                            v.ui.settings ^= true;
+                            None
+                        }
+                        Key::Named(NamedKey::F5) => {
+                            v.ui.time ^= true;
+                            None
+                        }
+                        Key::Named(NamedKey::F6) => {
+                            v.ui.viewpoints ^= true;
+                            None
+                        }
+                        Key::Named(NamedKey::F7) => {
+                            v.ui.lit ^= true;
+                            None
+                        }
+                        Key::Named(NamedKey::F8) => {
+                            v.ui.scenes ^= true;
+                            v.ui.scenes.then_some(Action::RescanScenes)
+                        }
+                        Key::Character(c) if c.as_str() == "," || c.as_str() == "." => {
+                            Some(Action::Jump(v.last_jump, c.as_str() == "."))
+                        }
+                        Key::Character(c) if c.eq_ignore_ascii_case("t") && !self.modifiers.control_key() => {
+                            v.settings.torch ^= true;
+                            None
+                        }
+                        k => key_action(k, self.modifiers.control_key()),
+                    };
+                    v.window.request_redraw();
                 }
             }
             WindowEvent::CursorMoved { position, .. } => {
@@ -305,6 +325,7 @@ impl ApplicationHandler for App {
                 if let (true, Some(c)) = (self.drag, self.cursor) {
                     let width = v.window.inner_size().width as f64;
                     v.walker.drag(p.0 - c.0, p.1 - c.1, width);
+                    v.dragged = true;
                     v.window.request_redraw();
                 }
                 self.cursor = Some(p);
@@ -341,6 +362,10 @@ impl ApplicationHandler for App {
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
         let Some(v) = &self.viewer else { return };
+        if v.bench.as_ref().is_some_and(|b| b.done(Instant::now())) {
+            event_loop.exit();
+            return;
+        }
         if let Some(limit) = self.benchmark {
             if v.uptime_s() > limit && v.frames > 0 {
                 event_loop.exit();
@@ -352,8 +377,11 @@ impl ApplicationHandler for App {
             v.window.request_redraw();
             event_loop.set_control_flow(ControlFlow::Wait);
         } else {
-            // Real time and stopped time still show the clock's seconds.
-            event_loop.set_control_flow(ControlFlow::WaitUntil(Instant::now() + Duration::from_secs(1)));
+            // Real time and stopped time still show the clock's seconds; a reduced view is
+            // refined once still, and the scripted walk presses its next key.
+            let second = Instant::now() + Duration::from_secs(1);
+            let wake = v.wake_at().map_or(second, |t| t.min(second));
+            event_loop.set_control_flow(ControlFlow::WaitUntil(wake));
         }
     }
 }

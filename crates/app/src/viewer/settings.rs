@@ -1,6 +1,7 @@
 //! The viewer's render settings, kept between runs in `$XDG_CONFIG_HOME/scenery3d/viewer.json`
 //! (or `~/.config/scenery3d/viewer.json`), written atomically (a temporary file, then a rename).
 
+use super::keys::Navigation;
 use crate::cmd::output::atomically;
 use crate::cmd::render::ShadowArgs;
 use anyhow::{Context, Result};
@@ -54,6 +55,14 @@ pub struct Settings {
     /// Seconds between redraws of the cube faces while only time passes (Stellarium's lazy
     /// cube updates; moving or changing an option redraws at once).
     pub cube_interval_s: f64,
+    /// The keyboard layout by [`Navigation`] name: `stellarium` (arrows turn, Ctrl+arrows
+    /// walk) or `wasd` (arrows walk).
+    pub navigation: String,
+    /// Draw the 3D view at a lower resolution, with lighter shadows, while moving when frames
+    /// are slow (always on a software adapter), and at full quality once still.
+    pub dynamic_resolution: bool,
+    /// The keys panel (F1) has been opened once: the start hint "F1: keys" is no longer shown.
+    pub keys_seen: bool,
 }
 
 impl Default for Settings {
@@ -77,6 +86,9 @@ impl Default for Settings {
             projection_fov: 180.0,
             cube_interval_s: 1.0,
             exposure_compensation_ev: 0.0,
+            navigation: Navigation::default().name().into(),
+            dynamic_resolution: true,
+            keys_seen: false,
         }
     }
 }
@@ -105,6 +117,9 @@ impl Settings {
         if crate::frame::SkyMode::from_name(&self.sky).is_none() {
             self.sky = d.sky.clone();
         }
+        if Navigation::from_name(&self.navigation).is_none() {
+            self.navigation = d.navigation.clone();
+        }
         if !ShadowFilter::ALL.iter().any(|(n, _)| *n == self.filter) {
             self.filter = d.filter;
         }
@@ -131,6 +146,11 @@ impl Settings {
             shadow_debug: None,
         };
         args.settings(sc).unwrap_or_else(|_| ShadowSettings { enabled: self.shadows, ..ShadowSettings::default() })
+    }
+
+    /// The keyboard layout.
+    pub fn navigation(&self) -> Navigation {
+        Navigation::from_name(&self.navigation).unwrap_or_default()
     }
 
     /// The torch, when on.
@@ -188,10 +208,14 @@ mod tests {
             filter: "poisson16".into(),
             torch: true,
             collision: true,
+            navigation: "wasd".into(),
+            dynamic_resolution: false,
+            keys_seen: true,
             ..Settings::default()
         };
         save(&path, &s).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(load(&path).0, s);
+        assert_eq!(load(&path).0.navigation(), Navigation::Wasd, "the layout is kept");
         let leftovers: Vec<_> = std::fs::read_dir(path.parent().unwrap_or(dir.path()))
             .unwrap_or_else(|e| panic!("{e}"))
             .filter_map(|e| e.ok())
@@ -199,9 +223,10 @@ mod tests {
             .collect();
         assert!(leftovers.is_empty(), "no temporary file is left");
         // Missing fields take defaults, bad values are repaired, garbage warns.
-        std::fs::write(&path, r#"{"splits": 9, "filter": "blur", "map_size": 1000, "msaa": 3}"#)
+        std::fs::write(&path, r#"{"splits": 9, "filter": "blur", "map_size": 1000, "msaa": 3, "navigation": "vi"}"#)
             .unwrap_or_else(|e| panic!("{e}"));
         let (r, w) = load(&path);
+        assert_eq!(r.navigation(), Navigation::Stellarium, "an unknown layout: the default");
         assert!(w.is_none() && r.splits == 4 && r.filter == "pcss" && r.map_size == 1024 && r.shadows);
         assert!(!r.collision, "an older file without the field: collision off");
         assert_eq!(r.msaa, 1, "3 samples: off");

@@ -3,20 +3,26 @@
 
 mod shot;
 mod sky;
+mod status;
+mod upscale;
 
 use super::background::{Background, Poll};
+use super::bench::BenchWalk;
 use super::clock::{find_event, now_jd_ut, Clock, Jump};
 use super::collide::{BvhWalls, Walls};
+use super::dynres::{DynRes, Quality};
+use super::keys::{Escape, QuitGuard, QUIT_CONFIRM_S};
 use super::lit::{self, LitQuery, LitState, LitTarget};
+use super::motion::KeyClock;
 use super::pick;
 use super::scenes::{Loaded, SceneLoader};
 use super::settings::{self, Settings};
 use super::surface::{Acquired, WindowSurface};
-use super::ui::{self, Action, Status, UiState};
+use super::ui::{self, Action, UiState};
 use super::user_views::UserViews;
-use super::walk::{Held, Walker};
+use super::walk::{speed_factor, Walker};
 use crate::cmd::place::{instant_at, ModelArgs};
-use crate::frame::{az_alt_deg, light_az_alt_deg, LitFrame, Look, SkyMode};
+use crate::frame::{LitFrame, Look, SkyMode};
 use analysis::Geometry;
 use anyhow::{anyhow, Result};
 use astro::events::EventOptions;
@@ -31,7 +37,9 @@ use render::projection::Projection;
 use scene::Scene;
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
+use upscale::LowRes;
+use winit::keyboard::KeyCode;
 use winit::window::Window;
 
 /// Seconds of sky time after which the viewer composes its sky again (the Sun moves 0.02°).
@@ -62,8 +70,29 @@ pub struct Viewer {
     model: ModelArgs,
     /// The camera.
     pub walker: Walker,
-    /// The motion keys held.
-    pub held: Held,
+    /// The motion keys down and how long they were held (each event stamped as it arrives).
+    pub keys: KeyClock<KeyCode>,
+    /// Shift held: walk ×10.
+    pub shift: bool,
+    /// Alt held: walk ×5.
+    pub alt: bool,
+    /// The view was dragged since the last frame.
+    pub dragged: bool,
+    /// Escape's rule (close a panel, ask, quit).
+    quit_guard: QuitGuard,
+    /// The resolution of the moving frames.
+    dynres: DynRes,
+    /// The last frame was a moving one, drawn at this quality (its frame time teaches
+    /// `dynres`).
+    last_moving: Option<Quality>,
+    /// The software rasterizer's name (llvmpipe, lavapipe), when the adapter is one.
+    software: Option<String>,
+    /// The target of the reduced 3D view.
+    lowres: Option<LowRes>,
+    /// The scripted walk of `--bench-walk`.
+    pub bench: Option<BenchWalk>,
+    /// Do not write the settings (measurement runs).
+    pub no_save: bool,
     /// The shown instant.
     pub clock: Clock,
     /// The kind of the last jump (`,` and `.` repeat it).
@@ -121,6 +150,8 @@ impl Viewer {
         let surface = instance.create_surface(window.clone()).map_err(|e| anyhow!("window surface: {e}"))?;
         let gpu = Gpu::open_for_surface(&instance, &surface, init.adapter.as_deref())?;
         eprintln!("adapter: {}", gpu.summary);
+        let info = gpu.adapter.get_info();
+        let software = (info.device_type == wgpu::DeviceType::Cpu).then(|| info.name.clone());
         let settings_path = settings::default_path();
         let (settings, warning) = match &settings_path {
             Some(p) => settings::load(p),
@@ -129,7 +160,12 @@ impl Viewer {
         if let Some(w) = warning {
             eprintln!("warning: {w}");
         }
-        let surface = WindowSurface::new(surface, window.clone(), &gpu, settings.vsync)?;
+        let mut surface = WindowSurface::new(surface, window.clone(), &gpu, settings.vsync)?;
+        if software.is_some() {
+            // The rasterizer runs on the same cores: queueing a second frame only delays what a
+            // key press shows.
+            surface.set_frame_latency(&gpu, 1);
+        }
         let sc = init.scene;
         let gs = GpuScene::upload(&gpu, &sc, init.jd_ut);
         for t in &gs.downscaled {
@@ -171,7 +207,17 @@ impl Viewer {
             shot_renderer: None,
             obs: init.obs,
             walker,
-            held: Held::default(),
+            keys: KeyClock::new(),
+            shift: false,
+            alt: false,
+            dragged: false,
+            quit_guard: QuitGuard::default(),
+            dynres: DynRes::new(software.is_some()),
+            last_moving: None,
+            software,
+            lowres: None,
+            bench: None,
+            no_save: false,
             clock: Clock::new(init.jd_ut),
             last_jump: Jump::Sunrise,
             saved: settings.clone(),
@@ -320,7 +366,18 @@ impl Viewer {
 
     /// Whether the picture changes by itself: moving, or time running faster than real time.
     pub fn animating(&self) -> bool {
-        self.held.moving() || self.clock.rate.abs() > 1.0 || self.egui_repaint
+        self.keys.pending() || self.clock.rate.abs() > 1.0 || self.egui_repaint
+    }
+
+    /// When the next frame is due without input: the full-quality frame after a reduced one,
+    /// the scripted walk's next key.
+    pub fn wake_at(&self) -> Option<Instant> {
+        let refine = self.dynres.refine_in(self.uptime_s()).map(|s| Instant::now() + Duration::from_secs_f64(s));
+        let script = self.bench.as_ref().and_then(|b| b.wake_at());
+        match (refine, script) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
     }
 
     /// Follows a new window size (physical pixels).
@@ -338,7 +395,7 @@ impl Viewer {
 
     /// Saves the settings if they changed since the last save.
     pub fn save_settings(&mut self) {
-        if self.settings == self.saved {
+        if self.settings == self.saved || self.no_save {
             return;
         }
         if let Some(p) = &self.settings_path {
@@ -357,6 +414,18 @@ impl Viewer {
     pub fn apply(&mut self, a: Action) -> bool {
         match a {
             Action::Quit => return false,
+            Action::Escape => {
+                let open = self.ui.open_panels();
+                match self.quit_guard.escape(!open.is_empty(), Instant::now()) {
+                    Escape::ClosePanel => {
+                        if let Some(p) = ui::topmost(&self.egui_ctx, &open) {
+                            self.ui.close(p);
+                        }
+                    }
+                    Escape::Ask => self.ui.say_for("press Escape again to quit (or Ctrl+Q)", QUIT_CONFIRM_S),
+                    Escape::Quit => return false,
+                }
+            }
             Action::Screenshot => match self.screenshot() {
                 Ok(p) => {
                     eprintln!("wrote {}", p.display());
@@ -454,67 +523,6 @@ impl Viewer {
         }
     }
 
-    fn status(&self) -> Status {
-        let cal = self.model.calendar();
-        let grid = self.sc.info.grid_frame().world_to_grid(self.walker.eye);
-        let (mut laz, mut lalt) = light_az_alt_deg(&self.sky.light);
-        let mut source = self.sky.light.source.name().to_string();
-        if let Some((_, _, lit)) = &self.lit_sky {
-            (laz, lalt) = az_alt_deg(lit.settings.light.direction.map(f64::from));
-            source = lit.source.name().to_string();
-        }
-        let lon = self.obs.lon.to_degrees();
-        Status {
-            grid: grid.to_array(),
-            eye_height: self.walker.height_above_ground(self.ground()),
-            fly: self.walker.fly,
-            // The FOV across the width of what is shown (the projection's where it has one).
-            view: [
-                self.walker.azimuth_deg,
-                self.walker.altitude_deg,
-                match self.projection() {
-                    Projection::Perspective => self.walker.fov_deg,
-                    Projection::Equirect => 360.0,
-                    Projection::Domemaster => 180.0,
-                    _ => self.settings.projection_fov,
-                },
-            ],
-            light: (source, laz, lalt),
-            delta_t: (self.sky.delta_t.seconds, self.sky.delta_t.sigma_s),
-            utc: format_utc(self.clock.jd_ut, cal),
-            lmst: astro::time::format_clock(self.clock.jd_ut + lon / 360.0, cal).replace('Z', " LMST"),
-            jd_ut: self.clock.jd_ut,
-            rate: self.clock.rate_text(),
-            stats: self.stats,
-            frame_ms: self.frame_ms,
-            viewpoints: self
-                .sc
-                .viewpoints
-                .iter()
-                .map(|v| (v.label.clone(), scene::text::html_to_text(&v.description)))
-                .collect(),
-            lmt_offset_days: lit::lmt_offset_days(&self.obs),
-            calendar: cal,
-            scene_id: self.sc.id.clone(),
-            user_views: self
-                .user_views
-                .views
-                .iter()
-                .map(|v| {
-                    let [e, n, h] = v.grid_position;
-                    let when = v.jd.map(|jd| format!("{}, ", format_utc(jd, cal))).unwrap_or_default();
-                    (v.label.clone(), format!("{when}E {e:.2} N {n:.2} H {h:.2} m, az {:.1}°", v.az_alt_fov[0]))
-                })
-                .collect(),
-            user_views_file: self.user_views.path.as_ref().map(|p| p.display().to_string()),
-            marker: self.lit.target.and_then(|t| {
-                let (w, h) = self.surface.size();
-                let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
-                pick::project(&cam, t.picked.world, w, h).map(|(x, y)| [x, y])
-            }),
-        }
-    }
-
     /// Stands at the scene's viewpoint `k`: its grid position on the ground, its eye height and
     /// view (walking; the clock is left alone).
     pub fn go_to_viewpoint(&mut self, k: usize) -> Option<String> {
@@ -571,12 +579,24 @@ impl Viewer {
         let dt = (now - self.last_frame).as_secs_f64();
         self.last_frame = now;
         self.frame_ms = if self.frame_ms == 0.0 { dt * 1e3 } else { 0.9 * self.frame_ms + 0.1 * dt * 1e3 };
-        let (held, mut w) = (self.held, self.walker);
+        if let Some(b) = &mut self.bench {
+            b.drive(&mut self.keys, now);
+        }
+        let steps = self.keys.take(now);
+        let moving = steps.any() || self.keys.any_down() || std::mem::take(&mut self.dragged);
+        if let (true, Some(q)) = (moving, self.last_moving) {
+            self.dynres.record_moving_frame(q, dt);
+        }
+        self.dynres.enabled = self.settings.dynamic_resolution;
+        let quality = self.dynres.quality(self.uptime_s(), moving);
+        self.last_moving = moving.then_some(quality);
+        let mut w = self.walker;
         let walls = match (&self.geometry, self.settings.collision) {
             (Some(g), true) => Some(BvhWalls { bvh: g.occluder().bvh(), mesh: &self.sc.mesh }),
             _ => None,
         };
-        w.step_colliding(&held, dt, self.ground(), walls.as_ref().map(|w| w as &dyn Walls));
+        let speed = speed_factor(self.shift, self.alt);
+        w.step_by(&steps, speed, self.ground(), walls.as_ref().map(|w| w as &dyn Walls));
         self.walker = w;
         self.clock.tick(dt);
         if self.clock.jd_ut != self.sky.jd_ut {
@@ -588,7 +608,10 @@ impl Viewer {
         self.poll_jobs();
 
         // Panels.
-        let status = self.status();
+        if self.frames == 0 && !self.settings.keys_seen {
+            self.ui.hint_until = Some(now + Duration::from_secs(8));
+        }
+        let status = self.status(quality);
         let raw = self.egui_state.take_egui_input(&self.window);
         let mut actions = Vec::new();
         let (ui_state, settings) = (&mut self.ui, &mut self.settings);
@@ -612,7 +635,9 @@ impl Viewer {
             Acquired::Skip => return Ok(keep_going),
         };
         self.follow_sky();
-        let fs = self.frame_settings();
+        let full = self.surface.size();
+        let fs = self.frame_settings_at(quality);
+        let reduced = (fs.width, fs.height) != full;
         if !self.sky_uploaded {
             let sky_frame = self.lit_sky.as_ref().and_then(|(_, _, l)| l.sky.as_ref());
             self.renderer.set_sky(&self.gpu, sky_frame);
@@ -620,25 +645,29 @@ impl Viewer {
         }
         let projection = self.projection();
         let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let lowres = reduced
+            .then(|| LowRes::target(&mut self.lowres, &self.gpu, self.surface.config.format, (fs.width, fs.height)));
+        let target = lowres.map_or(&view, |l| l.view());
         if projection == Projection::Perspective {
-            self.stats = self.renderer.render_into_view(&self.gpu, &self.gs, &self.sc, &fs, &view)?;
+            self.stats = self.renderer.render_into_view(&self.gpu, &self.gs, &self.sc, &fs, target)?;
         } else {
             let p = (projection, self.settings.projection_fov, self.settings.cube_interval_s);
-            if let Some(st) = self.cube.draw(&self.gpu, &mut self.renderer, &self.gs, &self.sc, &fs, p, &view)? {
+            if let Some(st) = self.cube.draw(&self.gpu, &mut self.renderer, &self.gs, &self.sc, &fs, p, target)? {
                 self.stats = st;
             }
         }
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
-        let screen = egui_wgpu::ScreenDescriptor {
-            size_in_pixels: [fs.width, fs.height],
-            pixels_per_point: out.pixels_per_point,
-        };
+        let screen =
+            egui_wgpu::ScreenDescriptor { size_in_pixels: [full.0, full.1], pixels_per_point: out.pixels_per_point };
         for (id, deltas) in self.textures.set.drain() {
             for delta in &deltas {
                 self.egui_renderer.update_texture(device, queue, id, delta);
             }
         }
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("egui") });
+        if let Some(l) = lowres {
+            l.upscale(&self.gpu, &mut encoder, &view);
+        }
         let mut buffers = self.egui_renderer.update_buffers(device, queue, &mut encoder, &jobs, &screen);
         {
             let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -661,6 +690,9 @@ impl Viewer {
         self.window.pre_present_notify();
         self.gpu.queue.present(texture);
         self.surface.after_present(&self.gpu);
+        if let Some(b) = &mut self.bench {
+            b.presented(Instant::now(), quality, moving, (fs.width, fs.height));
+        }
         self.frames += 1;
         if self.first_frame.is_none() {
             let t = Instant::now();
@@ -674,6 +706,11 @@ impl Viewer {
     pub fn fps(&self) -> Option<f64> {
         let t = self.first_frame?.elapsed().as_secs_f64();
         (self.frames > 1 && t > 0.0).then(|| (self.frames - 1) as f64 / t)
+    }
+
+    /// The adapter as the terminal says it.
+    pub fn adapter_name(&self) -> String {
+        self.gpu.summary.to_string()
     }
 
     /// Seconds since the command started.

@@ -95,6 +95,16 @@ impl WindowSurface {
         }
     }
 
+    /// Lets at most `frames` (1 or more) frames wait for the display: 1 shows a key press
+    /// one frame sooner where the adapter renders on the CPU.
+    pub fn set_frame_latency(&mut self, gpu: &render::device::Gpu, frames: u32) {
+        let n = frames.max(1);
+        if n != self.config.desired_maximum_frame_latency {
+            self.config.desired_maximum_frame_latency = n;
+            self.surface.configure(&gpu.device, &self.config);
+        }
+    }
+
     /// The next texture to draw into. An outdated surface is configured again (at the window's
     /// present size) and a lost one made anew from `instance`, then tried once more.
     pub fn acquire(&mut self, instance: &wgpu::Instance, gpu: &render::device::Gpu) -> Result<Acquired> {

@@ -3,6 +3,7 @@
 //! the event loop carries them out.
 
 use super::clock::Jump;
+use super::keys::Navigation;
 use super::lit::LitState;
 use super::lit_panel;
 use super::scenes::{self, SceneLoader};
@@ -13,8 +14,10 @@ use render::shadow::ShadowFilter;
 /// What a key or a panel asks the viewer to do.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Action {
-    /// Escape, Ctrl+Q: quit.
+    /// Ctrl+Q, the window's close button: quit.
     Quit,
+    /// Escape: close the topmost panel; with none open, quit on a second press.
+    Escape,
     /// F12, Ctrl+S: write a PNG of the scene.
     Screenshot,
     /// F11.
@@ -90,12 +93,84 @@ pub struct UiState {
     pub time_error: Option<String>,
     /// A passing message (a screenshot written, an event not found) and when it goes.
     pub message: Option<(String, std::time::Instant)>,
+    /// Until when the start hint "F1: keys" is shown.
+    pub hint_until: Option<std::time::Instant>,
+}
+
+/// The panels Escape closes, each an egui window with its own id.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Panel {
+    /// F1.
+    Help,
+    /// F5.
+    Time,
+    /// F4.
+    Settings,
+    /// F6.
+    Viewpoints,
+    /// F7.
+    Lit,
+    /// F8.
+    Scenes,
+}
+
+impl Panel {
+    /// Every panel.
+    pub const ALL: [Panel; 6] =
+        [Panel::Help, Panel::Time, Panel::Settings, Panel::Viewpoints, Panel::Lit, Panel::Scenes];
+
+    /// The id of its egui window (and layer).
+    pub fn id(self) -> egui::Id {
+        egui::Id::unique(("scenery3d panel", self as u8))
+    }
+}
+
+/// Of the `open` panels, the one egui shows on top (a panel opened since the last frame,
+/// not yet in egui's order, counts as the top one).
+pub fn topmost(ctx: &egui::Context, open: &[Panel]) -> Option<Panel> {
+    let order: Vec<egui::Id> = ctx.memory(|m| m.layer_ids().map(|l| l.id).collect());
+    open.iter().copied().max_by_key(|p| order.iter().position(|id| *id == p.id()).unwrap_or(usize::MAX))
 }
 
 impl UiState {
     /// Shows `text` in the status line for a few seconds.
     pub fn say(&mut self, text: impl Into<String>) {
-        self.message = Some((text.into(), std::time::Instant::now() + std::time::Duration::from_secs(5)));
+        self.say_for(text, 5.0);
+    }
+
+    /// Shows `text` in the status line for `seconds`.
+    pub fn say_for(&mut self, text: impl Into<String>, seconds: f64) {
+        let d = std::time::Duration::from_secs_f64(seconds.clamp(0.0, 3600.0));
+        self.message = Some((text.into(), std::time::Instant::now() + d));
+    }
+
+    /// Whether panel `p` is open.
+    pub fn is_open(&self, p: Panel) -> bool {
+        match p {
+            Panel::Help => self.help,
+            Panel::Time => self.time,
+            Panel::Settings => self.settings,
+            Panel::Viewpoints => self.viewpoints,
+            Panel::Lit => self.lit,
+            Panel::Scenes => self.scenes,
+        }
+    }
+
+    /// Closes panel `p`.
+    pub fn close(&mut self, p: Panel) {
+        *match p {
+            Panel::Help => &mut self.help,
+            Panel::Time => &mut self.time,
+            Panel::Settings => &mut self.settings,
+            Panel::Viewpoints => &mut self.viewpoints,
+            Panel::Lit => &mut self.lit,
+            Panel::Scenes => &mut self.scenes,
+        } = false;
+    }
+
+    /// The open panels.
+    pub fn open_panels(&self) -> Vec<Panel> {
+        Panel::ALL.into_iter().filter(|p| self.is_open(*p)).collect()
     }
 }
 
@@ -113,9 +188,10 @@ pub struct Status {
     pub light: (String, f64, f64),
     /// ΔT and its 1-σ uncertainty, seconds.
     pub delta_t: (f64, f64),
-    /// The instant in UT (ISO 8601).
+    /// The instant in UT (ISO 8601) with its scale, calendar and, before 1000 CE, the
+    /// historians' year.
     pub utc: String,
-    /// The instant in local mean solar time (` LMST`).
+    /// The instant in local mean solar time (` LMST`), with the calendar.
     pub lmst: String,
     /// The Julian date, UT.
     pub jd_ut: f64,
@@ -139,6 +215,9 @@ pub struct Status {
     pub user_views: Vec<(String, String)>,
     /// Where the user's viewpoints are kept, if anywhere.
     pub user_views_file: Option<String>,
+    /// What the status line says about the adapter and the resolution drawn (a software
+    /// adapter, a reduced view while moving), if anything.
+    pub render_note: Option<String>,
 }
 
 #[cfg(test)]
@@ -153,8 +232,8 @@ impl Status {
             view: [90.0, 5.0, 60.0],
             light: ("Sun".into(), 180.0, 20.0),
             delta_t: (63.8, 0.1),
-            utc: "2000-01-01T12:00:00Z".into(),
-            lmst: "2000-01-01 13:00:00 LMST".into(),
+            utc: "2000-01-01T12:00:00Z UTC, Gregorian calendar".into(),
+            lmst: "2000-01-01 13:00:00 LMST, Gregorian calendar".into(),
             jd_ut: 2451545.0,
             rate: "real time".into(),
             stats: FrameStats::default(),
@@ -169,6 +248,7 @@ impl Status {
             scene_id: "mini".into(),
             user_views: vec![],
             user_views_file: None,
+            render_note: None,
         }
     }
 }
@@ -181,13 +261,12 @@ pub struct Panels<'a> {
     pub scenes: &'a SceneLoader,
 }
 
-/// The keys, as the help panel lists them.
+/// The keys of both layouts, as the help panel lists them after the layout's own
+/// ([`Navigation::keys`](super::keys::Navigation::keys)).
 pub const KEYS: &[(&str, &str)] = &[
-    ("W A S D, arrow keys", "walk forward, left, back, right"),
     ("drag with the left button", "look around"),
     ("mouse wheel", "field of view"),
-    ("Page Up / Page Down", "eye height (flying: climb / descend)"),
-    ("Shift / Alt / both", "move ×10 / ×5 / ×50"),
+    ("Shift / Alt / both", "walk ×10 / ×5 / ×50"),
     ("F", "fly (leave the ground) / walk"),
     ("C", "walls stop you (collision) on / off"),
     ("J / K / L", "time slower (into reverse) / real time or stop / faster"),
@@ -206,7 +285,8 @@ pub const KEYS: &[(&str, &str)] = &[
     ("F8", "scenes: choose one to load"),
     ("F11", "fullscreen"),
     ("F12 or Ctrl+S", "screenshot (PNG in $XDG_PICTURES_DIR, else the current folder)"),
-    ("Escape or Ctrl+Q", "quit"),
+    ("Escape", "close the topmost panel; with none open, press twice to quit"),
+    ("Ctrl+Q", "quit at once"),
 ];
 
 /// Draws every panel into `ui` and adds what the user asked for to `actions`; the render
@@ -221,6 +301,9 @@ pub fn draw(
 ) {
     let lit = &mut *p.lit;
     status_line(ui, st, status);
+    if st.hint_until.is_some_and(|t| std::time::Instant::now() < t) {
+        start_hint(ui.ctx());
+    }
     if lit.time_bar {
         lit_panel::time_bar(ui, lit, status, actions);
     }
@@ -229,6 +312,7 @@ pub fn draw(
     if st.lit {
         let mut open = true;
         egui::Window::new("When is this lit?")
+            .id(Panel::Lit.id())
             .open(&mut open)
             .default_pos([700.0, 10.0])
             .resizable(false)
@@ -238,11 +322,16 @@ pub fn draw(
     if st.scenes {
         let mut open = true;
         let mut choose = None;
-        egui::Window::new("Scenes").open(&mut open).default_pos([700.0, 330.0]).default_width(360.0).show(&ctx, |ui| {
-            if scenes::scenes_panel(ui, p.scenes, &status.scene_id, &mut choose) {
-                actions.push(Action::RescanScenes);
-            }
-        });
+        egui::Window::new("Scenes")
+            .id(Panel::Scenes.id())
+            .open(&mut open)
+            .default_pos([700.0, 330.0])
+            .default_width(360.0)
+            .show(&ctx, |ui| {
+                if scenes::scenes_panel(ui, p.scenes, &status.scene_id, &mut choose) {
+                    actions.push(Action::RescanScenes);
+                }
+            });
         if let Some((name, path)) = choose {
             actions.push(Action::LoadScene(name, path));
         }
@@ -251,6 +340,7 @@ pub fn draw(
     if st.time {
         let mut open = true;
         egui::Window::new("Date and time")
+            .id(Panel::Time.id())
             .open(&mut open)
             .default_pos([10.0, 10.0])
             .resizable(false)
@@ -260,6 +350,7 @@ pub fn draw(
     if st.settings {
         let mut open = true;
         egui::Window::new("Render settings")
+            .id(Panel::Settings.id())
             .open(&mut open)
             .default_pos([10.0, 330.0])
             .resizable(false)
@@ -268,32 +359,34 @@ pub fn draw(
     }
     if st.viewpoints {
         let mut open = true;
-        egui::Window::new("Viewpoints").open(&mut open).default_pos([380.0, 330.0]).resizable(false).show(&ctx, |ui| {
-            ui.strong("The scene's");
-            if status.viewpoints.is_empty() {
-                ui.label("This scene has no viewpoints.ini.");
-            }
-            for (k, (label, text)) in status.viewpoints.iter().enumerate() {
-                if ui.button(format!("{} {label}", k + 1)).on_hover_text(text.as_str()).clicked() {
-                    actions.push(Action::GoToViewpoint(k));
+        egui::Window::new("Viewpoints")
+            .id(Panel::Viewpoints.id())
+            .open(&mut open)
+            .default_pos([380.0, 330.0])
+            .resizable(false)
+            .show(&ctx, |ui| {
+                ui.strong("The scene's");
+                if status.viewpoints.is_empty() {
+                    ui.label("This scene has no viewpoints.ini.");
                 }
-            }
-            ui.separator();
-            user_views_panel(ui, st, status, actions);
-        });
+                for (k, (label, text)) in status.viewpoints.iter().enumerate() {
+                    if ui.button(format!("{} {label}", k + 1)).on_hover_text(text.as_str()).clicked() {
+                        actions.push(Action::GoToViewpoint(k));
+                    }
+                }
+                ui.separator();
+                user_views_panel(ui, st, status, actions);
+            });
         st.viewpoints &= open;
     }
     if st.help {
         let mut open = true;
-        egui::Window::new("Keys").open(&mut open).default_pos([380.0, 10.0]).resizable(false).show(&ctx, |ui| {
-            egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
-                for (k, what) in KEYS {
-                    ui.monospace(*k);
-                    ui.label(*what);
-                    ui.end_row();
-                }
-            });
-        });
+        egui::Window::new("Keys")
+            .id(Panel::Help.id())
+            .open(&mut open)
+            .default_pos([380.0, 10.0])
+            .resizable(false)
+            .show(&ctx, |ui| help_panel(ui, s.navigation()));
         st.help &= open;
     }
     if s.debug_overlay {
@@ -317,6 +410,42 @@ pub fn draw(
             },
         );
     }
+}
+
+/// The keys: the layout's walking keys, the common ones, then the other layout's.
+fn help_panel(ui: &mut egui::Ui, nav: Navigation) {
+    let name = |n: Navigation| match n {
+        Navigation::Stellarium => "Stellarium's",
+        Navigation::Wasd => "WASD",
+    };
+    ui.strong(format!("Walking: {} layout (F4 switches)", name(nav)));
+    let rows = |ui: &mut egui::Ui, id: &str, keys: &[(&str, &str)]| {
+        egui::Grid::new(id).num_columns(2).striped(true).show(ui, |ui| {
+            for (k, what) in keys {
+                ui.monospace(*k);
+                ui.label(*what);
+                ui.end_row();
+            }
+        });
+    };
+    rows(ui, "layout keys", nav.keys());
+    rows(ui, "keys", KEYS);
+    let other = if nav == Navigation::Stellarium { Navigation::Wasd } else { Navigation::Stellarium };
+    ui.separator();
+    ui.strong(format!("The {} layout instead", name(other)));
+    rows(ui, "other layout keys", other.keys());
+}
+
+/// The start hint: "F1: keys" in large type at the top of the view.
+fn start_hint(ctx: &egui::Context) {
+    egui::Area::new(egui::Id::unique("scenery3d start hint"))
+        .anchor(egui::Align2::CENTER_TOP, [0.0, 24.0])
+        .interactable(false)
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.label(egui::RichText::new("F1: keys").size(28.0).strong());
+            });
+        });
 }
 
 fn user_views_panel(ui: &mut egui::Ui, st: &mut UiState, status: &Status, actions: &mut Vec<Action>) {
@@ -371,6 +500,10 @@ fn status_line(ui: &mut egui::Ui, st: &mut UiState, s: &Status) {
             ui.monospace(format!("{name} az {laz:.2}° alt {lalt:.2}°"));
             ui.separator();
             ui.monospace(format!("{}  ΔT {:.0} ± {:.0} s  {}", s.utc, s.delta_t.0, s.delta_t.1, s.rate));
+            if let Some(note) = &s.render_note {
+                ui.separator();
+                ui.monospace(note.as_str());
+            }
             if let Some((m, until)) = &st.message {
                 if std::time::Instant::now() < *until {
                     ui.separator();
@@ -383,7 +516,7 @@ fn status_line(ui: &mut egui::Ui, st: &mut UiState, s: &Status) {
 
 fn time_panel(ui: &mut egui::Ui, st: &mut UiState, s: &Status, actions: &mut Vec<Action>) {
     egui::Grid::new("time").num_columns(2).show(ui, |ui| {
-        ui.label("UT");
+        ui.label("time");
         ui.monospace(&s.utc);
         ui.end_row();
         ui.label("local mean time");
@@ -492,6 +625,12 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
         ui.selectable_value(&mut s.msaa, 4, "4×");
     });
     ui.checkbox(&mut s.collision, "walls stop you (C)");
+    egui::ComboBox::from_label("keys").selected_text(s.navigation().name()).show_ui(ui, |ui| {
+        for (_, name, what) in Navigation::ALL {
+            ui.selectable_value(&mut s.navigation, name.to_string(), what);
+        }
+    });
+    ui.checkbox(&mut s.dynamic_resolution, "lower resolution while moving when frames are slow");
     ui.checkbox(&mut s.vsync, "vsync");
     ui.checkbox(&mut s.debug_overlay, "debug overlay (F3)");
     if ui.button("Reset to defaults").clicked() {

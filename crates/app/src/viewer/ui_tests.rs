@@ -2,6 +2,7 @@
 //! (egui_kittest), finding widgets by their labels, clicking and typing, then looking at the
 //! settings edited in place and the actions written.
 
+use super::keys::Navigation;
 use super::lit::{LitQuery, LitState, LitTarget};
 use super::pick::Picked;
 use super::scenes::{SceneCard, SceneLoader};
@@ -275,7 +276,12 @@ fn time_buttons_and_jumps_write_their_actions() {
 fn time_panel_shows_the_instant() {
     let h = harness(|v| v.ui.time = true);
     let shown = texts(&h);
-    for t in ["2000-01-01T12:00:00Z", "2000-01-01 13:00:00 LMST", "2451545.000000", "63.8 s ± 0.1 s (1σ)"] {
+    for t in [
+        "2000-01-01T12:00:00Z UTC, Gregorian calendar",
+        "2000-01-01 13:00:00 LMST, Gregorian calendar",
+        "2451545.000000",
+        "63.8 s ± 0.1 s (1σ)",
+    ] {
         assert!(shown.iter().any(|s| s == t), "{t} not in {shown:?}");
     }
 }
@@ -292,7 +298,9 @@ fn help_lists_the_keys_a_stellarium_user_expects() {
         ("F4", "render settings"),
         ("F5", "date and time"),
         ("J / K / L", "time slower"),
-        ("Escape or Ctrl+Q", "quit"),
+        ("Escape", "close the topmost panel"),
+        ("Ctrl+Q", "quit at once"),
+        ("arrow keys", "turn the view"),
     ] {
         let k = h.get_by_label(key).rect();
         let w = h.get_by_label_contains(what).rect();
@@ -301,8 +309,75 @@ fn help_lists_the_keys_a_stellarium_user_expects() {
             "{key} and {what} are not on one row: {k:?} {w:?}"
         );
     }
+    for both in ["W A S D, Ctrl + arrow keys", "W A S D, arrow keys", "Ctrl + Page Up / Page Down"] {
+        assert!(h.query_by_label(both).is_some(), "{both}: each layout's walking keys are listed");
+    }
+    assert!(h.query_by_label("zoom in / out (field of view)").is_some());
     let window = h.get_by_role_and_label(Role::Window, "Keys");
-    assert_eq!(window.get_all_by_role(Role::Label).count(), 2 * KEYS.len(), "every key with its line, nothing else");
+    let rows = KEYS.len() + Navigation::Stellarium.keys().len() + Navigation::Wasd.keys().len();
+    assert_eq!(
+        window.get_all_by_role(Role::Label).count(),
+        2 * rows + 2,
+        "every key of both layouts with its line, and the two headings"
+    );
+    assert!(h.query_by_label("Walking: Stellarium's layout (F4 switches)").is_some(), "the default layout first");
+    assert!(h.query_by_label("The WASD layout instead").is_some());
+}
+
+#[test]
+fn help_lists_the_chosen_layout_first() {
+    let h = harness(|v| {
+        v.ui.help = true;
+        v.settings.navigation = "wasd".into();
+    });
+    assert!(h.query_by_label("Walking: WASD layout (F4 switches)").is_some());
+    let first = h.get_by_label("W A S D, arrow keys").rect();
+    let other = h.get_by_label("arrow keys").rect();
+    assert!(first.top() < other.top(), "the chosen layout's keys above the other's");
+}
+
+#[test]
+fn settings_keys_combo_switches_the_layout() {
+    let mut h = harness(|v| v.ui.settings = true);
+    h.get_by_label("keys").click();
+    h.run();
+    h.get_by_label("WASD: arrows walk, the mouse turns").click();
+    h.run();
+    assert_eq!(h.state().settings.navigation(), Navigation::Wasd);
+}
+
+#[test]
+fn escape_closes_the_topmost_panel() {
+    // The time panel opened first, the keys after it: the keys are on top.
+    let mut h = harness(|v| v.ui.time = true);
+    h.state_mut().ui.help = true;
+    h.run();
+    let open = h.state().ui.open_panels();
+    assert_eq!(open, vec![ui::Panel::Help, ui::Panel::Time]);
+    assert_eq!(ui::topmost(&h.ctx, &open), Some(ui::Panel::Help), "the panel opened last is on top");
+    // A click on the time panel brings it to the front.
+    h.get_by_label("local mean time").click();
+    h.run();
+    assert_eq!(ui::topmost(&h.ctx, &open), Some(ui::Panel::Time), "the clicked panel is on top");
+    h.state_mut().ui.close(ui::Panel::Time);
+    h.run();
+    assert!(h.query_by_label("local mean time").is_none() && h.query_by_label("F11").is_some());
+    assert_eq!(ui::topmost(&h.ctx, &h.state().ui.open_panels()), Some(ui::Panel::Help));
+}
+
+#[test]
+fn start_hint_shows_f1_keys_until_its_time() {
+    let mut h = harness(|v| v.ui.hint_until = Some(std::time::Instant::now() + std::time::Duration::from_secs(60)));
+    assert!(h.query_by_label("F1: keys").is_some(), "the hint on the first frames");
+    h.state_mut().ui.hint_until = Some(std::time::Instant::now());
+    h.run();
+    assert!(h.query_by_label("F1: keys").is_none(), "gone after its time");
+}
+
+#[test]
+fn status_line_says_software_adapter_and_resolution() {
+    let h = harness(|v| v.status.render_note = Some("software adapter (llvmpipe): 320×180 while moving".into()));
+    assert!(texts(&h).iter().any(|t| t == "software adapter (llvmpipe): 320×180 while moving"), "{:?}", texts(&h));
 }
 
 #[test]
@@ -506,7 +581,11 @@ fn lit_time_bar_click_sets_the_clock_to_the_time_under_the_pointer() {
             a => panic!("{f}: expected one SetJd, got {a:?}"),
         }
     }
-    assert!(texts(&h).iter().any(|t| t.contains("2000-01-01 (LMT)  unlit now")), "{:?}", texts(&h));
+    assert!(
+        texts(&h).iter().any(|t| t.contains("2000-01-01 (LMT, Gregorian calendar)  unlit now")),
+        "the day with its calendar: {:?}",
+        texts(&h)
+    );
 }
 
 // --- Scenes (F8) ----------------------------------------------------------------------
@@ -575,7 +654,7 @@ fn status_line_shows_place_view_light_time_and_messages() {
         "E 100.00 N 200.00 H 150.00 m  eye 1.70 m (flying)",
         "az 90.0° alt 5.0° fov 60.0°",
         "Sun az 180.00° alt 20.00°",
-        "2000-01-01T12:00:00Z  ΔT 64 ± 0 s  real time",
+        "2000-01-01T12:00:00Z UTC, Gregorian calendar  ΔT 64 ± 0 s  real time",
     ] {
         assert!(shown.iter().any(|s| s == t), "{t} not in {shown:?}");
     }

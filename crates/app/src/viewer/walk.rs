@@ -6,6 +6,7 @@
 //! east, altitude above the horizon, FOV across the window width).
 
 use super::collide;
+use super::motion::{Motion, Steps};
 use glam::DVec3;
 use render::camera::Camera;
 
@@ -17,11 +18,14 @@ pub const CLIMB_SPEED: f64 = 1.0;
 pub const MIN_EYE_HEIGHT: f64 = 0.05;
 /// The field of view's range, degrees.
 pub const FOV_RANGE: (f64, f64) = (1.0, 150.0);
-/// Longest time step one frame may walk, seconds (a stalled frame does not throw the walker
-/// across the scene).
-pub const MAX_STEP_S: f64 = 0.25;
+/// Turning by the keys (Stellarium's layout): fields of view per second held, so the view turns
+/// as fast across the screen whatever the zoom (30°/s at a 60° FOV).
+pub const TURN_FOVS_PER_S: f64 = 0.5;
+/// Zooming by the keys: the field of view halves (or doubles) per second held.
+pub const ZOOM_FACTOR_PER_S: f64 = 2.0;
 
-/// The motion keys held down.
+/// The motion keys held down (the tests' way of holding keys for a time).
+#[cfg(test)]
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Held {
     /// W or ↑.
@@ -42,10 +46,18 @@ pub struct Held {
     pub alt: bool,
 }
 
+#[cfg(test)]
 impl Held {
-    /// Whether any key that moves the camera is down.
-    pub fn moving(&self) -> bool {
-        self.forward || self.back || self.left || self.right || self.up || self.down
+    /// These keys held for `dt_s` seconds.
+    pub fn for_seconds(&self, dt_s: f64) -> Steps {
+        let s = |on: bool| if on { dt_s } else { 0.0 };
+        Steps::default()
+            .with(Motion::Forward, s(self.forward))
+            .with(Motion::Back, s(self.back))
+            .with(Motion::Left, s(self.left))
+            .with(Motion::Right, s(self.right))
+            .with(Motion::Up, s(self.up))
+            .with(Motion::Down, s(self.down))
     }
 }
 
@@ -111,11 +123,8 @@ impl Walker {
         self.step_colliding(held, dt_s, ground, None);
     }
 
-    /// Advances by `dt_s` seconds (clamped to 0 … [`MAX_STEP_S`]) with the keys `held`; the
-    /// motion is speed × time, so it does not depend on the frame rate. `walls`, when given,
-    /// stop the eye before them and let it slide along them ([`collide::allowed_motion`]):
-    /// walking, the horizontal motion is checked at eye and knee height; flying, the whole
-    /// motion, climbing included.
+    /// Advances by `dt_s` seconds with the keys `held` ([`Walker::step_by`]).
+    #[cfg(test)]
     pub fn step_colliding(
         &mut self,
         held: &Held,
@@ -123,21 +132,50 @@ impl Walker {
         ground: impl Fn(f64, f64) -> f64,
         walls: Option<&dyn collide::Walls>,
     ) {
-        let dt = if dt_s.is_finite() { dt_s.clamp(0.0, MAX_STEP_S) } else { 0.0 };
-        let k = speed_factor(held.shift, held.alt);
-        let axis = |plus: bool, minus: bool| (plus as i8 - minus as i8) as f64;
-        let (fwd, side, climb) = (axis(held.forward, held.back), axis(held.right, held.left), axis(held.up, held.down));
+        let dt = if dt_s.is_finite() { dt_s.max(0.0) } else { 0.0 };
+        self.step_by(&held.for_seconds(dt), speed_factor(held.shift, held.alt), ground, walls);
+    }
+
+    /// Moves by the seconds each motion key was held (`steps`) at `speed` times the walking
+    /// speed (Shift, Alt): the motion is speed × time held, so it does not depend on the frame
+    /// rate. Turning and zooming come first by half, then the walk, then the other half (the
+    /// walk follows the view turning under it). `walls`, when given, stop the eye before them
+    /// and let it slide along them ([`collide::allowed_motion`]): walking, the horizontal motion
+    /// is checked at eye and knee height; flying, the whole motion, climbing included.
+    pub fn step_by(
+        &mut self,
+        steps: &Steps,
+        speed: f64,
+        ground: impl Fn(f64, f64) -> f64,
+        walls: Option<&dyn collide::Walls>,
+    ) {
+        let t = |m: Motion| {
+            let s = steps.get(m);
+            if s.is_finite() {
+                s.max(0.0)
+            } else {
+                0.0
+            }
+        };
+        let k = if speed.is_finite() { speed.max(0.0) } else { 1.0 };
+        let turn = (t(Motion::TurnRight) - t(Motion::TurnLeft), t(Motion::TurnUp) - t(Motion::TurnDown));
+        let zoom = t(Motion::ZoomOut) - t(Motion::ZoomIn);
+        self.turn_and_zoom(turn.0 / 2.0, turn.1 / 2.0, zoom / 2.0);
+        let (fwd, side, climb) =
+            (t(Motion::Forward) - t(Motion::Back), t(Motion::Right) - t(Motion::Left), t(Motion::Up) - t(Motion::Down));
         let a = self.azimuth_deg.to_radians();
         let flat = DVec3::new(a.sin(), a.cos(), 0.0);
         let right = DVec3::new(a.cos(), -a.sin(), 0.0);
         let ahead = if self.fly { self.direction() } else { flat };
+        // Both axes held together go diagonally, no faster than along one.
         let mut d = ahead * fwd + right * side;
-        if d.length_squared() > 1.0 {
-            d = d.normalize();
+        let longest = fwd.abs().max(side.abs());
+        if d.length() > longest {
+            d = d.normalize_or_zero() * longest;
         }
-        let mut motion = d * WALK_SPEED * k * dt;
+        let mut motion = d * WALK_SPEED * k;
         if self.fly {
-            motion.z += climb * CLIMB_SPEED * k * dt;
+            motion.z += climb * CLIMB_SPEED * k;
         }
         if let Some(w) = walls {
             let knee = (!self.fly).then(|| (self.eye_height - collide::KNEE_HEIGHT).max(0.0));
@@ -145,9 +183,19 @@ impl Walker {
         }
         self.eye += motion;
         if !self.fly {
-            self.eye_height = (self.eye_height + climb * CLIMB_SPEED * k * dt).max(MIN_EYE_HEIGHT);
+            self.eye_height = (self.eye_height + climb * CLIMB_SPEED * k).max(MIN_EYE_HEIGHT);
         }
         self.settle(&ground);
+        self.turn_and_zoom(turn.0 / 2.0, turn.1 / 2.0, zoom / 2.0);
+    }
+
+    /// Turns right by `right_s`, tilts up by `up_s` seconds of [`TURN_FOVS_PER_S`] and widens
+    /// the view by `out_s` seconds of [`ZOOM_FACTOR_PER_S`] (negative: the other way).
+    fn turn_and_zoom(&mut self, right_s: f64, up_s: f64, out_s: f64) {
+        let rate = TURN_FOVS_PER_S * self.fov_deg;
+        self.azimuth_deg = (self.azimuth_deg + right_s * rate).rem_euclid(360.0);
+        self.altitude_deg = (self.altitude_deg + up_s * rate).clamp(-89.9, 89.9);
+        self.fov_deg = (self.fov_deg * ZOOM_FACTOR_PER_S.powf(out_s)).clamp(FOV_RANGE.0, FOV_RANGE.1);
     }
 
     /// Switches fly mode; landing puts the eye back `eye_height` above the ground.
@@ -234,7 +282,7 @@ mod tests {
         // Diagonal is not faster than straight.
         let mut d = Walker::new(DVec3::ZERO, 1.65, [0.0, 0.0, 60.0], |_, _| 0.0);
         d.step(&Held { forward: true, right: true, ..Held::default() }, 0.25, |_, _| 0.0);
-        assert!(near(d.eye.truncate().length(), WALK_SPEED * MAX_STEP_S, 1e-12));
+        assert!(near(d.eye.truncate().length(), WALK_SPEED * 0.25, 1e-12));
     }
 
     #[test]
@@ -257,10 +305,11 @@ mod tests {
             slow.step(&held, 0.1, slope);
         }
         assert!((fast.eye - slow.eye).length() < 1e-9, "{:?} vs {:?}", fast.eye, slow.eye);
-        // A stalled frame walks at most MAX_STEP_S.
+        // A slow frame walks the whole time the key was held (the stall cap is the key
+        // clock's, motion::MAX_FRAME_S).
         let mut w = walker();
         w.step(&Held { forward: true, ..Held::default() }, 10.0, slope);
-        assert!(near(w.eye.x, WALK_SPEED * MAX_STEP_S, 1e-12));
+        assert!(near(w.eye.x, WALK_SPEED * 10.0, 1e-12));
         w.step(&Held { forward: true, ..Held::default() }, f64::NAN, slope);
         assert!(w.eye.is_finite());
     }
@@ -304,5 +353,41 @@ mod tests {
         assert!(near(w.fov_deg, FOV_RANGE.1, 1e-12));
         let c = w.camera(0.3, 3000.0);
         assert!(c.eye == w.eye && c.fov_deg == w.fov_deg && c.near == 0.3 && c.far == 3000.0);
+    }
+
+    #[test]
+    fn keys_turn_tilt_and_zoom_by_the_time_held() {
+        let mut w = Walker::new(DVec3::ZERO, 1.65, [0.0, 0.0, 60.0], |_, _| 0.0);
+        let steps = Steps::default().with(Motion::TurnRight, 1.0).with(Motion::TurnUp, 0.5);
+        w.step_by(&steps, 1.0, |_, _| 0.0, None);
+        assert!(near(w.azimuth_deg, 30.0, 1e-9) && near(w.altitude_deg, 15.0, 1e-9), "{w:?}");
+        assert!(w.eye == DVec3::new(0.0, 0.0, 1.65), "turning does not walk");
+        w.step_by(&Steps::default().with(Motion::TurnLeft, 2.0), 1.0, |_, _| 0.0, None);
+        assert!(near(w.azimuth_deg, 330.0, 1e-9));
+        w.step_by(&Steps::default().with(Motion::ZoomIn, 1.0), 1.0, |_, _| 0.0, None);
+        assert!(near(w.fov_deg, 30.0, 1e-9));
+        w.step_by(&Steps::default().with(Motion::ZoomOut, 100.0), 1.0, |_, _| 0.0, None);
+        assert!(near(w.fov_deg, FOV_RANGE.1, 1e-9));
+    }
+
+    #[test]
+    fn walks_by_the_time_each_key_was_held() {
+        // Forward 0.5 s of a frame: 0.7 m whatever the frame's length.
+        let mut w = Walker::new(DVec3::ZERO, 1.65, [0.0, 0.0, 60.0], |_, _| 0.0);
+        w.step_by(&Steps::default().with(Motion::Forward, 0.5), 1.0, |_, _| 0.0, None);
+        assert!(near(w.eye.y, 0.5 * WALK_SPEED, 1e-12) && near(w.eye.x, 0.0, 1e-12));
+        // Forward and back cancel; Shift's ×10.
+        w.step_by(&Steps::default().with(Motion::Forward, 1.0).with(Motion::Back, 1.0), 10.0, |_, _| 0.0, None);
+        assert!(near(w.eye.y, 0.5 * WALK_SPEED, 1e-12));
+        w.step_by(&Steps::default().with(Motion::Right, 0.1), 10.0, |_, _| 0.0, None);
+        assert!(near(w.eye.x, WALK_SPEED, 1e-12));
+        // Walking while turning follows the view: a half turn while walking ends up beside
+        // the start line, not on it.
+        let mut t = Walker::new(DVec3::ZERO, 1.65, [0.0, 0.0, 60.0], |_, _| 0.0);
+        t.step_by(&Steps::default().with(Motion::Forward, 1.0).with(Motion::TurnRight, 1.0), 1.0, |_, _| 0.0, None);
+        assert!(t.eye.x > 0.1 && near(t.azimuth_deg, 30.0, 1e-9), "{t:?}");
+        let nan = Steps::default().with(Motion::Forward, f64::NAN).with(Motion::TurnUp, f64::INFINITY);
+        t.step_by(&nan, f64::NAN, |_, _| 0.0, None);
+        assert!(t.eye.is_finite() && t.altitude_deg.is_finite());
     }
 }

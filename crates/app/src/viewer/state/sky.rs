@@ -4,8 +4,10 @@
 
 use super::{Viewer, RECOMPOSE_S};
 use crate::frame::{frame_settings, lit_frame, SkyMode};
+use crate::viewer::dynres::Quality;
 use render::offscreen::FrameSettings;
 use render::projection::Projection;
+use render::shadow::ShadowFilter;
 use render::sky::compose::Exposure;
 
 impl Viewer {
@@ -63,5 +65,26 @@ impl Viewer {
             },
             None => base,
         }
+    }
+
+    /// The frame settings at quality `q`: the reduced size and, for the light moving frames,
+    /// lighter shadows (at most 2 splits of at most 1024² texels, the bilinear filter instead
+    /// of the Poisson and PCSS ones) and no parallax mapping.
+    pub(super) fn frame_settings_at(&self, q: Quality) -> FrameSettings {
+        let fs = self.frame_settings();
+        if q.is_full() {
+            return fs;
+        }
+        let (width, height) = q.size((fs.width, fs.height));
+        let mut f = FrameSettings { width, height, ..fs };
+        if q.light {
+            f.parallax_scale = 0.0;
+            f.shadows.splits = 1;
+            f.shadows.map_size = f.shadows.map_size.min(512);
+            if !matches!(f.shadows.filter, ShadowFilter::Hard) {
+                f.shadows.filter = ShadowFilter::Pcf;
+            }
+        }
+        f
     }
 }
