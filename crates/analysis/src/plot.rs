@@ -2,7 +2,8 @@
 //! filled, a grid every 10° of azimuth (labelled every 30°) and every 5° or 10° of altitude
 //! (labelled), the diurnal arcs of the Sun at the equinoxes and solstices and of the Moon at
 //! the standstill extremes, and a marker where each rises and sets over the model's horizon.
-//! Labels use a built-in 3×5 pixel font (digits and minus only).
+//! A legend in the top left corner names each colour. Labels use a built-in 3×5 pixel font
+//! (digits, capitals, `-`, `/`, `+`).
 
 use crate::error::AnalysisError;
 use crate::horizon::{HorizonProfile, RiseSetPoints};
@@ -21,6 +22,61 @@ const GLYPHS: [[u8; 5]; 11] = [
     [7, 5, 7, 5, 7],
     [7, 5, 7, 1, 7],
     [0, 0, 7, 0, 0],
+];
+
+/// 3×5 glyphs of A–Z, as [`GLYPHS`].
+const LETTERS: [[u8; 5]; 26] = [
+    [2, 5, 7, 5, 5],
+    [6, 5, 6, 5, 6],
+    [3, 4, 4, 4, 3],
+    [6, 5, 5, 5, 6],
+    [7, 4, 6, 4, 7],
+    [7, 4, 6, 4, 4],
+    [3, 4, 5, 5, 3],
+    [5, 5, 7, 5, 5],
+    [7, 2, 2, 2, 7],
+    [1, 1, 1, 5, 2],
+    [5, 5, 6, 5, 5],
+    [4, 4, 4, 4, 7],
+    [5, 7, 7, 5, 5],
+    [6, 5, 5, 5, 5],
+    [2, 5, 5, 5, 2],
+    [6, 5, 6, 4, 4],
+    [2, 5, 5, 6, 3],
+    [6, 5, 6, 5, 5],
+    [3, 4, 2, 1, 6],
+    [7, 2, 2, 2, 2],
+    [5, 5, 5, 5, 7],
+    [5, 5, 5, 5, 2],
+    [5, 5, 7, 7, 5],
+    [5, 5, 2, 5, 5],
+    [5, 5, 2, 2, 2],
+    [7, 1, 2, 4, 7],
+];
+
+/// The glyph of `ch` (letters in either case), if the font has one; a space has none.
+fn glyph(ch: char) -> Option<[u8; 5]> {
+    match ch {
+        '0'..='9' => Some(GLYPHS[ch as usize - '0' as usize]),
+        '-' => Some(GLYPHS[10]),
+        '/' => Some([1, 1, 2, 4, 4]),
+        '+' => Some([0, 2, 7, 2, 0]),
+        'a'..='z' => Some(LETTERS[ch as usize - 'a' as usize]),
+        'A'..='Z' => Some(LETTERS[ch as usize - 'A' as usize]),
+        _ => None,
+    }
+}
+
+/// The legend's entries: (colour, what it shows, drawn as a line or as a dot).
+const LEGEND: [([u8; 4], &str, bool); 8] = [
+    ([230, 120, 0, 255], "SUN JUNE SOLSTICE", true),
+    ([200, 30, 30, 255], "SUN DECEMBER SOLSTICE", true),
+    ([240, 200, 0, 255], "SUN EQUINOXES", true),
+    ([60, 60, 220, 255], "MOON MAJOR STANDSTILL", true),
+    ([140, 60, 200, 255], "MOON MINOR STANDSTILL", true),
+    ([235, 150, 20, 255], "SUN RISE/SET RANGE", false),
+    ([120, 200, 255, 255], "MOON RISE/SET RANGE", false),
+    ([70, 85, 60, 255], "MODEL HORIZON", false),
 ];
 
 /// Colour of a path by its label.
@@ -71,11 +127,7 @@ impl Canvas {
     }
     fn text(&mut self, x: i64, y: i64, s: &str, scale: i64, c: [u8; 4]) {
         for (k, ch) in s.chars().enumerate() {
-            let g = match ch {
-                '0'..='9' => GLYPHS[ch as usize - '0' as usize],
-                '-' => GLYPHS[10],
-                _ => continue,
-            };
+            let Some(g) = glyph(ch) else { continue };
             for (row, bits) in g.iter().enumerate() {
                 for col in 0..3 {
                     if bits & (4 >> col) != 0 {
@@ -184,6 +236,28 @@ pub fn plot_horizon(profile: &HorizonProfile, points: &RiseSetPoints, width: u32
             c.text(2, y, &format!("{}", a as i64), scale, [20, 20, 40, 255]);
         }
         a += alt_step;
+    }
+    // Legend: a panel with a swatch and a name per colour.
+    let (line_h, pad) = (7 * scale, 3 * scale);
+    let width_px = (LEGEND.iter().map(|e| e.1.len()).max().unwrap_or(0) as i64 * 4 + 9) * scale + 2 * pad;
+    let height_px = LEGEND.len() as i64 * line_h + 2 * pad;
+    let (x0, y0) = (20 * scale, 2 * scale);
+    if width_px + x0 < w as i64 && height_px + y0 < h as i64 {
+        for y in y0..y0 + height_px {
+            for x in x0..x0 + width_px {
+                c.put(x, y, [250, 250, 252, 255]);
+            }
+        }
+        for (k, (col, name, is_line)) in LEGEND.iter().enumerate() {
+            let y = y0 + pad + k as i64 * line_h;
+            let mid = (y + 2 * scale) as f64;
+            if *is_line {
+                c.line(((x0 + pad) as f64, mid), ((x0 + pad + 6 * scale) as f64, mid), 0.5 * scale as f64, *col);
+            } else {
+                c.dot((x0 + pad + 3 * scale) as f64, mid, 1.5 * scale as f64, *col);
+            }
+            c.text(x0 + pad + 9 * scale, y, name, scale, [20, 20, 40, 255]);
+        }
     }
     c.img
 }

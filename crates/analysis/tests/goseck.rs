@@ -143,6 +143,16 @@ fn horizon_from_the_centre_and_the_solstice_sunrise_in_the_gate() {
     assert!((rise.azimuth_deg - 129.42).abs() < 1.5, "{rise:?}");
     let png = analysis::plot_horizon_png(&p, &pts, 1440, 400).expect("encodes");
     assert!(png.starts_with(b"\x89PNG"));
+    // The legend: a pale panel in the top left holding a swatch of every path's colour, and
+    // dark text.
+    let img = analysis::plot_horizon(&p, &pts, 1440, 400);
+    let panel = |x: u32, y: u32| img.get_pixel(x, y).0;
+    let region: Vec<[u8; 4]> =
+        (0..120).flat_map(|y| (20..260).map(move |x| (x, y))).map(|(x, y)| panel(x, y)).collect();
+    for swatch in [[200, 30, 30, 255], [230, 120, 0, 255], [60, 60, 220, 255]] {
+        assert!(region.contains(&swatch), "legend swatch {swatch:?}");
+    }
+    assert!(region.iter().filter(|c| **c == [20, 20, 40, 255]).count() > 200, "legend text");
     if let Ok(dir) = std::env::var("ANALYSIS_PLOT_DIR") {
         std::fs::write(format!("{dir}/goseck_horizon.png"), &png).expect("write");
     }

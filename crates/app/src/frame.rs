@@ -5,7 +5,6 @@ use astro::calendar::Calendar;
 use astro::ephem::Body;
 use astro::light::{Light, LightSource};
 use astro::sky::Sky;
-use astro::time::format_utc;
 use astro::topocentric::Atmosphere;
 use render::camera::Camera;
 use render::offscreen::{FrameLight, FrameSettings, Torch, PARALLAX_SCALE};
@@ -208,8 +207,8 @@ pub fn png_text(m: &Metadata) -> Vec<(&'static str, String)> {
         (
             "scenery3d:time",
             format!(
-                "{} (JD {:.6} UT, {:.6} TT, ΔT {:.1} ± {:.1} s)",
-                format_utc(sky.jd_ut, m.calendar),
+                "{} (JD {:.6} UT1, {:.6} TT, ΔT {:.1} ± {:.1} s)",
+                astro::time::format_readable(sky.jd_ut, m.calendar),
                 sky.jd_ut,
                 sky.jd_tt,
                 sky.delta_t.seconds,

@@ -3,6 +3,8 @@
 
 mod cmd;
 mod frame;
+mod progress;
+mod start;
 mod viewer;
 
 use clap::{Parser, Subcommand};

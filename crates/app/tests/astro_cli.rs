@@ -120,7 +120,6 @@ fn bad_input_names_the_value_and_the_form() {
         (vec!["sky", "--lat", "51", "--lon", "0", "--at", "2026-13-01T00:00Z"], "month 13 does not exist"),
         (vec!["sky", "--lat", "51", "--lon", "0", "--at", "yesterday"], "expected ISO 8601"),
         (vec!["sky", "--lat", "51", "--lon", "0", "--at", "-9000-01-01T00:00Z"], "outside the supported span"),
-        (vec!["sky", "--lat", "51", "--lon", "0"], "give a time"),
         (vec!["sky", "--at", "2026-01-01T00:00Z"], "give a place"),
         (
             vec!["events", "--lat", "51", "--lon", "0", "--from", "2026-01-02T00:00Z", "--to", "2026-01-01T00:00Z"],
@@ -156,6 +155,26 @@ fn bad_input_names_the_value_and_the_form() {
         let first = err.lines().next().unwrap_or("");
         assert_eq!(first.matches(needle).count(), 1, "{args:?}: {err}");
     }
+}
+
+/// Without a time, `sky` takes the moment the viewer opens at: the built-in Goseck scene's
+/// solstice sunrise of 4900 BCE, else now, and says which.
+#[test]
+fn sky_without_a_time_takes_the_viewers_start() {
+    let (code, out, err) = run(&["sky", "--scene", "goseck", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("4900 BCE") && err.contains("winter-solstice sunrise"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    let sun = v["bodies"].as_array().and_then(|b| b.iter().find(|b| b["name"] == "sun").cloned()).expect("sun");
+    // 5 minutes after the upper limb's rise the Sun is just above the horizon, in the south-east.
+    let (az, alt) = (sun["azimuth_deg"].as_f64().unwrap_or(0.0), sun["altitude_deg"].as_f64().unwrap_or(-90.0));
+    assert!((alt - 0.5).abs() < 0.6 && (az - 130.0).abs() < 8.0, "az {az} alt {alt}");
+    assert_eq!(v["time"]["scale"], "UT1");
+    let (code, out, err) = run(&["sky", "--lat", "51", "--lon", "0", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("(now;"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["time"]["scale"], "UTC");
 }
 
 /// Values that used to be accepted silently (wrapped, clamped or turned into NaN) are refused

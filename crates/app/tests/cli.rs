@@ -93,6 +93,13 @@ fn list_finds_scenes_on_the_search_path() {
     assert!(lines[0].starts_with("ID"), "{s}");
     assert!(lines[1].starts_with("mini") && lines[1].contains("Mini test scene"), "{s}");
     assert!(lines[2].starts_with("goseck") && lines[2].contains("builtin:goseck"), "{s}");
+    // `list DIR` lists DIR and then the built-in scenes, as its help says; --no-builtin not.
+    let out = bin().arg("list").arg(data("scenes")).output().expect("runs");
+    let s = String::from_utf8_lossy(&out.stdout);
+    assert!(s.contains("mini") && s.contains("builtin:goseck"), "{s}");
+    let out = bin().args(["list", "--no-builtin"]).arg(data("scenes")).output().expect("runs");
+    let s = String::from_utf8_lossy(&out.stdout);
+    assert!(s.contains("mini") && !s.contains("builtin:goseck"), "{s}");
     // A scene id on the search path opens with `info ID`.
     let out = bin().args(["info", "mini", "--json"]).env("SCENERY3D_PATH", data("scenes")).output().expect("runs");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));

@@ -363,6 +363,10 @@ pub struct DayLight {
     pub lit_s: f64,
     /// Number of intervals that touch the day.
     pub intervals: u32,
+    /// The part of the day inside the searched span, seconds (86 400 for a whole day; less for
+    /// the first and last day when the span starts or ends within them: "no light" then only
+    /// holds for that part).
+    pub covered_s: f64,
 }
 
 /// Splits an [`Illumination`] into civil days: the days start at local midnight, local time
@@ -378,8 +382,15 @@ pub fn each_day(illum: &Illumination, utc_offset_s: f64) -> Vec<DayLight> {
     let mut k0 = 0usize;
     for d in 0..n {
         let (a, b) = (first + d as f64, first + d as f64 + 1.0);
-        let mut day =
-            DayLight { day_start_jd_ut: a, first_light_jd_ut: None, last_light_jd_ut: None, lit_s: 0.0, intervals: 0 };
+        let covered_s = ((b.min(illum.to_jd_ut) - a.max(illum.from_jd_ut)) * 86_400.0).clamp(0.0, 86_400.0);
+        let mut day = DayLight {
+            day_start_jd_ut: a,
+            first_light_jd_ut: None,
+            last_light_jd_ut: None,
+            lit_s: 0.0,
+            intervals: 0,
+            covered_s,
+        };
         while k0 < illum.intervals.len() && illum.intervals[k0].end_jd_ut <= a {
             k0 += 1;
         }

@@ -117,7 +117,7 @@ pub fn run(a: EventsArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
-    println!("time: {}", astro::utc::civil_scale_label(from, to));
+    println!("time: {}; {}", astro::utc::civil_scale_label(from, to), crate::start::dates_note(from, to, cal));
     println!("{:<22} {:<8} {:<18} {:>9} {:>9}", "time", "body", "event", "az °", "alt °");
     for e in &ev {
         let extra = e.value.map(|v| format!("   |dec| {:.4}° (envelope)", v.to_degrees())).unwrap_or_default();

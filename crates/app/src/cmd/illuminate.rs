@@ -78,7 +78,9 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
             let feet = frame.grid_to_world(DVec3::from_array(g));
             ([g[0], g[1], g[2] + vp.eye_height], feet + DVec3::Z * vp.eye_height)
         }
-        (None, None) => bail!("give --target E,N,H or --viewpoint NAME"),
+        (None, None) => bail!(
+            "give the point to light: --target E,N,H (grid metres) or --viewpoint NAME|INDEX (a viewpoint of the scene's viewpoints.ini: its position at eye height)"
+        ),
     };
     let normal = a.normal.as_deref().map(|n| parse_triple(n, "--normal", "X,Y,Z")).transpose()?.map(DVec3::from_array);
     if normal.is_some_and(|n| n.length() < 1e-12) {
@@ -105,18 +107,17 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
         ..Default::default()
     };
     let geometry = analysis::Geometry::from_scene(&sc, from);
-    let bar = (to - from > 30.0 && !a.json && !a.csv).then(|| indicatif::ProgressBar::new(100));
+    let bar = (to - from > 30.0).then(|| crate::progress::Progress::new("illuminate", 100));
     let progress = |done: u64, total: u64| {
         if let Some(b) = &bar {
-            b.set_length(total.max(1));
-            b.set_position(done);
+            b.set(done, total, "");
         }
     };
     let target = analysis::Target { world, normal };
     let r = analysis::lit_intervals(&geometry, &obs, &target, from, to, &opts, Some(&progress))
         .with_context(|| format!("{}: target {:?}", sc.path, grid))?;
     if let Some(b) = bar {
-        b.finish_and_clear();
+        b.finish();
     }
     for w in &r.warnings {
         eprintln!("warning: {w}");
@@ -137,7 +138,8 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
                     json!({"day_lmt": lmt(d.day_start_jd_ut).split('T').next().unwrap_or("").to_string(),
                            "first_light": d.first_light_jd_ut.map(|j| format_utc(j, cal)),
                            "last_light": d.last_light_jd_ut.map(|j| format_utc(j, cal)),
-                           "lit_s": d.lit_s, "intervals": d.intervals})
+                           "lit_s": d.lit_s, "intervals": d.intervals,
+                           "covered_s": d.covered_s, "whole_day": d.covered_s >= 86_399.0})
                 })
                 .collect();
             let v = json!({"target": {"grid": grid, "world": world.to_array()}, "body": r.body, "days": list,
@@ -151,9 +153,23 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
                 "{} lighting grid E {:.3} N {:.3} H {:.3}: first and last light per day (local mean time)",
                 r.body, grid[0], grid[1], grid[2]
             );
+            println!("dates: {}", crate::start::dates_note(r.from_jd_ut, r.to_jd_ut, cal));
         }
-        println!("{}", ["day (LMT)", "first light (LMT)", "last light (LMT)", "lit (s)", "intervals"].join(sep));
+        println!(
+            "{}",
+            ["day (LMT)", "first light (LMT)", "last light (LMT)", "lit (s)", "intervals", "searched"].join(sep)
+        );
         for d in &days {
+            // A day the span only touches says which part of it was searched, so that "-" is
+            // not read as "never lit".
+            let searched = if d.covered_s >= 86_399.0 {
+                "whole day".to_string()
+            } else {
+                let from = d.day_start_jd_ut.max(r.from_jd_ut);
+                let to = (d.day_start_jd_ut + 1.0).min(r.to_jd_ut);
+                let hm = |j: f64| lmt(j).split('T').nth(1).unwrap_or("").chars().take(5).collect::<String>();
+                format!("{}–{} only", hm(from), if to >= d.day_start_jd_ut + 1.0 { "24:00".into() } else { hm(to) })
+            };
             let day = lmt(d.day_start_jd_ut);
             let day = day.split('T').next().unwrap_or("").to_string();
             let f = |j: Option<f64>| {
@@ -166,7 +182,8 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
                     f(d.first_light_jd_ut),
                     f(d.last_light_jd_ut),
                     format!("{:.0}", d.lit_s),
-                    d.intervals.to_string()
+                    d.intervals.to_string(),
+                    searched,
                 ]
                 .join(sep)
             );
@@ -220,6 +237,11 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
             grid[1],
             grid[2],
             r.intervals.len()
+        );
+        println!(
+            "time: {}; {}",
+            astro::utc::civil_scale_label(r.from_jd_ut, r.to_jd_ut),
+            crate::start::dates_note(r.from_jd_ut, r.to_jd_ut, cal)
         );
         println!(
             "{:<22} {:<22} {:<20} {:>9} {:>6} {:>6} {:>8} {:>8} {:>8}",

@@ -7,17 +7,20 @@ use std::path::PathBuf;
 /// Arguments of `list`.
 #[derive(Debug, clap::Args)]
 pub struct ListArgs {
-    /// Folders to look in (each a scene folder or a folder of scene folders). Default: the
-    /// search path, then the built-in scenes.
+    /// Folders to look in (each a scene folder or a folder of scene folders; default: the
+    /// search path). The built-in scenes are listed after them, unless --no-builtin.
     pub dirs: Vec<PathBuf>,
+    /// Leave out the built-in scenes.
+    #[arg(long)]
+    pub no_builtin: bool,
     /// Print JSON: an array of {"id", "name", "author", "path"}.
     #[arg(long)]
     pub json: bool,
 }
 
 pub fn run(a: ListArgs) -> Result<()> {
-    let (dirs, builtin) = if a.dirs.is_empty() { (search_path(), true) } else { (a.dirs, false) };
-    let scenes = list_scenes(&dirs, builtin);
+    let dirs = if a.dirs.is_empty() { search_path() } else { a.dirs };
+    let scenes = list_scenes(&dirs, !a.no_builtin);
     if a.json {
         println!("{}", serde_json::to_string_pretty(&scenes)?);
         return Ok(());

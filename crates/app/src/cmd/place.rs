@@ -151,8 +151,22 @@ pub struct InstantArgs {
 }
 
 impl InstantArgs {
-    /// The UT Julian date: `--at TIME` (UT unless it carries an offset, LMST or LAST at the
-    /// observer's longitude), `--jd` (UT) or `--jd-tt` (TT, converted with the model's ΔT).
+    /// As [`InstantArgs::jd_ut`], but without any of the three options the moment the viewer
+    /// opens at ([`crate::start::start_moment`]: the built-in Goseck scene's solstice sunrise,
+    /// else now), said on standard error.
+    pub fn jd_ut_or_start(&self, obs: &Observer, m: &ModelArgs, scene_id: Option<&str>) -> Result<f64> {
+        if self.at.is_some() || self.jd.is_some() || self.jd_tt.is_some() {
+            return self.jd_ut(obs, m);
+        }
+        let opts = astro::events::EventOptions { atmosphere: m.atmosphere(), delta_t: m.delta_t() };
+        let jd = crate::start::start_moment(scene_id.unwrap_or(""), obs, &opts);
+        let why = if scene_id == Some("goseck") { "the scene's start: its winter-solstice sunrise" } else { "now" };
+        crate::start::say_default_moment(jd, why, m.calendar());
+        Ok(jd)
+    }
+
+    /// The UT Julian date: `--at TIME` (civil time unless LMST or LAST at the observer's
+    /// longitude), `--jd` (UT1) or `--jd-tt` (TT, converted with the model's ΔT).
     pub fn jd_ut(&self, obs: &Observer, m: &ModelArgs) -> Result<f64> {
         let jd_ut = match (self.at.as_deref(), self.jd, self.jd_tt) {
             (Some(s), None, None) => return instant_at(s, obs, m),

@@ -252,6 +252,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
     if a.samples.is_some_and(|s| s != 1 && s != 4) {
         bail!("--samples {}: use 1 or 4", a.samples.unwrap_or(1));
     }
+    crate::progress::stage("render", "loading the scene");
     let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &a.load.options()?)?;
     for warn in sc.warnings.to_strings() {
         eprintln!("warning: {warn}");
@@ -269,7 +270,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
             }
             (0..n).map(|i| t0 + i as f64 * dt).collect()
         }
-        _ => vec![a.time.jd_ut(&obs, &a.model)?],
+        _ => vec![a.time.jd_ut_or_start(&obs, &a.model, Some(&sc.id))?],
     };
     let (cam, cam_desc) = camera(&a, &sc)?;
     let gpu = Gpu::open(a.adapter.as_deref())?;
@@ -290,6 +291,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
     {
         bail!("--torch-brightness must be 0 or more and --torch-range more than 0 m");
     }
+    crate::progress::stage("render", "uploading the scene to the adapter");
     let mut gs = GpuScene::upload(&gpu, &sc, times[0]);
     for t in &gs.downscaled {
         eprintln!("warning: {t}: larger than the device allows; scaled down");
@@ -297,20 +299,26 @@ pub fn run(a: RenderArgs) -> Result<()> {
     let samples = a.samples.unwrap_or(if gpu.summary.device_type == "Cpu" { 1 } else { 4 });
     let mut renderer = Renderer::new(&gpu, &gs, samples);
     let series = times.len() > 1;
-    let bar = series.then(|| indicatif::ProgressBar::new(times.len() as u64));
+    let bar = series.then(|| crate::progress::Progress::new("render", times.len() as u64));
+    if !series {
+        crate::progress::stage(
+            "render",
+            &format!("drawing {w}×{h} ({samples} sample{})", if samples > 1 { "s" } else { "" }),
+        );
+    }
     let mut last = (a.out.clone(), Default::default());
     for (k, &jd_ut) in times.iter().enumerate() {
         let out = if series { numbered(&a.out, k) } else { a.out.clone() };
         gs.set_time(&gpu, &sc, jd_ut);
         let view = View { cam, cam_desc: &cam_desc, size: (w, h, samples), shadows };
         let stats = frame(&a, &sc, &gpu, &gs, &mut renderer, &obs, jd_ut, &view, &out)?;
-        last = (out, stats);
         if let Some(b) = &bar {
-            b.inc(1);
+            b.set(k as u64 + 1, times.len() as u64, &out.display().to_string());
         }
+        last = (out, stats);
     }
     if let Some(b) = bar {
-        b.finish_and_clear();
+        b.finish();
     }
     let (out, stats): (PathBuf, FrameStats) = last;
     eprintln!(

@@ -23,7 +23,11 @@ pub struct SkyArgs {
 
 pub fn run(a: SkyArgs) -> Result<()> {
     let obs = observer(&a.place)?;
-    let jd_ut = a.time.jd_ut(&obs, &a.model)?;
+    let id = match &a.place.scene {
+        Some(s) => Some(crate::start::source_id(&scene::discover::resolve_scene_arg(Some(s))?)),
+        None => None,
+    };
+    let jd_ut = a.time.jd_ut_or_start(&obs, &a.model, id.as_deref())?;
     let s = sky_at(&obs, jd_ut, &SkyOptions { atmosphere: a.model.atmosphere(), delta_t: a.model.delta_t() })?;
     let cal = a.model.calendar();
     if a.json {
@@ -59,9 +63,8 @@ pub fn run(a: SkyArgs) -> Result<()> {
         return Ok(());
     }
     println!(
-        "{} {}  (JD {:.6} UT1, {:.6} TT; ΔT {:.1} s ± {:.1} s)",
-        format_utc(s.jd_ut, cal),
-        astro::utc::ut1_to_civil(s.jd_ut).1.name(),
+        "{}  (JD {:.6} UT1, {:.6} TT; ΔT {:.1} s ± {:.1} s)",
+        astro::time::format_readable(s.jd_ut, cal),
         s.jd_ut,
         s.jd_tt,
         s.delta_t.seconds,

@@ -110,11 +110,7 @@ impl Clock {
     }
 }
 
-/// The present instant from the system clock, Julian date UT.
-pub fn now_jd_ut() -> f64 {
-    let s = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64());
-    2_440_587.5 + s / DAY_S
-}
+pub use crate::start::now_jd_ut;
 
 /// An event the clock can jump to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -25,10 +25,9 @@ pub mod walk;
 
 use crate::cmd::place::{instant_at, scene_observer, ModelArgs};
 use anyhow::{anyhow, Context, Result};
-use astro::events::{rise_set_transit, seasons, EventKind, EventOptions};
-use astro::topocentric::Observer;
+use astro::events::EventOptions;
 use scene::discover::resolve_scene_arg;
-use scene::{load_scene, Scene};
+use scene::load_scene;
 use state::{Init, Viewer};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -45,7 +44,8 @@ pub struct ViewArgs {
     /// Scene folder, scenery3d.ini, .obj file or scene id (default: the built-in scene).
     pub scene: Option<String>,
     /// The first instant (CONVENTIONS.md formats; default: for the built-in Goseck circle the
-    /// winter-solstice sunrise of 4900 BCE through its south-east gate, else now).
+    /// winter-solstice sunrise at the end of 4900 BCE through its south-east gate, which is
+    /// -4898-01-26 in the Julian calendar used before 1582 (4899 BCE); else now).
     #[arg(long, allow_hyphen_values = true)]
     pub at: Option<String>,
     /// The window's size WxH in physical pixels.
@@ -85,7 +85,11 @@ pub fn run(a: ViewArgs) -> Result<()> {
     let obs = scene_observer(&sc)?;
     let jd_ut = match &a.at {
         Some(s) => instant_at(s, &obs, &model)?,
-        None => start_moment(&sc, &obs, &EventOptions { atmosphere: model.atmosphere(), delta_t: model.delta_t() }),
+        None => crate::start::start_moment(
+            &sc.id,
+            &obs,
+            &EventOptions { atmosphere: model.atmosphere(), delta_t: model.delta_t() },
+        ),
     };
     let event_loop = EventLoop::new().map_err(|e| {
         anyhow!(
@@ -122,35 +126,6 @@ pub fn run(a: ViewArgs) -> Result<()> {
         }
     }
     app.error.map_or(Ok(()), Err)
-}
-
-/// The moment the viewer opens at without `--at`: for the built-in Goseck circle, 5 minutes
-/// after the sunrise nearest the December solstice of −4899 (4900 BCE), when the Sun stands in
-/// the south-east gate the start view looks through; for other scenes the present moment.
-pub fn start_moment(sc: &Scene, obs: &Observer, opts: &EventOptions) -> f64 {
-    let now = clock::now_jd_ut();
-    if sc.id != "goseck" {
-        return now;
-    }
-    // 1 July −4899 (Julian calendar) and a span that holds the December solstice after it.
-    let Ok(from) = astro::calendar::Calendar::Julian.jd(astro::calendar::Date { year: -4899, month: 7, day: 1 }, 0.0)
-    else {
-        return now;
-    };
-    let Some(sol) = seasons(obs, from, from + 300.0, opts).into_iter().find(|e| e.kind == EventKind::DecemberSolstice)
-    else {
-        return now;
-    };
-    let rises: Vec<f64> = rise_set_transit(astro::ephem::Body::Sun, obs, sol.jd_ut - 1.0, sol.jd_ut + 1.0, opts)
-        .into_iter()
-        .filter(|e| e.kind == EventKind::Rise)
-        .map(|e| e.jd_ut)
-        .collect();
-    rises
-        .iter()
-        .copied()
-        .min_by(|a, b| (a - sol.jd_ut).abs().total_cmp(&(b - sol.jd_ut).abs()))
-        .map_or(now, |r| r + 5.0 / 1440.0)
 }
 
 /// The application: the window is made on the first `resumed`.

@@ -167,3 +167,40 @@ fn standstill_search_is_skipped_only_far_from_the_node_passages() {
         assert!(node_at_an_equinox_near(e.jd_ut - 1.0, e.jd_ut + 1.0), "{e:?}");
     }
 }
+
+/// Rise and set times in the far past (−2900 … −500) against DE406 with the long-term CIO-based
+/// Earth rotation (tools/astro-reference/make_ancient_rise.py): the upper limb on the airless
+/// geodetic horizon, with the row's ΔT fixed, so that only the ephemeris and the Earth's
+/// rotation are compared. With the CIO locator taken as 0 these were 3–4 minutes late at −2500.
+#[test]
+fn ancient_rise_and_set_against_de406() {
+    let text = include_str!("../../tests/data/rise_ancient_de406.csv");
+    let (mut worst_sun, mut worst_moon, mut n) = (0.0f64, 0.0f64, 0);
+    for l in text.lines().filter(|l| !l.starts_with('#') && !l.starts_with("body")) {
+        let f: Vec<&str> = l.split(',').collect();
+        let Ok(body) = Body::parse(f[0]) else { continue };
+        let num = |i: usize| f[i].parse::<f64>().unwrap_or(f64::NAN);
+        let obs = Observer::from_degrees(num(2), num(3), num(4)).expect("site");
+        let opts = EventOptions {
+            atmosphere: crate::topocentric::Atmosphere::NONE,
+            delta_t: crate::delta_t::DeltaTModel::Fixed(num(7)),
+        };
+        let kind = if f[1] == "rise" { EventKind::Rise } else { EventKind::Set };
+        let from = num(5);
+        let found = rise_set(body, &obs, from, from + 1.5, &opts);
+        let Some(e) = found.iter().find(|e| e.kind == kind) else { panic!("{l}: none found") };
+        let ds = (e.jd_ut - num(6)) * 86_400.0;
+        let daz = ((e.azimuth.to_degrees() - num(8) + 540.0).rem_euclid(360.0) - 180.0).abs();
+        assert!(daz < 0.01, "{l}: azimuth {}", e.azimuth.to_degrees());
+        if body == Body::Sun {
+            worst_sun = worst_sun.max(ds.abs());
+        } else {
+            worst_moon = worst_moon.max(ds.abs());
+        }
+        n += 1;
+    }
+    eprintln!("ancient rise/set vs DE406: Sun {worst_sun:.2} s, Moon {worst_moon:.2} s, {n} events");
+    assert!(n >= 80, "{n}");
+    assert!(worst_sun < 2.0, "Sun {worst_sun:.2} s");
+    assert!(worst_moon < 5.0, "Moon {worst_moon:.2} s");
+}
