@@ -1,4 +1,5 @@
-//! OBJ loading benchmark: our loader against `tobj` 4 on the same generated file, in one run.
+//! OBJ loading benchmark: our loader against `tobj` 4 (and rapidobj) on the same generated file,
+//! in one run.
 //!
 //! `cargo bench -p scenery3d-scene --bench obj_load [-- --mb 80 --rounds 5]`
 //!
@@ -8,10 +9,17 @@
 //! memory (VmHWM, resident set high-water mark) is measured per loader. Both produce a
 //! deduplicated, triangulated, single-index mesh (tobj with `GPU_LOAD_OPTIONS`). Reports
 //! medians of wall time, throughput (file MB / s) and peak memory, and their ratios.
+//!
+//! Then the whole process as a user meets it, timed from outside (start to exit, peak RSS from
+//! `wait4`), in alternating rounds: `scenery3d info FILE --json` (the release binary next to
+//! this bench, or `SCENERY3D_BIN`; `cargo build --release` first), tobj (this bench's child),
+//! and rapidobj's parse + triangulate (benches/rapidobj_load.cpp, built with g++ when
+//! `RAPIDOBJ_INCLUDE` names the folder holding `rapidobj/rapidobj.hpp`). The `scene` child also
+//! reports what building the walking heightmap costs (deferred to the first walk since issue 14).
 
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
 use std::time::Instant;
 
 fn generate(path: &Path, min_bytes: u64) -> std::io::Result<u64> {
@@ -103,6 +111,9 @@ fn child(which: &str, path: &Path) {
                 eprintln!("error: {e}");
                 std::process::exit(1)
             });
+            let t = Instant::now();
+            s.heightmap.prepare();
+            eprintln!("heightmap {:.1}", t.elapsed().as_secs_f64() * 1000.0);
             (s.mesh.vertices.len(), s.mesh.triangle_count())
         }
         _ => {
@@ -117,6 +128,103 @@ fn child(which: &str, path: &Path) {
     };
     let ms = t.elapsed().as_secs_f64() * 1000.0;
     println!("{ms} {} {verts} {tris}", peak_rss_kb());
+}
+
+/// Runs a whole process to its exit: (wall ms from spawn to exit, peak RSS KiB, stdout, stderr).
+fn whole_process(cmd: &mut Command) -> Option<(f64, f64, String, String)> {
+    let t = Instant::now();
+    let mut child = cmd.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().ok()?;
+    let (mut out, mut err) = (String::new(), String::new());
+    child.stdout.take()?.read_to_string(&mut out).ok()?;
+    child.stderr.take()?.read_to_string(&mut err).ok()?;
+    let mut status = 0;
+    // SAFETY: rusage is plain data; wait4 reaps our own child (std's Child is not waited on
+    // after this, so the pid is not reused under it).
+    let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
+    let r = unsafe { libc::wait4(child.id() as libc::pid_t, &mut status, 0, &mut ru) };
+    let ms = t.elapsed().as_secs_f64() * 1000.0;
+    (r > 0 && libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0).then_some((ms, ru.ru_maxrss as f64, out, err))
+}
+
+/// Builds benches/rapidobj_load.cpp when g++ and RAPIDOBJ_INCLUDE are there.
+fn rapidobj_harness(dir: &Path) -> Option<PathBuf> {
+    let inc = std::env::var_os("RAPIDOBJ_INCLUDE")?;
+    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("benches/rapidobj_load.cpp");
+    let exe = dir.join("rapidobj_load");
+    let ok = Command::new("g++")
+        .args(["-O3", "-std=c++17", "-pthread", "-I"])
+        .arg(&inc)
+        .arg(&src)
+        .arg("-o")
+        .arg(&exe)
+        .status()
+        .is_ok_and(|s| s.success());
+    if !ok {
+        println!("rapidobj: g++ could not build {} (RAPIDOBJ_INCLUDE={inc:?}); left out", src.display());
+    }
+    ok.then_some(exe)
+}
+
+/// Alternating whole-process rounds of `scenery3d info --json`, tobj and rapidobj.
+fn whole_process_comparison(exe: &Path, path: &Path, dir: &Path, rounds: usize, size: u64) {
+    let ours = std::env::var_os("SCENERY3D_BIN")
+        .map(PathBuf::from)
+        .or_else(|| exe.parent().and_then(|d| d.parent()).map(|d| d.join("scenery3d")))
+        .filter(|p| p.is_file());
+    let rapid = rapidobj_harness(dir);
+    let mut progs: Vec<(&str, Command)> = Vec::new();
+    match &ours {
+        Some(b) => {
+            let mut c = Command::new(b);
+            c.arg("info").arg(path).arg("--json");
+            progs.push(("scenery3d info --json", c));
+        }
+        None => println!("scenery3d info: no release binary (cargo build --release, or set SCENERY3D_BIN); left out"),
+    }
+    let mut c = Command::new(exe);
+    c.args(["--child", "tobj"]).arg(path);
+    progs.push(("tobj 4 (GPU_LOAD_OPTIONS)", c));
+    if let Some(r) = &rapid {
+        let mut c = Command::new(r);
+        c.arg(path);
+        progs.push(("rapidobj (parse+triangulate)", c));
+    } else if std::env::var_os("RAPIDOBJ_INCLUDE").is_none() {
+        println!("rapidobj: set RAPIDOBJ_INCLUDE to the folder holding rapidobj/rapidobj.hpp to compare; left out");
+    }
+    let mut times: Vec<Vec<f64>> = vec![Vec::new(); progs.len()];
+    let mut rss: Vec<Vec<f64>> = vec![Vec::new(); progs.len()];
+    for round in 0..=rounds {
+        for (k, (name, cmd)) in progs.iter_mut().enumerate() {
+            let Some((ms, kb, _, err)) = whole_process(cmd) else {
+                println!("{name}: failed");
+                continue;
+            };
+            if round > 0 {
+                // Round 0 warms the page cache.
+                times[k].push(ms);
+                rss[k].push(kb);
+            } else if !err.is_empty() && k == 0 {
+                eprint!("{err}");
+            }
+        }
+    }
+    println!("whole process, {rounds} alternating rounds (median wall time from spawn to exit, peak RSS):");
+    let med: Vec<f64> = times.iter_mut().map(|t| if t.is_empty() { f64::NAN } else { median(t) }).collect();
+    for (k, (name, _)) in progs.iter().enumerate() {
+        let m = median(&mut rss[k].clone());
+        println!(
+            "  {name:<30} {:>8.1} ms {:>8.1} MB/s {:>8.1} MiB   all: {:.0?}",
+            med[k],
+            size as f64 / 1e6 / (med[k] / 1000.0),
+            m / 1024.0,
+            times[k]
+        );
+    }
+    if ours.is_some() {
+        for (k, (name, _)) in progs.iter().enumerate().skip(1) {
+            println!("  scenery3d info is {:.2}x {name}", med[k] / med[0]);
+        }
+    }
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -202,8 +310,15 @@ fn main() {
     println!("all rounds, scenery3d ms: {ot:.0?}; tobj ms: {tt:.0?}");
     let sc = run("scene");
     println!(
-        "whole scene load (model + MTL + ground heightmap, as `scenery3d info`): {:.1} ms, peak RSS {:.1} MiB",
+        "whole scene load (model + MTL, as `scenery3d info`): {:.1} ms, peak RSS {:.1} MiB (then the walking \
+         heightmap, built on the first walk: see the child's stderr)",
         sc.0,
         sc.1 / 1024.0
     );
+    let mut c = Command::new(&exe);
+    c.args(["--child", "scene"]).arg(&path);
+    if let Some((_, _, _, err)) = whole_process(&mut c) {
+        print!("  {err}");
+    }
+    whole_process_comparison(&exe, &path, &dir, rounds, size);
 }

@@ -12,10 +12,21 @@
 
 use crate::aabb::Aabb;
 
-/// A multi-level grid index of ground triangles (world frame, metres).
+/// Ground heights over a set of triangles (world frame, metres), indexed by a multi-level grid
+/// built on first use.
 #[derive(Debug, Clone)]
 pub struct Heightmap {
     points: Vec<[f32; 3]>,
+    /// Triangles as triples into `points` (unfiltered).
+    indices: Vec<u32>,
+    grid: std::sync::OnceLock<Grid>,
+    null_height: f32,
+}
+
+/// The multi-level grid over the ground triangles.
+#[derive(Debug, Clone)]
+struct Grid {
+    /// The kept triangles (not vertical, not degenerate in plan, finite).
     tris: Vec<[u32; 3]>,
     /// Per level: index of its first cell in `cell_start`, and its cells per side.
     levels: Vec<(usize, [usize; 2])>,
@@ -28,7 +39,25 @@ pub struct Heightmap {
     cell: [f32; 2],
     /// Level-0 cells per side.
     n: [usize; 2],
-    null_height: f32,
+}
+
+/// Whether the point (x, y) lies in the plan of triangle `p` (edges included), and the height
+/// of the triangle there.
+#[inline]
+fn height_in(p: &[[f32; 3]; 3], x: f32, y: f32) -> Option<f32> {
+    let det = plan_det(p);
+    let l1 = ((p[1][1] - p[2][1]) * (x - p[2][0]) + (p[2][0] - p[1][0]) * (y - p[2][1])) / det;
+    let l2 = ((p[2][1] - p[0][1]) * (x - p[2][0]) + (p[0][0] - p[2][0]) * (y - p[2][1])) / det;
+    let l3 = 1.0 - l1 - l2;
+    let tol = -1e-5;
+    (l1 >= tol && l2 >= tol && l3 >= tol).then(|| l1 * p[0][2] + l2 * p[1][2] + l3 * p[2][2])
+}
+
+/// The triangle's corners when it holds ground: inside `points`, finite, not vertical.
+#[inline]
+fn ground_tri(points: &[[f32; 3]], t: &[u32]) -> Option<[[f32; 3]; 3]> {
+    let p = [*points.get(t[0] as usize)?, *points.get(t[1] as usize)?, *points.get(t[2] as usize)?];
+    (plan_det(&p).abs() > 1e-12 && p.iter().flatten().all(|c| c.is_finite())).then_some(p)
 }
 
 /// Twice the signed plan area of a triangle (the barycentric determinant).
@@ -46,33 +75,47 @@ fn level_side(n0: usize, l: usize) -> usize {
 impl Heightmap {
     /// A heightmap with no triangles: every query answers `null_height` (ground=NULL).
     pub fn flat(null_height: f32) -> Heightmap {
+        Heightmap { points: Vec::new(), indices: Vec::new(), grid: std::sync::OnceLock::new(), null_height }
+    }
+
+    /// Heights over the triangles `indices` (triples into `points`, world metres). Triangles
+    /// that are vertical or degenerate in plan, or index past `points`, are left out (they hold
+    /// no ground). The index is built on the first query, in parallel, in time and memory
+    /// linear in the triangles.
+    pub fn new(points: Vec<[f32; 3]>, indices: &[u32], null_height: f32) -> Heightmap {
         Heightmap {
-            points: Vec::new(),
-            tris: Vec::new(),
-            levels: vec![(0, [1, 1])],
-            cell_start: vec![0, 0],
-            cell_items: Vec::new(),
-            min: [0.0; 2],
-            cell: [1.0; 2],
-            n: [1, 1],
+            points,
+            indices: indices[..indices.len() / 3 * 3].to_vec(),
+            grid: std::sync::OnceLock::new(),
             null_height,
         }
     }
 
-    /// Indexes the triangles `indices` (triples into `points`, world metres). Triangles that
-    /// are vertical or degenerate in plan, or index past `points`, are left out (they hold no
-    /// ground). Built in parallel; time and memory are linear in the triangles.
-    pub fn new(points: Vec<[f32; 3]>, indices: &[u32], null_height: f32) -> Heightmap {
+    /// Builds the index now (else the first query does).
+    pub fn prepare(&self) {
+        self.grid();
+    }
+
+    fn grid(&self) -> &Grid {
+        self.grid.get_or_init(|| Grid::build(&self.points, &self.indices))
+    }
+}
+
+impl Grid {
+    fn build(points: &[[f32; 3]], indices: &[u32]) -> Grid {
         use rayon::prelude::*;
-        let tris: Vec<[u32; 3]> = indices
-            .par_chunks_exact(3)
-            .filter_map(|t| {
-                let p = [*points.get(t[0] as usize)?, *points.get(t[1] as usize)?, *points.get(t[2] as usize)?];
-                (plan_det(&p).abs() > 1e-12 && p.iter().flatten().all(|c| c.is_finite())).then_some([t[0], t[1], t[2]])
-            })
-            .collect();
+        let tris: Vec<[u32; 3]> =
+            indices.par_chunks_exact(3).filter_map(|t| ground_tri(points, t).map(|_| [t[0], t[1], t[2]])).collect();
         if tris.is_empty() {
-            return Heightmap::flat(null_height);
+            return Grid {
+                tris,
+                levels: vec![(0, [1, 1])],
+                cell_start: vec![0, 0],
+                cell_items: Vec::new(),
+                min: [0.0; 2],
+                cell: [1.0; 2],
+                n: [1, 1],
+            };
         }
         let b = tris
             .par_iter()
@@ -148,9 +191,11 @@ impl Heightmap {
                 }
             }
         }
-        Heightmap { points, tris, levels, cell_start, cell_items, min, cell, n, null_height }
+        Grid { tris, levels, cell_start, cell_items, min, cell, n }
     }
+}
 
+impl Heightmap {
     /// Sets the height used where no ground triangle lies under the point.
     pub fn set_null_height(&mut self, h: f32) {
         self.null_height = h;
@@ -161,43 +206,48 @@ impl Heightmap {
         self.null_height
     }
 
-    /// Number of indexed triangles.
+    /// Number of indexed triangles (the ground triangles; builds the index).
     pub fn triangle_count(&self) -> usize {
-        self.tris.len()
+        if self.indices.is_empty() {
+            return 0;
+        }
+        self.grid().tris.len()
     }
 
-    /// Number of (cell, triangle) entries of the index: at most four per triangle.
+    /// Number of (cell, triangle) entries of the index: at most four per triangle (builds the
+    /// index).
     pub fn cell_entries(&self) -> usize {
-        self.cell_items.len()
+        if self.indices.is_empty() {
+            return 0;
+        }
+        self.grid().cell_items.len()
     }
 
     /// Ground height (world z, metres) at world (x, y): the highest triangle containing the
-    /// point (edges included), else the null height.
+    /// point (edges included), else the null height. The first call builds the index.
     pub fn height(&self, x: f32, y: f32) -> f32 {
-        if self.tris.is_empty() || !x.is_finite() || !y.is_finite() {
+        if self.indices.is_empty() || !x.is_finite() || !y.is_finite() {
             return self.null_height;
         }
-        let fx = (x - self.min[0]) / self.cell[0];
-        let fy = (y - self.min[1]) / self.cell[1];
+        let g = self.grid();
+        if g.tris.is_empty() {
+            return self.null_height;
+        }
+        let fx = (x - g.min[0]) / g.cell[0];
+        let fy = (y - g.min[1]) / g.cell[1];
         let eps = 1e-4;
-        if fx < -eps || fy < -eps || fx > self.n[0] as f32 + eps || fy > self.n[1] as f32 + eps {
+        if fx < -eps || fy < -eps || fx > g.n[0] as f32 + eps || fy > g.n[1] as f32 + eps {
             return self.null_height;
         }
-        let cx = (fx.max(0.0) as usize).min(self.n[0] - 1);
-        let cy = (fy.max(0.0) as usize).min(self.n[1] - 1);
+        let cx = (fx.max(0.0) as usize).min(g.n[0] - 1);
+        let cy = (fy.max(0.0) as usize).min(g.n[1] - 1);
         let mut best = f32::NEG_INFINITY;
-        for (l, &(base, s)) in self.levels.iter().enumerate() {
+        for (l, &(base, s)) in g.levels.iter().enumerate() {
             let c = base + (cy >> l) * s[0] + (cx >> l);
-            for &ti in &self.cell_items[self.cell_start[c]..self.cell_start[c + 1]] {
-                let t = self.tris[ti as usize];
+            for &ti in &g.cell_items[g.cell_start[c]..g.cell_start[c + 1]] {
+                let t = g.tris[ti as usize];
                 let p = [self.points[t[0] as usize], self.points[t[1] as usize], self.points[t[2] as usize]];
-                let det = plan_det(&p);
-                let l1 = ((p[1][1] - p[2][1]) * (x - p[2][0]) + (p[2][0] - p[1][0]) * (y - p[2][1])) / det;
-                let l2 = ((p[2][1] - p[0][1]) * (x - p[2][0]) + (p[0][0] - p[2][0]) * (y - p[2][1])) / det;
-                let l3 = 1.0 - l1 - l2;
-                let tol = -1e-5;
-                if l1 >= tol && l2 >= tol && l3 >= tol {
-                    let h = l1 * p[0][2] + l2 * p[1][2] + l3 * p[2][2];
+                if let Some(h) = height_in(&p, x, y) {
                     best = best.max(h);
                 }
             }
@@ -208,7 +258,37 @@ impl Heightmap {
             best
         }
     }
+
+    /// The same answer as [`Heightmap::height`] found by testing every triangle (in parallel),
+    /// without building the index: for a single query, such as the start view's height.
+    pub fn height_scan(&self, x: f32, y: f32) -> f32 {
+        use rayon::prelude::*;
+        if !x.is_finite() || !y.is_finite() {
+            return self.null_height;
+        }
+        let best = self
+            .indices
+            .par_chunks_exact(3)
+            .filter_map(|t| {
+                let p = ground_tri(&self.points, t)?;
+                let (lo, hi) = p.iter().fold(([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]), |(lo, hi), q| {
+                    ([lo[0].min(q[0]), lo[1].min(q[1])], [hi[0].max(q[0]), hi[1].max(q[1])])
+                });
+                let eps = 1e-4 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-3);
+                if x < lo[0] - eps || x > hi[0] + eps || y < lo[1] - eps || y > hi[1] + eps {
+                    return None;
+                }
+                height_in(&p, x, y)
+            })
+            .reduce(|| f32::NEG_INFINITY, f32::max);
+        if best == f32::NEG_INFINITY {
+            self.null_height
+        } else {
+            best
+        }
+    }
 }
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -302,6 +382,7 @@ mod tests {
             let py = ((x >> 16) & 0xFFFF) as f32 / 65535.0 * 120.0 - 10.0;
             if let Some(want) = brute(&pos, &idx, px, py) {
                 assert!((h.height(px, py) - want).abs() < 1e-4, "({px}, {py})");
+                assert!((h.height_scan(px, py) - want).abs() < 1e-4, "scan at ({px}, {py})");
             }
         }
         assert!((h.height(30.0, 30.0) - (1.0 + 1999.0 * 0.001)).abs() < 1e-5);

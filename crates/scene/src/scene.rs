@@ -371,7 +371,8 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
         }
         None => (0.0, 0.0),
     };
-    let sz = heightmap.height(sx as f32, sy as f32) as f64;
+    // One query: a scan of the triangles, so the walking index is built only when walked on.
+    let sz = heightmap.height_scan(sx as f32, sy as f32) as f64;
     let start = StartView {
         feet_world: [sx, sy, sz],
         eye_height: info.coord.start_eye,
