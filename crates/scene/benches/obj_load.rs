@@ -111,10 +111,13 @@ fn child(which: &str, path: &Path) {
                 eprintln!("error: {e}");
                 std::process::exit(1)
             });
-            let t = Instant::now();
+            // The load's time ends here; the heightmap's build is reported on its own.
+            let load_ms = t.elapsed().as_secs_f64() * 1000.0;
+            let th = Instant::now();
             s.heightmap.prepare();
-            eprintln!("heightmap {:.1}", t.elapsed().as_secs_f64() * 1000.0);
-            (s.mesh.vertices.len(), s.mesh.triangle_count())
+            eprintln!("heightmap index (built on the first walk): {:.1} ms", th.elapsed().as_secs_f64() * 1000.0);
+            println!("{load_ms} {} {} {}", peak_rss_kb(), s.mesh.vertices.len(), s.mesh.triangle_count());
+            return;
         }
         _ => {
             let (models, _mats) = tobj::load_obj(path, &tobj::GPU_LOAD_OPTIONS).unwrap_or_else(|e| {
@@ -310,8 +313,8 @@ fn main() {
     println!("all rounds, scenery3d ms: {ot:.0?}; tobj ms: {tt:.0?}");
     let sc = run("scene");
     println!(
-        "whole scene load (model + MTL, as `scenery3d info`): {:.1} ms, peak RSS {:.1} MiB (then the walking \
-         heightmap, built on the first walk: see the child's stderr)",
+        "whole scene load in one process (model + MTL, as `scenery3d info`): {:.1} ms, peak RSS {:.1} MiB \
+         (with the heightmap index)",
         sc.0,
         sc.1 / 1024.0
     );
