@@ -12,7 +12,7 @@
 pub const TARGET_FRAME_S: f64 = 0.08;
 /// Seconds without motion before the full-quality frame is drawn (a tap of a key, or keys
 /// pressed one after another, do not each wait for a full-quality frame).
-pub const SETTLE_S: f64 = 0.2;
+pub const SETTLE_S: f64 = 0.15;
 /// The smallest fraction of the window's width and height drawn.
 pub const MIN_SCALE: f64 = 0.2;
 /// The fraction a software adapter starts moving at.
@@ -52,8 +52,11 @@ pub struct DynRes {
     pub enabled: bool,
     /// Fraction of the moving frames.
     moving_scale: f64,
-    /// When the view stopped moving (caller's seconds); `None` while it moves.
+    /// Since when the view is still (the last moving frame, caller's seconds); `None` while
+    /// it moves.
     still_since: Option<f64>,
+    /// When the last moving frame was drawn.
+    moving_at: Option<f64>,
     /// The last frame's quality.
     last: Quality,
 }
@@ -65,6 +68,7 @@ impl DynRes {
             enabled: true,
             moving_scale: if cpu { CPU_START_SCALE } else { 1.0 },
             still_since: Some(f64::NEG_INFINITY),
+            moving_at: None,
             last: Quality::FULL,
         }
     }
@@ -75,9 +79,10 @@ impl DynRes {
             Quality::FULL
         } else if moving {
             self.still_since = None;
+            self.moving_at = Some(now_s);
             self.moving()
         } else {
-            let since = *self.still_since.get_or_insert(now_s);
+            let since = *self.still_since.get_or_insert(self.moving_at.unwrap_or(now_s));
             // (A nanosecond's margin: the settle time measured in floating point.)
             if now_s - since >= SETTLE_S - 1e-9 || self.last.is_full() {
                 Quality::FULL
@@ -101,10 +106,11 @@ impl DynRes {
     /// Seconds from `now_s` until the full-quality frame is due, when a reduced one is shown
     /// and the view is still (the event loop wakes up then).
     pub fn refine_in(&self, now_s: f64) -> Option<f64> {
-        match self.still_since {
-            Some(t) if !self.last.is_full() => Some((t + SETTLE_S - now_s).max(0.0)),
-            _ => None,
+        if self.last.is_full() {
+            return None;
         }
+        let since = self.still_since.or(self.moving_at)?;
+        Some((since + SETTLE_S - now_s).max(0.0))
     }
 
     /// The fraction of the moving frames now.
@@ -146,11 +152,12 @@ mod tests {
         assert!(q.scale == CPU_START_SCALE && q.light, "moving on a software adapter: reduced, {q:?}");
         assert_eq!(q.size((1280, 720)), (320, 180));
         assert_eq!(d.quality(1.1, true), q);
-        // Stopped: the reduced view stays until the settle time is over, then full.
-        assert_eq!(d.quality(1.2, false), q);
-        assert!(d.refine_in(1.25).is_some_and(|s| (s - (SETTLE_S - 0.05)).abs() < 1e-9));
-        assert_eq!(d.quality(1.2 + SETTLE_S / 2.0, false), q);
-        assert!(d.quality(1.2 + SETTLE_S, false).is_full(), "still for the settle time: full");
+        // The last moving frame at 1.1: the full-quality frame is due the settle time later,
+        // and a still frame before it keeps the reduced view.
+        assert!(d.refine_in(1.12).is_some_and(|s| (s - (SETTLE_S - 0.02)).abs() < 1e-9));
+        assert_eq!(d.quality(1.1 + SETTLE_S / 2.0, false), q);
+        assert!(d.refine_in(1.1 + SETTLE_S / 2.0).is_some_and(|s| (s - SETTLE_S / 2.0).abs() < 1e-9));
+        assert!(d.quality(1.1 + SETTLE_S, false).is_full(), "still for the settle time: full");
         assert_eq!(d.refine_in(2.0), None, "nothing left to refine");
         assert!(d.quality(5.0, false).is_full(), "and it stays full");
         // Off: always full.

@@ -35,7 +35,7 @@ use ui::Action;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, KeyEvent, MouseButton, MouseScrollDelta, StartCause, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::keyboard::{Key, ModifiersState, NamedKey, PhysicalKey};
+use winit::keyboard::{Key, KeyCode, ModifiersState, NamedKey, PhysicalKey};
 use winit::window::{Window, WindowId};
 
 /// Arguments of `view` (and of `scenery3d` without a subcommand).
@@ -114,6 +114,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
         cursor: None,
         drag: false,
         modifiers: ModifiersState::empty(),
+        ctrl_key: false,
     };
     event_loop.run_app(&mut app).context("the event loop")?;
     if let Some(v) = &mut app.viewer {
@@ -141,6 +142,9 @@ struct App {
     cursor: Option<(f64, f64)>,
     drag: bool,
     modifiers: ModifiersState,
+    /// A Control key is down by its own key events (X11 may report the modifier state only
+    /// after the next key's event: Ctrl+↑ typed quickly would turn instead of walk).
+    ctrl_key: bool,
 }
 
 impl App {
@@ -233,7 +237,10 @@ impl ApplicationHandler for App {
                 v.shift = self.modifiers.shift_key();
                 v.alt = self.modifiers.alt_key();
             }
-            WindowEvent::Focused(false) => v.keys.release_all(Instant::now()),
+            WindowEvent::Focused(false) => {
+                v.keys.release_all(Instant::now());
+                self.ctrl_key = false;
+            }
             WindowEvent::KeyboardInput { event: KeyEvent { physical_key, logical_key, state, repeat, .. }, .. } => {
                 // Stamped as it arrives: the walk follows the time between press and release.
                 let at = Instant::now();
@@ -242,7 +249,11 @@ impl ApplicationHandler for App {
                     PhysicalKey::Code(c) => Some(*c),
                     PhysicalKey::Unidentified(_) => None,
                 };
-                let motion = code.and_then(|c| v.settings.navigation().motion(c, self.modifiers.control_key()));
+                if let Some(KeyCode::ControlLeft | KeyCode::ControlRight) = code {
+                    self.ctrl_key = down;
+                }
+                let ctrl = self.ctrl_key || self.modifiers.control_key();
+                let motion = code.and_then(|c| v.settings.navigation().motion(c, ctrl));
                 if !down {
                     // Releases always count, so that no key sticks while a text field has focus.
                     if code.is_some_and(|c| v.keys.release(c, at)) {
@@ -286,11 +297,11 @@ impl ApplicationHandler for App {
                         Key::Character(c) if c.as_str() == "," || c.as_str() == "." => {
                             Some(Action::Jump(v.last_jump, c.as_str() == "."))
                         }
-                        Key::Character(c) if c.eq_ignore_ascii_case("t") && !self.modifiers.control_key() => {
+                        Key::Character(c) if c.eq_ignore_ascii_case("t") && !ctrl => {
                             v.settings.torch ^= true;
                             None
                         }
-                        k => key_action(k, self.modifiers.control_key()),
+                        k => key_action(k, ctrl),
                     };
                     v.window.request_redraw();
                 }
@@ -307,7 +318,7 @@ impl ApplicationHandler for App {
             }
             WindowEvent::MouseInput { state, button: MouseButton::Left, .. } => {
                 let press = *state == ElementState::Pressed && !response.consumed;
-                let picking = v.lit.pick_mode || self.modifiers.control_key();
+                let picking = v.lit.pick_mode || self.ctrl_key || self.modifiers.control_key();
                 self.drag = press && !picking;
                 if let (true, true, Some((x, y))) = (press, picking, self.cursor) {
                     action = Some(Action::Pick(x, y));

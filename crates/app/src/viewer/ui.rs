@@ -412,28 +412,32 @@ pub fn draw(
     }
 }
 
-/// The keys: the layout's walking keys, the common ones, then the other layout's.
+/// The keys: the layout's walking keys and the common ones in one table, then the other
+/// layout's; scrolled when the window is shorter than the list.
 fn help_panel(ui: &mut egui::Ui, nav: Navigation) {
     let name = |n: Navigation| match n {
         Navigation::Stellarium => "Stellarium's",
         Navigation::Wasd => "WASD",
     };
-    ui.strong(format!("Walking: {} layout (F4 switches)", name(nav)));
-    let rows = |ui: &mut egui::Ui, id: &str, keys: &[(&str, &str)]| {
-        egui::Grid::new(id).num_columns(2).striped(true).show(ui, |ui| {
-            for (k, what) in keys {
-                ui.monospace(*k);
-                ui.label(*what);
-                ui.end_row();
-            }
-        });
+    let rows = |ui: &mut egui::Ui, keys: &[(&str, &str)]| {
+        for (k, what) in keys {
+            ui.monospace(*k);
+            ui.label(*what);
+            ui.end_row();
+        }
     };
-    rows(ui, "layout keys", nav.keys());
-    rows(ui, "keys", KEYS);
     let other = if nav == Navigation::Stellarium { Navigation::Wasd } else { Navigation::Stellarium };
-    ui.separator();
-    ui.strong(format!("The {} layout instead", name(other)));
-    rows(ui, "other layout keys", other.keys());
+    let height = (ui.ctx().content_rect().height() - 120.0).max(200.0);
+    egui::ScrollArea::vertical().max_height(height).show(ui, |ui| {
+        ui.strong(format!("Walking: {} layout (F4 switches)", name(nav)));
+        egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
+            rows(ui, nav.keys());
+            rows(ui, KEYS);
+        });
+        ui.separator();
+        ui.strong(format!("The {} layout instead", name(other)));
+        egui::Grid::new("other layout keys").num_columns(2).striped(true).show(ui, |ui| rows(ui, other.keys()));
+    });
 }
 
 /// The start hint: "F1: keys" in large type at the top of the view.
