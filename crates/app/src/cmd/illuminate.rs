@@ -18,7 +18,7 @@ pub struct IlluminateArgs {
     /// Scene folder, scenery3d.ini, .obj file or scene id.
     pub scene: String,
     /// The target point in grid coordinates E,N,H (metres; H absolute).
-    #[arg(long, allow_hyphen_values = true, required_unless_present = "viewpoint", conflicts_with = "viewpoint")]
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "viewpoint")]
     pub target: Option<String>,
     /// Use a viewpoint's eye position (label or 1-based number) as the target.
     #[arg(long)]

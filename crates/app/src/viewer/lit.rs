@@ -348,4 +348,62 @@ mod tests {
         assert!(!st.needs_day(from), "the analysed day is covered");
         assert!(st.needs_day(from + 1.0));
     }
+
+    /// Issue 18: the F7 pick on a west-facing palisade post of Goseck (24 m from the centre,
+    /// −4898-04-04) was reported "never lit" while points 10–50 cm in front of it got minutes
+    /// of sun. Through the viewer's own path (pick from the eye through the shadow casters'
+    /// BVH, the face's normal toward the eye, `target_of`'s offset), the inward (west-facing)
+    /// facet of the inner-ring post due east of the centre must be lit as long as the points
+    /// in front of it, give or take the light the nearer palisade cuts from those a little
+    /// further out. What makes a point "never lit" there is real: below about 0.3 m above the
+    /// circle's centre the point is under the ground (the ground rises to +0.27 m at the
+    /// ring), and only the shadow rays' own hits decide.
+    #[test]
+    fn a_pick_on_a_goseck_post_is_lit_like_the_points_in_front_of_it() {
+        use crate::viewer::pick::pick;
+        use render::camera::Camera;
+        let src = scene::discover::resolve_scene_arg(None).unwrap_or_else(|e| panic!("{e}"));
+        let sc = scene::load_scene(src, &Default::default()).unwrap_or_else(|e| panic!("{e}"));
+        let obs = crate::cmd::place::scene_observer(&sc).unwrap_or_else(|e| panic!("{e}"));
+        let g = Geometry::from_scene(&sc, 0.0);
+        let frame = sc.info.grid_frame();
+        let noon = astro::calendar::Calendar::Julian
+            .jd(astro::calendar::Date { year: -4898, month: 4, day: 4 }, 43_200.0)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let from = day_start(noon, lmt_offset_days(&obs));
+        let opts = IlluminateOptions { refuse_inside: false, ..Default::default() };
+        let minutes = |t: &Target| {
+            let r =
+                analysis::lit_intervals(&g, &obs, t, from, from + 1.0, &opts, None).unwrap_or_else(|e| panic!("{e}"));
+            r.intervals.iter().map(|i| i.duration_s).sum::<f64>() / 60.0
+        };
+        for z in [0.6, 1.2, 2.0] {
+            // The facet's centre line: grid offset (24.3825, 0.317) m from the circle's centre.
+            let facet = frame.grid_to_world(DVec3::new(700_135.230 + 24.3825, 5_675_768.189 + 0.317, 160.0 + z));
+            let eye = facet + DVec3::new(-8.0, 0.0, 0.5);
+            let d = facet - eye;
+            let cam = Camera {
+                eye,
+                azimuth_deg: d.x.atan2(d.y).to_degrees(),
+                altitude_deg: d.z.atan2(d.x.hypot(d.y)).to_degrees(),
+                fov_deg: 20.0,
+                near: 0.3,
+                far: 3000.0,
+            };
+            let p = pick(&cam, 200.0, 100.0, 400, 200, g.occluder().bvh(), &sc.mesh)
+                .unwrap_or_else(|| panic!("z {z}: the pick misses the post"));
+            assert!((p.world - facet).length() < 0.02, "z {z}: picked {:?}, facet {facet:?}", p.world);
+            assert!(p.normal.x < -0.95, "z {z}: the facet faces west, toward the eye: {:?}", p.normal);
+            let picked = minutes(&target_of(&p, &g));
+            let front: Vec<f64> = [0.1, 0.5]
+                .iter()
+                .map(|&k| minutes(&Target { world: p.world + p.normal * k, normal: Some(p.normal) }))
+                .collect();
+            eprintln!("z {z} m: picked {picked:.1} min; 10 cm in front {:.1}; 50 cm {:.1}", front[0], front[1]);
+            assert!(picked > 60.0, "z {z}: the picked point is lit {picked:.1} min");
+            for f in &front {
+                assert!((picked - f).abs() < 20.0, "z {z}: picked {picked:.1} min, in front {f:.1} min");
+            }
+        }
+    }
 }
