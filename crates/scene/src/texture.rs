@@ -97,6 +97,8 @@ pub struct TextureImage {
 /// One file's header and the size it will be decoded at.
 struct Plan {
     bytes: Bytes,
+    /// The file, as the user names it.
+    name: String,
     size: [u32; 2],
     /// Power-of-two reduction (1 = full size).
     factor: u32,
@@ -130,14 +132,25 @@ pub fn decode_all(files: &[Located], limits: TextureLimits) -> Vec<Result<Textur
         .collect()
 }
 
+/// A reader for the bytes of `name`: the format from the content, else (TGA has no magic
+/// number) from the name's extension.
+fn reader_for<'a>(bytes: &'a [u8], name: &str) -> Result<image::ImageReader<std::io::Cursor<&'a [u8]>>, String> {
+    let mut reader =
+        image::ImageReader::new(std::io::Cursor::new(bytes)).with_guessed_format().map_err(|e| e.to_string())?;
+    if reader.format().is_none() {
+        let ext = std::path::Path::new(name).extension().and_then(|e| e.to_str()).unwrap_or("");
+        match image::ImageFormat::from_extension(ext) {
+            Some(f) => reader.set_format(f),
+            None => return Err("not an image format scenery3d reads (PNG, JPEG, BMP, TGA)".to_string()),
+        }
+    }
+    Ok(reader)
+}
+
 /// Reads the file and its header; plans the reduction for the GPU limit.
 fn probe(f: &Located, limits: TextureLimits) -> Result<Plan, String> {
     let bytes = f.read(ReadLimits::default()).map_err(|e| e.message())?;
-    let reader =
-        image::ImageReader::new(std::io::Cursor::new(&*bytes)).with_guessed_format().map_err(|e| e.to_string())?;
-    if reader.format().is_none() {
-        return Err("not an image format scenery3d reads (PNG, JPEG, BMP, TGA)".to_string());
-    }
+    let reader = reader_for(&bytes, &f.display())?;
     let (w, h) = reader.into_dimensions().map_err(|e| format!("cannot decode: {e}"))?;
     if w == 0 || h == 0 {
         return Err(format!("cannot decode: the image is {w}×{h} pixels"));
@@ -154,7 +167,7 @@ fn probe(f: &Located, limits: TextureLimits) -> Result<Plan, String> {
         factor *= 2;
     }
     let reason = (factor > 1).then_some(Downscale::GpuLimit);
-    Ok(Plan { bytes, size: [w, h], factor, reason })
+    Ok(Plan { bytes, name: f.display(), size: [w, h], factor, reason })
 }
 
 /// Halves the largest planned texture until all fit in `budget` bytes (or are 1 × 1).
@@ -233,8 +246,7 @@ fn decode_png_rows(plan: &Plan, limits: TextureLimits) -> Option<Decoded> {
 /// Decodes the whole image with the `image` crate under the limits, then downscales it.
 fn decode_whole(plan: &Plan, limits: TextureLimits, big_decode: &Mutex<()>) -> Decoded {
     let _one_at_a_time = (plan.factor > 1).then(|| big_decode.lock().unwrap_or_else(|p| p.into_inner()));
-    let mut reader =
-        image::ImageReader::new(std::io::Cursor::new(&*plan.bytes)).with_guessed_format().map_err(|e| e.to_string())?;
+    let mut reader = reader_for(&plan.bytes, &plan.name)?;
     let mut l = image::Limits::default();
     l.max_image_width = Some(limits.max_width);
     l.max_image_height = Some(limits.max_height);
@@ -343,17 +355,18 @@ mod tests {
     #[test]
     fn downscaled_past_the_gpu_limit_and_the_budget() {
         let d = tempfile::tempdir().expect("tempdir");
-        // A 100 × 60 PNG with a 2 × 2 checker of (0, 100) grey, a JPEG-free BMP, a grey PNG.
+        // A 100 × 60 PNG with a 2 × 2 checker of (0, 100) grey, a BMP, a grey TGA (a format with
+        // no magic number: known by its extension).
         let png = d.path().join("checker.png");
         image::RgbImage::from_fn(100, 60, |x, y| image::Rgb([if (x + y) % 2 == 0 { 0 } else { 100 }; 3]))
             .save(&png)
             .expect("save");
         let bmp = d.path().join("flat.bmp");
         image::RgbImage::from_pixel(64, 64, image::Rgb([10, 20, 30])).save(&bmp).expect("save");
-        let grey = d.path().join("grey.png");
+        let grey = d.path().join("grey.tga");
         image::GrayImage::from_pixel(40, 40, image::Luma([77])).save(&grey).expect("save");
         let files = [Located::Disk(png), Located::Disk(bmp), Located::Disk(grey)];
-        // GPU limit 32: the 100-wide PNG goes down 4× (25 × 15), the 64² BMP 2×, the 40² PNG 2×.
+        // GPU limit 32: the 100-wide PNG goes down 4× (25 × 15), the 64² BMP 2×, the 40² TGA 2×.
         let lim = TextureLimits { max_dimension: 32, ..Default::default() };
         let r: Vec<TextureImage> = decode_all(&files, lim).into_iter().map(|t| t.expect("decodes")).collect();
         assert_eq!([r[0].width, r[0].height, r[1].width, r[1].height, r[2].width], [25, 15, 32, 32, 20]);
