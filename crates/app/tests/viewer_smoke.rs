@@ -25,6 +25,10 @@ fn need(tool: &str) {
     assert!(found, "{tool} is missing: install it (Debian: apt-get install -y xvfb xdotool); this test does not skip");
 }
 
+/// One virtual display at a time: two tests choosing a display number at once would pick the
+/// same one, and the first to finish would close the other's display.
+static ONE_DISPLAY: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Starts Xvfb on the first free display from :91 and waits for its socket.
 fn xvfb() -> (Killed, String) {
     for n in 91..140 {
@@ -84,6 +88,7 @@ fn pngs(dir: &Path) -> Vec<PathBuf> {
 
 #[test]
 fn walk_screenshot_and_quit_under_xvfb() {
+    let _one = ONE_DISPLAY.lock().unwrap_or_else(|e| e.into_inner());
     need("Xvfb");
     need("xdotool");
     let (_x, display) = xvfb();
@@ -173,4 +178,28 @@ fn walk_screenshot_and_quit_under_xvfb() {
     if let Ok(keep) = std::env::var("SCENERY3D_SMOKE_KEEP") {
         let _ = std::fs::copy(&shot, keep);
     }
+}
+
+#[test]
+fn bench_walk_walks_and_reports_under_xvfb() {
+    let _one = ONE_DISPLAY.lock().unwrap_or_else(|e| e.into_inner());
+    need("Xvfb");
+    let (_x, display) = xvfb();
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_scenery3d"))
+        .args(["--size", "320x180", "--bench-walk", "1"])
+        .env("DISPLAY", &display)
+        .env_remove("WAYLAND_DISPLAY")
+        .env("XDG_CONFIG_HOME", dir.path().join("config"))
+        .current_dir(dir.path())
+        .output()
+        .expect("starting the viewer");
+    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "exit {}:\n{stdout}\n{stderr}", out.status);
+    // One walk of 3 s measured whole: frames while walking and the stop to full quality.
+    for want in ["1 walks of 3 s", "frames per second while walking", "from stopping to the full-quality frame"] {
+        assert!(stdout.contains(want), "no '{want}' in:\n{stdout}\n{stderr}");
+    }
+    assert!(stdout.contains("over 1 stops"), "the stop reached full quality:\n{stdout}");
+    assert!(!dir.path().join("config").join("scenery3d").join("viewer.json").exists(), "a measurement saves nothing");
 }

@@ -583,7 +583,9 @@ impl Viewer {
             b.drive(&mut self.keys, now);
         }
         let steps = self.keys.take(now);
-        let moving = steps.any() || self.keys.any_down() || std::mem::take(&mut self.dragged);
+        // Time faster than real time moves the shadows: drawn like a walk (reduced where slow).
+        let moving =
+            steps.any() || self.keys.any_down() || std::mem::take(&mut self.dragged) || self.clock.rate.abs() > 1.0;
         if let (true, Some(q)) = (moving, self.last_moving) {
             self.dynres.record_moving_frame(q, dt);
         }
