@@ -277,3 +277,44 @@ fn once_per_file_warnings_stay_once_across_chunks() {
     assert!(s[0].starts_with("t.obj:10:1: `l` elements"), "{}", s[0]);
     assert!(s[1].starts_with("t.obj:11:1: `vp` statements"), "{}", s[1]);
 }
+
+#[test]
+fn fast_number_path_rounds_like_std() {
+    // Decimals of 0 to 8 digits before the point and 0 to 9 after it (the fast path reads four
+    // digits at a time), checked against Rust's correctly rounded parser: each coordinate is
+    // the f64 of its text, then f32.
+    let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+    let mut text = String::new();
+    let mut want = Vec::new();
+    for k in 0..3000u32 {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        let (int_digits, frac_digits) = (k % 9, (k / 9) % 10);
+        let frac = format!("{:0w$}", (x >> 20) % 10u64.pow(frac_digits), w = frac_digits as usize);
+        let s = match (int_digits, frac_digits) {
+            (0, 0) => "0".to_string(),
+            (0, _) => format!("-.{frac}"),
+            (_, 0) => (x % 10u64.pow(int_digits)).to_string(),
+            _ => format!("{}.{frac}", x % 10u64.pow(int_digits)),
+        };
+        let v: f64 = s.parse().unwrap_or_else(|e| panic!("{s}: {e}"));
+        text.push_str(&format!("v {s} {k} {s}\n"));
+        want.push(v as f32);
+    }
+    let n = want.len();
+    for i in 0..n {
+        text.push_str(&format!("f {} {} {}\n", i + 1, (i + 1) % n + 1, (i + 2) % n + 1));
+    }
+    let (m, w) = load(&text);
+    assert!(w.is_empty(), "{:?}", w.to_strings());
+    // The y coordinate is the line's number: each vertex back to its text.
+    let mut seen = 0;
+    for v in &m.mesh.vertices {
+        let k = v.position[1] as usize;
+        assert_eq!(v.position[0].to_bits(), want[k].to_bits(), "line {k}: {} vs {}", v.position[0], want[k]);
+        assert_eq!(v.position[2].to_bits(), want[k].to_bits());
+        seen += 1;
+    }
+    assert_eq!(seen, n);
+}
