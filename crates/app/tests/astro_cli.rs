@@ -163,7 +163,13 @@ fn bad_input_names_the_value_and_the_form() {
 fn sky_without_a_time_takes_the_viewers_start() {
     let (code, out, err) = run(&["sky", "--scene", "goseck", "--json"]);
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("4900 BCE") && err.contains("winter-solstice sunrise"), "{err}");
+    // The solstice at the end of 4900 BCE fell on 26 January −4898 (4899 BCE) of the Julian calendar.
+    assert!(
+        err.contains("-4898-01-26")
+            && err.contains("Julian calendar, 4899 BCE")
+            && err.contains("winter-solstice sunrise"),
+        "{err}"
+    );
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
     let sun = v["bodies"].as_array().and_then(|b| b.iter().find(|b| b["name"] == "sun").cloned()).expect("sun");
     // 5 minutes after the upper limb's rise the Sun is just above the horizon, in the south-east.
