@@ -296,10 +296,16 @@ impl Resolver {
     /// resolved.
     fn inside(&self, p: &Path) -> bool {
         let SceneRoot::Dir(dir) = &self.root else { return true };
-        let root = self.canonical_root.get_or_init(|| std::fs::canonicalize(dir).ok());
+        let root = self.canonical_root.get_or_init(|| {
+            // An empty folder path (the parent of a bare file name) is the current folder.
+            std::fs::canonicalize(if dir.as_os_str().is_empty() { Path::new(".") } else { dir }).ok()
+        });
         match (root, std::fs::canonicalize(p)) {
             (Some(root), Ok(real)) => real.starts_with(root),
-            _ => false,
+            // A root that cannot be resolved: the names were checked as written (no absolute
+            // path, no `..` above the root) before the file was found.
+            (None, _) => true,
+            (Some(_), Err(_)) => false,
         }
     }
 
@@ -449,6 +455,9 @@ mod tests {
             std::os::unix::fs::symlink(top.path().join("secret.txt"), root.join("link.txt")).expect("symlink");
             assert!(matches!(r.locate("", "link.txt"), Lookup::Outside), "a link out of the folder");
         }
+        // The parent of a bare file name is the empty path: the current folder.
+        let cwd = Resolver::new(SceneRoot::Dir(PathBuf::new()));
+        assert!(matches!(cwd.locate("", "Cargo.toml"), Lookup::Found(_)), "a file in the current folder");
         let open = Resolver::new(SceneRoot::Dir(root)).allow_outside(true);
         assert!(matches!(open.locate("models", "../../secret.txt"), Lookup::Found(_)));
         assert!(matches!(open.locate("", &abs), Lookup::Found(_)));
