@@ -270,15 +270,18 @@ impl Heightmap {
             .indices
             .par_chunks_exact(3)
             .filter_map(|t| {
-                let p = ground_tri(&self.points, t)?;
-                let (lo, hi) = p.iter().fold(([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]), |(lo, hi), q| {
-                    ([lo[0].min(q[0]), lo[1].min(q[1])], [hi[0].max(q[0]), hi[1].max(q[1])])
-                });
-                let eps = 1e-4 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-3);
-                if x < lo[0] - eps || x > hi[0] + eps || y < lo[1] - eps || y > hi[1] + eps {
+                // The plan box first (six comparisons reject nearly every triangle; NaN fails
+                // them too), then the full test.
+                let pts = &self.points;
+                let (a, b, c) = (pts.get(t[0] as usize)?, pts.get(t[1] as usize)?, pts.get(t[2] as usize)?);
+                let (lo_x, hi_x) = (a[0].min(b[0]).min(c[0]), a[0].max(b[0]).max(c[0]));
+                let (lo_y, hi_y) = (a[1].min(b[1]).min(c[1]), a[1].max(b[1]).max(c[1]));
+                let eps = 1e-4 * (hi_x - lo_x).max(hi_y - lo_y).max(1e-3);
+                let inside = x >= lo_x - eps && x <= hi_x + eps && y >= lo_y - eps && y <= hi_y + eps;
+                if !inside {
                     return None;
                 }
-                height_in(&p, x, y)
+                height_in(&ground_tri(pts, t)?, x, y)
             })
             .reduce(|| f32::NEG_INFINITY, f32::max);
         if best == f32::NEG_INFINITY {
