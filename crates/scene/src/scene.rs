@@ -45,6 +45,12 @@ pub struct LoadOptions {
     pub allow_outside_paths: bool,
 }
 
+/// The vertex positions of a mesh (copied in parallel), for its heightmap.
+fn positions_of(mesh: &Mesh) -> Vec<[f32; 3]> {
+    use rayon::prelude::*;
+    mesh.vertices.par_iter().map(|v| v.position).collect()
+}
+
 fn resolver_for(root: SceneRoot, opts: &LoadOptions) -> Resolver {
     Resolver::new(root).allow_outside(opts.allow_outside_paths)
 }
@@ -331,15 +337,13 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     // Ground for walking.
     let (ground_tris, ground_bounds): (Option<Heightmap>, Aabb) = match &info.ground {
         GroundSpec::Flat => (None, Aabb::EMPTY),
-        GroundSpec::Scenery => {
-            (Some(Heightmap::new(mesh.vertices.iter().map(|v| v.position).collect(), &mesh.indices, 0.0)), mesh.bounds)
-        }
+        GroundSpec::Scenery => (Some(Heightmap::new(positions_of(&mesh), &mesh.indices, 0.0)), mesh.bounds),
         GroundSpec::File(f) => {
             let loc = ini_file(&resolver, &info, info.ground_line, "ground file", f)?;
             let bytes = loc.read(opts.read_limits)?;
             let gopts = ObjOptions { transform, generate_normals: true, chunk_bytes: 0 };
             let g = load_obj(&loc.display(), &bytes, &gopts, &mut warnings)?;
-            let hm = Heightmap::new(g.mesh.vertices.iter().map(|v| v.position).collect(), &g.mesh.indices, 0.0);
+            let hm = Heightmap::new(positions_of(&g.mesh), &g.mesh.indices, 0.0);
             (Some(hm), g.mesh.bounds)
         }
     };
