@@ -1,33 +1,22 @@
-//! A body's topocentric place, fast, for millions of instants: the geocentric apparent
-//! position (true equator and equinox of date, km) is fitted by a Chebyshev series over a
-//! short span of UT ([`astro::chebyshev::Segment`]), the equation of the origins is
-//! interpolated linearly, and each instant then costs the Earth rotation angle, one rotation
-//! and the observer's east/north/up basis.
+//! A body's topocentric place, fast, for millions of instants, with what the light analysis
+//! needs of it (refraction, the upper limb, the world-frame direction): the geocentric place
+//! comes from [`astro::track::Track`] (Chebyshev segments of the apparent position turned by
+//! the equation of the origins, < 0.001″ from the direct computation), so each instant costs
+//! the Earth rotation angle, one rotation and the observer's east/north/up basis.
 //!
 //! The chain is that of [`astro::sky::topocentric`]: TT = UT1 + ΔT(UT1), the apparent place of
 //! [`astro::ephem::apparent`] at TT, GAST = ERA(UT1) − EO(TT) (IERS 2003), the observer's
-//! WGS 84 position subtracted in the Earth-fixed frame (polar motion neglected). The fit is
-//! made in UT, so ΔT's slow change is inside it. Errors against the direct computation are
-//! below 0.1″ (the test of this module compares both at three epochs, −4899 to +4900).
+//! WGS 84 position subtracted in the Earth-fixed frame (polar motion neglected). Errors against
+//! the direct computation are below 0.1″ (the test of this module compares both at three
+//! epochs, −4899 to +4900).
 
-use astro::chebyshev::Segment;
 use astro::delta_t::DeltaTModel;
 use astro::ephem::{apparent, Body, Epoch};
+pub use astro::orientation::earth_rotation_angle;
 use astro::topocentric::{Atmosphere, Observer};
 
-/// Chebyshev nodes per segment (one segment spans at most [`MAX_SEGMENT_DAYS`]).
-const NODES: usize = 16;
-
-/// Longest span of one fit, days.
+/// Longest span of one fit (and one parallel chunk of a scan), days.
 pub(crate) const MAX_SEGMENT_DAYS: f64 = 1.0;
-
-/// The Earth rotation angle (radians, [0, 2π)) at UT1 Julian date `jd_ut` (IERS Conventions
-/// 2003, SOFA `iauEra00`): 2π (0.7790572732640 + 1.00273781191135448 Tu), Tu = JD − 2451545.0.
-pub fn earth_rotation_angle(jd_ut: f64) -> f64 {
-    let t = jd_ut - 2_451_545.0;
-    let f = jd_ut.rem_euclid(1.0);
-    (std::f64::consts::TAU * (f + 0.779_057_273_264_0 + 0.002_737_811_911_354_48 * t)).rem_euclid(std::f64::consts::TAU)
-}
 
 /// Where a body stands for the observer at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,7 +61,9 @@ impl Station {
     }
 
     /// The place of a body whose geocentric position (true of date, km) is `r`, at GAST
-    /// `gast` (radians), with limb = whether the disc's upper limb counts (Sun, Moon).
+    /// `gast` (radians), with limb = whether the disc's upper limb counts (Sun, Moon). The
+    /// same holds for the position turned by −EO (the CIO-based frame) with the Earth rotation
+    /// angle in place of GAST.
     pub(crate) fn place(&self, r: [f64; 3], gast: f64, radius_km: f64, limb: bool) -> Place {
         let (s, c) = gast.sin_cos();
         // True of date → Earth-fixed: Rz(GAST) (SOFA frame rotation), then less the observer.
@@ -108,12 +99,11 @@ pub(crate) fn geocentric(body: Body, jd_ut: f64, delta_t: DeltaTModel) -> ([f64;
 }
 
 /// A body's track over one span of UT (at most [`MAX_SEGMENT_DAYS`]).
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub(crate) struct Track {
-    seg: Segment<NODES>,
+    geocentric: astro::track::Track,
     a: f64,
     b: f64,
-    eo: (f64, f64),
     radius_km: f64,
     limb: bool,
     station: Station,
@@ -122,20 +112,23 @@ pub(crate) struct Track {
 impl Track {
     /// Fits `body` over [a, b] (UT Julian dates).
     pub(crate) fn new(body: Body, a: f64, b: f64, station: Station, delta_t: DeltaTModel) -> Track {
-        let seg = Segment::<NODES>::fit(a, b, |t| geocentric(body, t, delta_t).0);
-        let eo = (geocentric(body, a, delta_t).1, geocentric(body, b, delta_t).1);
-        Track { seg, a, b, eo, radius_km: body.radius_km(), limb: matches!(body, Body::Sun | Body::Moon), station }
+        Track {
+            geocentric: astro::track::Track::new(body, a, b, delta_t),
+            a,
+            b,
+            radius_km: body.radius_km(),
+            limb: matches!(body, Body::Sun | Body::Moon),
+            station,
+        }
     }
 
     /// The place at UT `t` (clamped into the fitted span).
     #[inline]
     pub(crate) fn at(&self, t: f64) -> Place {
         let t = t.clamp(self.a, self.b);
-        let (r, _) = self.seg.eval(t);
-        let f = if self.b > self.a { (t - self.a) / (self.b - self.a) } else { 0.0 };
-        let eo = self.eo.0 + (self.eo.1 - self.eo.0) * f;
-        let gast = earth_rotation_angle(t) - eo;
-        self.station.place(r, gast, self.radius_km, self.limb)
+        // Rz(ERA) · (Rz(−EO) · r) = Rz(GAST) · r: the track holds the place turned by −EO.
+        let w = self.geocentric.cirs_km(t);
+        self.station.place(w, earth_rotation_angle(t), self.radius_km, self.limb)
     }
 }
 

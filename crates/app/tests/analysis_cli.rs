@@ -97,6 +97,49 @@ fn goseck_horizon_frames_the_solstice_sunrise_in_the_gate() {
     assert!(alt(129.4) < 0.5 && alt(135.0) > 1.0, "gate {}°, palisade {}°", alt(129.4), alt(135.0));
 }
 
+/// Issue 18: `--each-day` ended with a row `- - 0 0` for a day the span only touches, read as
+/// "never lit"; such days now say which part was searched (table) and `whole_day: false` (JSON).
+#[test]
+fn each_day_marks_the_days_the_span_only_touches() {
+    // 11.86° E: local mean time is UT + 47 min, so 00:00 UT starts 47 minutes into the day.
+    let base = [
+        "illuminate",
+        "--target",
+        "60,-60,0.001",
+        "--from",
+        "2026-03-10T00:00Z",
+        "--to",
+        "2026-03-12T00:00Z",
+        "--each-day",
+    ];
+    let mut args: Vec<String> = base.iter().map(|s| s.to_string()).collect();
+    args.insert(1, pole_fence());
+    let a: Vec<&str> = args.iter().map(String::as_str).collect();
+    let (code, out, err) = run(&a);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<&str> = out.lines().filter(|l| l.starts_with("2026-03-1")).collect();
+    assert_eq!(rows.len(), 3, "{out}");
+    assert!(rows[0].contains("00:47–24:00 only"), "{}", rows[0]);
+    assert!(rows[1].contains("whole day"), "{}", rows[1]);
+    assert!(rows[2].contains("00:00–00:47 only"), "{}", rows[2]);
+    let mut a = a.clone();
+    a.push("--json");
+    let (code, out, err) = run(&a);
+    assert_eq!(code, 0, "{err}");
+    let whole: Vec<bool> = json(&out)["days"]
+        .as_array()
+        .map(|d| d.iter().filter_map(|x| x["whole_day"].as_bool()).collect())
+        .unwrap_or_default();
+    assert_eq!(whole, vec![false, true, false]);
+}
+
+#[test]
+fn a_missing_target_names_both_ways_to_give_one() {
+    let (code, _, err) = run(&["illuminate", "goseck", "--from", "2026-01-01T00:00Z", "--to", "2026-01-02T00:00Z"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("--target") && err.contains("--viewpoint"), "{err}");
+}
+
 #[test]
 fn bad_spans_and_targets_are_refused_clearly() {
     let cases: [(&[&str], &str); 4] = [

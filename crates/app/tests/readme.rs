@@ -98,13 +98,17 @@ fn every_readme_command_runs() {
                     .env("XDG_CONFIG_HOME", tmp.path())
                     .env("XDG_DATA_HOME", tmp.path())
                     .env("SCENERY3D_PATH", tmp.path().join("no-scenes"))
+                    // As on a machine without a session: Mesa must not complain (issue 18).
+                    .env_remove("XDG_RUNTIME_DIR")
                     .output()
                     .unwrap_or_else(|e| panic!("{line}: cannot run: {e}"));
-                assert!(
-                    out.status.success(),
-                    "README command failed: {line}\n(run as {args:?})\n{}",
-                    String::from_utf8_lossy(&out.stderr)
-                );
+                let err = String::from_utf8_lossy(&out.stderr);
+                assert!(out.status.success(), "README command failed: {line}\n(run as {args:?})\n{err}");
+                // Long jobs say how far they are when stderr is not a terminal (here a pipe).
+                if rest.first() == Some(&"render") {
+                    assert!(err.contains("render: drawing") || err.contains("render: 1/"), "{line}: {err}");
+                }
+                assert!(!err.contains("XDG_RUNTIME_DIR"), "{line}: {err}");
                 ran += 1;
             }
             _ => panic!("README command in a form this test does not know: {line}"),

@@ -177,7 +177,7 @@ const TRACK_MARGIN: f64 = 1.0;
 const STEP: f64 = 1.0 / 48.0;
 
 /// The track of `body` for a search over `from` … `to`, shared by the searches of one span.
-fn track_for(body: Body, from: f64, to: f64, opts: &EventOptions) -> std::rc::Rc<Track> {
+fn track_for(body: Body, from: f64, to: f64, opts: &EventOptions) -> std::sync::Arc<Track> {
     Track::cached(body, from - TRACK_MARGIN, to + TRACK_MARGIN, opts.delta_t)
 }
 

@@ -270,6 +270,17 @@ fn cio_precession_part(epj: f64) -> f64 {
     (2.0 * f3 - 3.0 * f2 + 1.0) * p0 + (f3 - 2.0 * f2 + f) * m0 + (-2.0 * f3 + 3.0 * f2) * p1 + (f3 - f2) * m1
 }
 
+/// The Earth rotation angle (radians, [0, 2π)) at UT1 `jd_ut`: IERS Conventions 2010 eq. 5.15,
+/// θ = 2π (0.779 057 273 264 0 + 0.002 737 811 911 354 48 Du + frac(Du)), Du = JD(UT1) − 2451545.0
+/// (SOFA `iauEra00`, written out so that inner loops inline it).
+#[inline]
+pub fn earth_rotation_angle(jd_ut: f64) -> f64 {
+    let du = jd_ut - 2_451_545.0;
+    let f = du.rem_euclid(1.0);
+    (std::f64::consts::TAU * (f + 0.779_057_273_264_0 + 0.002_737_811_911_354_48 * du))
+        .rem_euclid(std::f64::consts::TAU)
+}
+
 /// A J2000 ecliptic vector (VSOP87B, ELP/MPP02 frame) in the J2000 mean equatorial frame.
 pub fn ecliptic_j2000_to_equatorial(v: [f64; 3]) -> [f64; 3] {
     mtxv(&rx(EPS0), v)
@@ -379,6 +390,7 @@ mod tests {
             let (ut, tt, gast, s06a) = (r[0], r[1], r[2], r[5]);
             let year = julian_epoch_of(ut);
             let d = diff_arcsec(Orientation::at(tt).gast(ut), gast);
+            eprintln!("{year:.1}: GAST − gst06a = {d:+.4}″ (s06a {s06a:.3}″)");
             if (1000.0..=3001.0).contains(&year) {
                 assert!(d.abs() < 1.0, "{year:.1}: GAST − gst06a = {d:.3}″");
             }
@@ -432,6 +444,14 @@ mod tests {
             let s = cio_locator(year, &o.precession, &o.true_of_date) / ARCSEC;
             let iau = sofars::pnp::s06a(jd, 0.0) / ARCSEC;
             assert!((s - iau).abs() < 0.01, "{year}: {s} vs s06a {iau}");
+        }
+    }
+
+    #[test]
+    fn earth_rotation_angle_is_sofas() {
+        for jd in [-100_000.3, 2_451_545.0, 2_454_388.5, 3_500_000.77] {
+            let d = earth_rotation_angle(jd) - sofars::erst::era00(2_451_545.0, jd - 2_451_545.0);
+            assert!(d.abs() < 1e-9, "{jd}: {d}");
         }
     }
 

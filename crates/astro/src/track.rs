@@ -85,10 +85,10 @@ impl TrackPoint {
 }
 
 /// A kept coarse scan: the site, (t0, t1, step), and the points.
-type Scan = (Site, [f64; 3], std::rc::Rc<[TrackPoint]>);
+type Scan = (Site, [f64; 3], std::sync::Arc<[TrackPoint]>);
 
 /// A body's geocentric apparent place over a UT1 span (see the module documentation).
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Track {
     body: Body,
     /// UT1 of the first segment's start.
@@ -97,7 +97,7 @@ pub struct Track {
     width: f64,
     segments: Vec<Segment<NODES>>,
     /// The last coarse scan ([`Track::scan`]): its site, t0, t1, step, and the points.
-    scan: std::cell::RefCell<Option<Scan>>,
+    scan: std::sync::Mutex<Option<Scan>>,
 }
 
 impl Track {
@@ -142,19 +142,19 @@ impl Track {
     /// The fitted track of `body` over `from` … `to` (UT1), ΔT from `delta_t`, shared with the
     /// last few searches of this thread that asked for the same (rise and set, then twilights,
     /// of one span share the Sun's).
-    pub fn cached(body: Body, from: f64, to: f64, delta_t: DeltaTModel) -> std::rc::Rc<Track> {
+    pub fn cached(body: Body, from: f64, to: f64, delta_t: DeltaTModel) -> std::sync::Arc<Track> {
         use std::cell::RefCell;
-        use std::rc::Rc;
+        use std::sync::Arc;
         type Key = (Body, u64, u64, DeltaTModel);
         thread_local! {
-            static CACHE: RefCell<Vec<(Key, Rc<Track>)>> = const { RefCell::new(Vec::new()) };
+            static CACHE: RefCell<Vec<(Key, Arc<Track>)>> = const { RefCell::new(Vec::new()) };
         }
         let key: Key = (body, from.to_bits(), to.to_bits(), delta_t);
         CACHE.with(|c| {
             if let Some((_, t)) = c.borrow().iter().find(|(k, _)| *k == key) {
                 return t.clone();
             }
-            let t = Rc::new(Track::new(body, from, to, delta_t));
+            let t = Arc::new(Track::new(body, from, to, delta_t));
             let mut c = c.borrow_mut();
             if c.len() >= 4 {
                 c.remove(0);
@@ -167,16 +167,20 @@ impl Track {
     /// The body from `site` at the instants of [`crate::search::grid`]`(t0, t1, step)`, kept for
     /// the next call with the same arguments (the rise, set, transit and twilight searches of
     /// one span share it).
-    pub fn scan(&self, site: &Site, t0: f64, t1: f64, step: f64) -> std::rc::Rc<[TrackPoint]> {
+    pub fn scan(&self, site: &Site, t0: f64, t1: f64, step: f64) -> std::sync::Arc<[TrackPoint]> {
         let span = [t0, t1, step];
-        if let Some((s, k, points)) = self.scan.borrow().as_ref() {
-            if s == site && *k == span {
-                return points.clone();
+        if let Ok(kept) = self.scan.lock() {
+            if let Some((s, k, points)) = kept.as_ref() {
+                if s == site && *k == span {
+                    return points.clone();
+                }
             }
         }
-        let points: std::rc::Rc<[TrackPoint]> =
+        let points: std::sync::Arc<[TrackPoint]> =
             crate::search::grid(t0, t1, step).map(|t| self.topocentric_at(site, t)).collect();
-        *self.scan.borrow_mut() = Some((*site, span, points.clone()));
+        if let Ok(mut kept) = self.scan.lock() {
+            *kept = Some((*site, span, points.clone()));
+        }
         points
     }
 
@@ -188,7 +192,7 @@ impl Track {
     /// The body as seen from `site` at UT1 `jd_ut`, without refraction.
     pub fn topocentric_at(&self, site: &Site, jd_ut: f64) -> TrackPoint {
         let w = self.cirs_km(jd_ut);
-        let (se, ce) = earth_rotation_angle(jd_ut).sin_cos();
+        let (se, ce) = crate::orientation::earth_rotation_angle(jd_ut).sin_cos();
         // Rz(ERA) · w (SOFA's frame rotation).
         let g = [ce * w[0] + se * w[1], -se * w[0] + ce * w[1], w[2]];
         let o = site.itrs_km;
@@ -201,29 +205,10 @@ impl Track {
     }
 }
 
-/// The Earth rotation angle (radians, [0, 2π)) at UT1 `jd_ut`: IERS Conventions 2010 eq. 5.15,
-/// θ = 2π (0.779 057 273 264 0 + 0.002 737 811 911 354 48 Du + frac(Du)), Du = JD(UT1) − 2451545.0
-/// (SOFA `iauEra00`, written out so that the searches' inner loop inlines it).
-#[inline]
-fn earth_rotation_angle(jd_ut: f64) -> f64 {
-    let du = jd_ut - 2_451_545.0;
-    let f = du.rem_euclid(1.0);
-    (std::f64::consts::TAU * (f + 0.779_057_273_264_0 + 0.002_737_811_911_354_48 * du))
-        .rem_euclid(std::f64::consts::TAU)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::orientation::ARCSEC;
-
-    #[test]
-    fn earth_rotation_angle_is_sofas() {
-        for jd in [-100_000.3, 2_451_545.0, 2_454_388.5, 3_500_000.77] {
-            let d = earth_rotation_angle(jd) - sofars::erst::era00(2_451_545.0, jd - 2_451_545.0);
-            assert!(d.abs() < 1e-9, "{jd}: {d}");
-        }
-    }
 
     #[test]
     fn track_matches_the_direct_computation() {
