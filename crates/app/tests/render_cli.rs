@@ -39,7 +39,7 @@ fn render_writes_a_png_with_its_parameters() {
         .find(|t| t.keyword == "scenery3d:time")
         .and_then(|t| t.get_text().ok())
         .unwrap_or_default();
-    assert!(time.starts_with("2026-06-21T06:00:00Z"), "{time}");
+    assert!(time.starts_with("2026-06-21T06:00:00Z UTC, Gregorian calendar"), "{time}");
     // A series: three frames an hour apart.
     let (code, err) = run(&[
         "render",
@@ -59,6 +59,47 @@ fn render_writes_a_png_with_its_parameters() {
         assert!(d.path().join(format!("g_{k:04}.png")).is_file(), "frame {k}");
     }
     assert!(!d.path().join("g_0003.png").exists());
+}
+
+/// Issue 15: `info` and `render` disagreed on a scene's shadow split weight (0.5 against 0.60
+/// for Stellarium's Testscene): without `shadowSplitWeight` in the ini both take Stellarium's
+/// heuristic from max(bbox.max.x, bbox.max.y). A 120 m quad centred on the origin: max 60 m,
+/// λ 0.5 (its extent, 120 m, would give 0.6).
+#[test]
+fn info_and_render_agree_on_the_split_weight() {
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let scene = d.path().join("quad");
+    std::fs::create_dir(&scene).unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        scene.join("scenery3d.ini"),
+        "[model]\nname=Quad\nscenery=quad.obj\nground=NULL\n[location]\nlatitude=51\nlongitude=11\naltitude=0\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        scene.join("quad.obj"),
+        "v -60 -60 0\nv 60 -60 0\nv 60 60 0\nv -60 60 0\nv 0 0 0\nv 1 0 0\nv 0 0 3\nf 1 2 3 4\nf 5 6 7\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let s = scene.display().to_string();
+    let info =
+        Command::new(env!("CARGO_BIN_EXE_scenery3d")).args(["info", &s]).output().unwrap_or_else(|e| panic!("{e}"));
+    let text = String::from_utf8_lossy(&info.stdout);
+    assert!(info.status.success(), "{}", String::from_utf8_lossy(&info.stderr));
+    assert!(text.contains("split weight 0.5"), "{text}");
+    let out = d.path().join("q.png");
+    let (code, err) =
+        run(&["render", &s, "--at", "2026-06-21T10:00:00Z", "--size", "32x18", "--out", &out.display().to_string()]);
+    assert_eq!(code, 0, "{err}");
+    let f = std::fs::File::open(&out).unwrap_or_else(|e| panic!("{e}"));
+    let r = png::Decoder::new(std::io::BufReader::new(f)).read_info().unwrap_or_else(|e| panic!("{e}"));
+    let options = r
+        .info()
+        .utf8_text
+        .iter()
+        .find(|t| t.keyword == "scenery3d:options")
+        .and_then(|t| t.get_text().ok())
+        .unwrap_or_default();
+    assert!(options.contains("λ 0.50"), "{options}");
 }
 
 #[test]

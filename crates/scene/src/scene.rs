@@ -128,6 +128,18 @@ pub struct Scene {
     pub timings: Timings,
 }
 
+impl Scene {
+    /// The shadow split weight λ: the ini's `shadowSplitWeight`, or Stellarium's heuristic
+    /// from the larger of the maximum world x and y of the scene's bounding box
+    /// (`Scenery3d::loadScene`: `max(bbox.max.x, bbox.max.y)`), through
+    /// [`SceneInfo::split_weight_for_bounds`]. One rule for `info`, `render` and the viewer.
+    pub fn shadow_split_weight(&self) -> f64 {
+        let b = &self.mesh.bounds;
+        let max_xy = if b.is_empty() { 0.0 } else { b.max[0].max(b.max[1]) as f64 };
+        self.info.split_weight_for_bounds(max_xy)
+    }
+}
+
 fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1000.0
 }

@@ -224,7 +224,7 @@ pub fn to_text(s: &Scene) -> String {
         i.cam_near_z,
         i.cam_far_z,
         i.shadow_distance,
-        i.split_weight_for_bounds(b.max[0].max(b.max[1]) as f64)
+        s.shadow_split_weight()
     );
     let _ = writeln!(o, "Viewpoints  {}", s.viewpoints.len());
     for v in &s.viewpoints {

@@ -153,8 +153,6 @@ impl ShadowArgs {
         if let Some(w) = self.shadow_split_weight.filter(|w| !(0.0..=1.0).contains(w)) {
             bail!("--shadow-split-weight {w}: expected a number from 0 to 1");
         }
-        let b = &sc.mesh.bounds;
-        let max_xy = if b.is_empty() { 0.0 } else { (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]) as f64 };
         Ok(ShadowSettings {
             enabled: !self.no_shadows,
             splits: self.shadow_splits,
@@ -162,7 +160,7 @@ impl ShadowArgs {
             filter,
             focus: !self.no_shadow_focus,
             distance: self.shadow_distance.unwrap_or(sc.info.shadow_distance),
-            split_weight: self.shadow_split_weight.unwrap_or_else(|| sc.info.split_weight_for_bounds(max_xy)),
+            split_weight: self.shadow_split_weight.unwrap_or_else(|| sc.shadow_split_weight()),
             show_splits: self.shadow_debug.is_some(),
             ..ShadowSettings::default()
         })
