@@ -86,7 +86,6 @@ struct RemapUniform {
     forward: [f32; 4],
     params: [f32; 4],
     size: [f32; 4],
-    background: [f32; 4],
 }
 
 /// The six face cameras at `eye` (east, west, north, south, up, down) with the FOV `fov_deg`.
@@ -246,7 +245,6 @@ impl Remapper {
     fn bind_group(&self, gpu: &Gpu, cube: &CubeFaces, s: &FrameSettings, projection: Projection) -> wgpu::BindGroup {
         let (r, u, f) = s.camera.basis();
         let bases = cube.cams.map(|c| c.basis());
-        let bg = s.background.map(|c| c.max(0.0));
         let uniform = RemapUniform {
             face_right: bases.map(|b| v4(b.0)),
             face_up: bases.map(|b| v4(b.1)),
@@ -261,7 +259,6 @@ impl Remapper {
                 s.camera.altitude_deg.clamp(-89.0, 89.0).to_radians() as f32,
             ],
             size: [s.width as f32, s.height as f32, cube.tan_half as f32, 0.0],
-            background: [bg[0], bg[1], bg[2], 1.0],
         };
         let d = &gpu.device;
         let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {

@@ -168,3 +168,40 @@ fn projections_put_the_ring_where_their_formulas_do() {
         assert!(checked >= 5, "{}: only {checked} markers checked", p.name());
     }
 }
+
+/// Issue 15: outside the projection's image (the corners of the domemaster's square, and of a
+/// 360° fisheye, beyond the antipode) a planetarium wants black, not the sky's background
+/// colour (it was light blue). A fisheye of less than 360° fills its frame by design.
+#[test]
+fn outside_the_projections_circle_is_black() {
+    let sc = ring();
+    let gpu = gpu();
+    let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
+    let mut r = Renderer::new(&gpu, &gs, 1);
+    for (p, fov) in [(Projection::Fisheye, 360.0), (Projection::Domemaster, 0.0)] {
+        let settings = FrameSettings {
+            normal_maps: false,
+            shadows: ShadowSettings { enabled: false, ..Default::default() },
+            parallax_scale: 0.0,
+            sky: false,
+            tone_map: false,
+            background: [0.4, 0.6, 0.9],
+            ..base_settings(
+                Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: fov, near: 0.3, far: 100.0 },
+                (64, 64),
+                grey_light([0.0, 0.0, 1.0], 0.0, 1.0, 0.0),
+            )
+        };
+        let f = r.render_projected(&gpu, &gs, &sc, &settings, p, None).unwrap_or_else(|e| panic!("{e}"));
+        let px = |x: u32, y: u32| {
+            let i = ((y * f.image.width + x) * 4) as usize;
+            [f.image.rgba[i], f.image.rgba[i + 1], f.image.rgba[i + 2]]
+        };
+        for (x, y) in [(0, 0), (63, 0), (0, 63), (63, 63), (2, 5)] {
+            assert_eq!(px(x, y), [0, 0, 0], "{}: corner ({x}, {y})", p.name());
+        }
+        // Inside, the background is drawn where nothing is (the sky pass is off here).
+        let c = px(32, 20);
+        assert!(c[2] > 100, "{}: inside the circle {c:?}", p.name());
+    }
+}

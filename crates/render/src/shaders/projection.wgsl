@@ -18,7 +18,6 @@ struct Remap {
     params: vec4<f32>,
     // x, y: output size in pixels; z: tan(half the faces' FOV) (1 for 90°).
     size: vec4<f32>,
-    background: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> remap: Remap;
@@ -98,7 +97,9 @@ fn direction(p: vec2<f32>) -> vec3<f32> {
 fn fs_remap(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
     let d = direction(p.xy);
     if (dot(d, d) < 0.5) {
-        return vec4<f32>(remap.background.rgb, 1.0);
+        // Outside the projection's image (the corners of a fisheye or domemaster): black, as a
+        // planetarium's projector and dome masters want.
+        return vec4<f32>(0.0, 0.0, 0.0, 1.0);
     }
     // The face whose axis is nearest the direction.
     var best = 0;
