@@ -59,8 +59,9 @@ pub struct RenderArgs {
     /// Output PNG.
     #[arg(long, default_value = "render.png")]
     pub out: PathBuf,
-    /// MSAA samples, 1 or 4 (default: 4 on a GPU, 1 on a software rasteriser, where MSAA is
-    /// two orders of magnitude slower).
+    /// MSAA samples, 1 or 4 (default 4: thin posts and wires shimmer in moiré at one sample;
+    /// on a software rasteriser, lavapipe at 1280×720, 4 samples cost about 1.5× the time of
+    /// one, measured for the whole command).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4))]
     pub samples: Option<u32>,
     /// Use the first graphics adapter whose name contains this (see `WGPU_BACKEND` too).
@@ -294,7 +295,11 @@ pub fn run(a: RenderArgs) -> Result<()> {
     for t in &gs.downscaled {
         eprintln!("warning: {t}: larger than the device allows; scaled down");
     }
-    let samples = a.samples.unwrap_or(if gpu.summary.device_type == "Cpu" { 1 } else { 4 });
+    let asked = a.samples.unwrap_or(4);
+    let samples = gpu.msaa_samples(render::main_pass::COLOR, asked);
+    if samples < asked {
+        eprintln!("note: {} cannot render {asked} samples per pixel here; drawing with {samples}", gpu.summary);
+    }
     let mut renderer = Renderer::new(&gpu, &gs, samples);
     let series = times.len() > 1;
     let bar = series.then(|| crate::progress::Progress::new("render", times.len() as u64));

@@ -722,14 +722,9 @@ impl Viewer {
 }
 
 /// `asked` samples per pixel (1 or 4) if the adapter can render the colour `format` and the
-/// depth buffer with that many, else 1.
+/// depth buffer with that many, else 1 ([`Gpu::msaa_samples`]).
 fn msaa_samples(gpu: &Gpu, format: wgpu::TextureFormat, asked: u32) -> u32 {
-    let ok = |f: wgpu::TextureFormat| gpu.adapter.get_texture_format_features(f).flags.sample_count_supported(asked);
-    if asked > 1 && ok(format) && ok(render::main_pass::DEPTH) {
-        asked
-    } else {
-        1
-    }
+    gpu.msaa_samples(format, asked)
 }
 
 /// The user's viewpoints of scene `id`; problems go to the terminal.
