@@ -71,7 +71,8 @@ impl Gpu {
     /// `asked` samples per pixel (1 or 4) if the adapter can render the colour `format` and the
     /// main pass's depth buffer ([`crate::main_pass::DEPTH`]) with that many, else 1.
     pub fn msaa_samples(&self, format: wgpu::TextureFormat, asked: u32) -> u32 {
-        let ok = |f: wgpu::TextureFormat| self.adapter.get_texture_format_features(f).flags.sample_count_supported(asked);
+        let ok =
+            |f: wgpu::TextureFormat| self.adapter.get_texture_format_features(f).flags.sample_count_supported(asked);
         if asked > 1 && ok(format) && ok(crate::main_pass::DEPTH) {
             asked
         } else {
