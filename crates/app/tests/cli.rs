@@ -129,4 +129,20 @@ fn info_loading_options_reach_the_loader() {
     let out = bin().arg("info").arg(&scene).args(["--texture-budget", "lots"]).output().expect("runs");
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--texture-budget lots"));
+    // The same options on the other commands that load a model: the budget is read (a bad one
+    // is refused) and the outside-path warning goes away with --allow-outside-paths.
+    for cmd in [
+        vec!["illuminate", "--target", "0,0,1", "--from", "2026-06-21T00:00Z", "--to", "2026-06-21T06:00Z"],
+        vec!["horizon", "--at-position", "0,0,1", "--year", "2026"],
+    ] {
+        let run = |extra: &[&str]| bin().arg(cmd[0]).arg(&scene).args(&cmd[1..]).args(extra).output().expect("runs");
+        let bad = run(&["--texture-budget", "lots"]);
+        assert_eq!(bad.status.code(), Some(1), "{cmd:?}");
+        assert!(String::from_utf8_lossy(&bad.stderr).contains("--texture-budget lots"), "{cmd:?}");
+        let warned = run(&[]);
+        assert!(String::from_utf8_lossy(&warned.stderr).contains("is outside the scene folder"), "{cmd:?}");
+        let allowed = run(&["--allow-outside-paths"]);
+        let err = String::from_utf8_lossy(&allowed.stderr);
+        assert!(allowed.status.success() && !err.contains("is outside the scene folder"), "{cmd:?}: {err}");
+    }
 }

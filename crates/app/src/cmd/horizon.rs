@@ -9,7 +9,7 @@ use astro::events::EventOptions;
 use glam::DVec3;
 use render::offscreen::Image;
 use scene::discover::resolve_scene_arg;
-use scene::{load_scene, LoadOptions};
+use scene::load_scene;
 use std::path::PathBuf;
 
 /// Arguments of `horizon`.
@@ -41,10 +41,12 @@ pub struct HorizonArgs {
     pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub load: crate::cmd::load_args::LoadArgs,
 }
 
 pub fn run(a: HorizonArgs) -> Result<()> {
-    let sc = load_scene(resolve_scene_arg(Some(&a.scene))?, &LoadOptions::default())?;
+    let sc = load_scene(resolve_scene_arg(Some(&a.scene))?, &a.load.options()?)?;
     for w in sc.warnings.to_strings() {
         eprintln!("warning: {w}");
     }

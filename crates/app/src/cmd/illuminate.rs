@@ -9,7 +9,7 @@ use astro::ephem::Body;
 use astro::time::format_utc;
 use glam::DVec3;
 use scene::discover::resolve_scene_arg;
-use scene::{load_scene, LoadOptions};
+use scene::load_scene;
 use serde_json::json;
 
 /// Arguments of `illuminate`.
@@ -55,13 +55,15 @@ pub struct IlluminateArgs {
     pub csv: bool,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub load: crate::cmd::load_args::LoadArgs,
 }
 
 /// Longest span analysed at once, days (100 years).
 const MAX_SPAN_DAYS: f64 = 36_525.0;
 
 pub fn run(a: IlluminateArgs) -> Result<()> {
-    let sc = load_scene(resolve_scene_arg(Some(&a.scene))?, &LoadOptions::default())?;
+    let sc = load_scene(resolve_scene_arg(Some(&a.scene))?, &a.load.options()?)?;
     for w in sc.warnings.to_strings() {
         eprintln!("warning: {w}");
     }

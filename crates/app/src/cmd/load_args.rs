@@ -4,7 +4,7 @@
 use anyhow::{bail, Result};
 use scene::LoadOptions;
 
-/// Scene-loading options shared by `info`, `render` and `view`.
+/// Scene-loading options shared by `info`, `render`, `view`, `illuminate` and `horizon`.
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct LoadArgs {
     /// Memory all textures of the scene may take together, decoded (RGBA): a size such as

@@ -78,7 +78,8 @@ pub fn run(a: ViewArgs) -> Result<()> {
     let started = Instant::now();
     let model = a.model.clone();
     let (w, h) = crate::cmd::render::parse_size(&a.size)?;
-    let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &a.load.options()?)?;
+    let load = a.load.options()?;
+    let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &load)?;
     for warn in sc.warnings.to_strings() {
         eprintln!("warning: {warn}");
     }
@@ -101,7 +102,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
         event_loop.owned_display_handle(),
     )));
     let title = format!("scenery3d: {}", sc.info.name);
-    let init = Init { scene: sc, obs, jd_ut, model, adapter: a.adapter.clone(), started };
+    let init = Init { scene: sc, load, obs, jd_ut, model, adapter: a.adapter.clone(), started };
     let mut app = App {
         pending: Some((init, instance)),
         viewer: None,

@@ -54,11 +54,12 @@ pub struct Loaded {
     pub geometry: Geometry,
 }
 
-/// Loads `path` (a scene folder, `builtin:ID` or any SCENE argument) and everything the viewer
-/// needs from it; the errors as lines (the loader names file, line and column).
-pub fn load(path: &str, jd_ut: f64) -> Result<Loaded, Vec<String>> {
+/// Loads `path` (a scene folder, `builtin:ID` or any SCENE argument) with the command line's
+/// loading options and everything the viewer needs from it; the errors as lines (the loader
+/// names file, line and column).
+pub fn load(path: &str, jd_ut: f64, options: &LoadOptions) -> Result<Loaded, Vec<String>> {
     let src = resolve_scene_arg(Some(path)).map_err(|e| vec![e.to_string()])?;
-    let scene = load_scene(src, &LoadOptions::default()).map_err(|e| vec![e.to_string()])?;
+    let scene = load_scene(src, options).map_err(|e| vec![e.to_string()])?;
     let obs = scene_observer(&scene).map_err(|e| vec![format!("{}: {e:#}", scene.path)])?;
     let geometry = Geometry::from_scene(&scene, jd_ut);
     Ok(Loaded { scene, obs, geometry })
@@ -75,6 +76,9 @@ pub struct SceneLoader {
     listing: Option<Background<Vec<SceneCard>>>,
     /// The load under way: the card's name and the job.
     pub loading: Option<(String, LoadJob)>,
+    /// The loading options of the command line (`--texture-budget`, `--allow-outside-paths`),
+    /// for every scene loaded from the panel.
+    pub options: LoadOptions,
     /// The scene that failed and why, line by line.
     pub failed: Option<(String, Vec<String>)>,
 }
@@ -87,6 +91,11 @@ impl SceneLoader {
         }
     }
 
+    /// A loader whose scenes are loaded with `options` (the command line's).
+    pub fn with_options(options: LoadOptions) -> SceneLoader {
+        SceneLoader { options, ..SceneLoader::default() }
+    }
+
     /// Whether the list is being made.
     pub fn listing(&self) -> bool {
         self.listing.is_some()
@@ -96,7 +105,8 @@ impl SceneLoader {
     /// is dropped (its thread finishes unheard).
     pub fn start(&mut self, name: &str, path: &str, jd_ut: f64, wake: Option<Arc<Window>>) {
         let p = path.to_string();
-        match Background::spawn("scene load", wake, move || load(&p, jd_ut)) {
+        let options = self.options.clone();
+        match Background::spawn("scene load", wake, move || load(&p, jd_ut, &options)) {
             Ok(job) => {
                 self.loading = Some((name.to_string(), job));
                 self.failed = None;

@@ -132,6 +132,8 @@ pub struct Viewer {
 pub struct Init {
     /// The loaded scene.
     pub scene: Scene,
+    /// The loading options it was loaded with (kept for the scenes loaded from F8).
+    pub load: scene::LoadOptions,
     /// Its observer.
     pub obs: Observer,
     /// The first instant, JD UT.
@@ -195,7 +197,7 @@ impl Viewer {
             geometry: None,
             geometry_job,
             lit: LitState::default(),
-            scenes: SceneLoader::default(),
+            scenes: SceneLoader::with_options(init.load.clone()),
             user_views,
             window,
             instance,
