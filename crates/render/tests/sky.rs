@@ -305,3 +305,41 @@ fn the_pleiades_where_the_catalogue_puts_them() {
         6.0,
     );
 }
+
+/// Issue 15: the dark sky showed 8-bit bands. The tone-mapped colour is dithered (±half an sRGB
+/// step) before the 8-bit target quantises it, so the mean of a row of nominally one colour
+/// carries the fraction of a level: without the dither every row of a narrow strip of smooth
+/// night sky has a whole-number mean (all its pixels round alike).
+#[test]
+fn the_dark_sky_is_dithered_not_banded() {
+    // 2024-01-10 22:00 UT at Goseck: the Sun 50° down, the Moon (new on the 11th) below the
+    // horizon: the night sky's own glow.
+    let sky = goseck_sky(2460320.416666667);
+    let cam = camera(180.0, 45.0, 30.0);
+    let (img, _) = render_sky(&sky, cam);
+    let (x0, x1) = (SIZE / 2 - 16, SIZE / 2 + 16);
+    let mut fractional = 0;
+    let mut rows = 0;
+    let mut levels = std::collections::BTreeSet::new();
+    for y in 8..SIZE - 8 {
+        let mut v: Vec<f64> = (x0..x1).map(|x| img.rgba[((y * SIZE + x) * 4 + 2) as usize] as f64).collect();
+        v.sort_by(|a, b| a.total_cmp(b));
+        // Leave out stars: keep the pixels within 2 levels of the row's median.
+        let med = v[v.len() / 2];
+        let sky_px: Vec<f64> = v.into_iter().filter(|p| (p - med).abs() <= 2.0).collect();
+        if sky_px.len() < 24 {
+            continue;
+        }
+        let mean = sky_px.iter().sum::<f64>() / sky_px.len() as f64;
+        levels.insert(med as u32);
+        let f = mean.fract();
+        if (0.1..=0.9).contains(&f) {
+            fractional += 1;
+        }
+        rows += 1;
+    }
+    eprintln!("{fractional} of {rows} rows with a fractional mean; median levels {levels:?}");
+    assert!(levels.iter().all(|&l| l < 60), "a dark sky: {levels:?}");
+    assert!(rows >= 200, "{rows} rows of sky");
+    assert!(fractional * 2 >= rows, "{fractional} of {rows} rows carry a fraction of a level");
+}

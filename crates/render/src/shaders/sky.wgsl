@@ -87,7 +87,7 @@ fn fs_sky(i: BgOut) -> @location(0) vec4<f32> {
             c += l;
         }
     }
-    return vec4<f32>(tone_map(c), 1.0);
+    return vec4<f32>(dither(tone_map(c), i.clip.xy), 1.0);
 }
 
 // Stars and planets: a quad of POINT_RADIUS pixels around each, a Gaussian of σ = SIGMA pixels

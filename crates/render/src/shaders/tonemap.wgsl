@@ -5,3 +5,26 @@ fn tone_map(c: vec3<f32>) -> vec3<f32> {
     let x = max(c, vec3<f32>(0.0));
     return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), vec3<f32>(0.0), vec3<f32>(1.0));
 }
+
+// sRGB transfer functions (IEC 61966-2-1), linear ↔ encoded, per channel.
+fn srgb_encode(c: vec3<f32>) -> vec3<f32> {
+    let lo = c * 12.92;
+    let hi = 1.055 * pow(max(c, vec3<f32>(0.0031308)), vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(hi, lo, c <= vec3<f32>(0.0031308));
+}
+
+fn srgb_decode(s: vec3<f32>) -> vec3<f32> {
+    let lo = s / 12.92;
+    let hi = pow((max(s, vec3<f32>(0.04045)) + 0.055) / 1.055, vec3<f32>(2.4));
+    return select(hi, lo, s <= vec3<f32>(0.04045));
+}
+
+// The quantisation dither of the 8-bit sRGB target: ±half an sRGB step of interleaved gradient
+// noise (Jimenez 2014, "Next Generation Post Processing in Call of Duty: Advanced Warfare") at
+// framebuffer pixel `pixel`, added in the encoded space and converted back to linear for the
+// target's own encoding, so that a smooth dark sky shows its true mean level instead of bands.
+fn dither(c: vec3<f32>, pixel: vec2<f32>) -> vec3<f32> {
+    let n = fract(52.9829189 * fract(dot(floor(pixel), vec2<f32>(0.06711056, 0.00583715)))) - 0.5;
+    let s = clamp(srgb_encode(c) + vec3<f32>(n / 255.0), vec3<f32>(0.0), vec3<f32>(1.0));
+    return srgb_decode(s);
+}
