@@ -16,6 +16,10 @@ pub mod readback;
 pub mod shadow;
 pub mod sky;
 
+/// The tone map and the dither of the lit passes (WGSL functions `tone_map(c)` and
+/// `dither(c, pixel)`), for passes of one's own (and the tests) that must map light the same way.
+pub const TONEMAP_WGSL: &str = include_str!("shaders/tonemap.wgsl");
+
 /// Errors of the renderer.
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {

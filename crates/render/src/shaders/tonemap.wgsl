@@ -1,9 +1,28 @@
-// The tone map of physically lit frames: display values (luminance × exposure) to [0, 1], the
-// ACES filmic curve as fitted by Narkowicz (2015, "ACES Filmic Tone Mapping Curve"):
-// f(x) = x(2.51x + 0.03) / (x(2.43x + 0.59) + 0.14), per channel.
+// The tone map of physically lit frames: display values (luminance × exposure) to [0, 1] with
+// the ACES filmic curve as fitted by Narkowicz (2015, "ACES Filmic Tone Mapping Curve"),
+// f(x) = x(2.51x + 0.03) / (x(2.43x + 0.59) + 0.14).
+//
+// Applied to each channel alone the curve compresses the larger channels more and turns hues
+// toward the primaries' mixtures: orange (1, 0.5, 0) came out yellow (232, 206, 4 in sRGB), a
+// low Sun's orange sky white. So the curve maps the largest channel and the others keep their
+// ratios to it (the hue and saturation of the light); only in the highlights, where that curve
+// value passes 0.8, does the colour move toward the per-channel result and so toward white, as
+// film and the eye see a bright light (the Sun's disc, a blown-out sky near it).
+fn aces_curve(x: vec3<f32>) -> vec3<f32> {
+    return (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14);
+}
+
 fn tone_map(c: vec3<f32>) -> vec3<f32> {
     let x = max(c, vec3<f32>(0.0));
-    return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), vec3<f32>(0.0), vec3<f32>(1.0));
+    let m = max(x.r, max(x.g, x.b));
+    if (m <= 0.0) {
+        return vec3<f32>(0.0);
+    }
+    let fm = aces_curve(vec3<f32>(m)).r;
+    let hue_kept = x * (fm / m);
+    let per_channel = aces_curve(x);
+    let t = smoothstep(0.8, 1.0, fm);
+    return clamp(mix(hue_kept, per_channel, t * t), vec3<f32>(0.0), vec3<f32>(1.0));
 }
 
 // sRGB transfer functions (IEC 61966-2-1), linear ↔ encoded, per channel.
