@@ -90,15 +90,7 @@ fn info_and_render_agree_on_the_split_weight() {
     let (code, err) =
         run(&["render", &s, "--at", "2026-06-21T10:00:00Z", "--size", "32x18", "--out", &out.display().to_string()]);
     assert_eq!(code, 0, "{err}");
-    let f = std::fs::File::open(&out).unwrap_or_else(|e| panic!("{e}"));
-    let r = png::Decoder::new(std::io::BufReader::new(f)).read_info().unwrap_or_else(|e| panic!("{e}"));
-    let options = r
-        .info()
-        .utf8_text
-        .iter()
-        .find(|t| t.keyword == "scenery3d:options")
-        .and_then(|t| t.get_text().ok())
-        .unwrap_or_default();
+    let (_, options) = mean_level(&out);
     assert!(options.contains("λ 0.50"), "{options}");
 }
 

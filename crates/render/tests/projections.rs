@@ -115,6 +115,22 @@ fn expected(p: Projection, d: DVec3, w: f64, h: f64, fov: f64) -> Option<(f64, f
     (xy.0 > 4.0 && xy.0 < w - 4.0 && xy.1 > 4.0 && xy.1 < h - 4.0).then_some(xy)
 }
 
+/// Flat, unshadowed, untone-mapped settings from the origin looking north with `fov`, at `size`.
+fn flat_settings(fov: f64, size: (u32, u32)) -> FrameSettings {
+    FrameSettings {
+        normal_maps: false,
+        shadows: ShadowSettings { enabled: false, ..Default::default() },
+        parallax_scale: 0.0,
+        sky: false,
+        tone_map: false,
+        ..base_settings(
+            Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: fov, near: 0.3, far: 100.0 },
+            size,
+            grey_light([0.0, 0.0, 1.0], 0.0, 1.0, 0.0),
+        )
+    }
+}
+
 #[test]
 fn projections_put_the_ring_where_their_formulas_do() {
     let sc = ring();
@@ -128,18 +144,7 @@ fn projections_put_the_ring_where_their_formulas_do() {
         (Projection::Cylindrical, 384, 192, 200.0),
         (Projection::Domemaster, 384, 384, 0.0),
     ] {
-        let settings = FrameSettings {
-            normal_maps: false,
-            shadows: ShadowSettings { enabled: false, ..Default::default() },
-            parallax_scale: 0.0,
-            sky: false,
-            tone_map: false,
-            ..base_settings(
-                Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: fov, near: 0.3, far: 100.0 },
-                (w, h),
-                grey_light([0.0, 0.0, 1.0], 0.0, 1.0, 0.0),
-            )
-        };
+        let settings = flat_settings(fov, (w, h));
         let f = r.render_projected(&gpu, &gs, &sc, &settings, p, None).unwrap_or_else(|e| panic!("{e}"));
         let got = centroids(&f.image);
         if std::env::var_os("SCENERY3D_PROJ_DEBUG").is_some() {
@@ -179,19 +184,7 @@ fn outside_the_projections_circle_is_black() {
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     let mut r = Renderer::new(&gpu, &gs, 1);
     for (p, fov) in [(Projection::Fisheye, 360.0), (Projection::Domemaster, 0.0)] {
-        let settings = FrameSettings {
-            normal_maps: false,
-            shadows: ShadowSettings { enabled: false, ..Default::default() },
-            parallax_scale: 0.0,
-            sky: false,
-            tone_map: false,
-            background: [0.4, 0.6, 0.9],
-            ..base_settings(
-                Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: fov, near: 0.3, far: 100.0 },
-                (64, 64),
-                grey_light([0.0, 0.0, 1.0], 0.0, 1.0, 0.0),
-            )
-        };
+        let settings = FrameSettings { background: [0.4, 0.6, 0.9], ..flat_settings(fov, (64, 64)) };
         let f = r.render_projected(&gpu, &gs, &sc, &settings, p, None).unwrap_or_else(|e| panic!("{e}"));
         let px = |x: u32, y: u32| {
             let i = ((y * f.image.width + x) * 4) as usize;
