@@ -14,6 +14,7 @@ use astro::delta_t::DeltaTModel;
 use astro::ephem::{apparent, Body, Epoch};
 pub use astro::orientation::earth_rotation_angle;
 use astro::topocentric::{Atmosphere, Observer};
+use astro::track::Site;
 
 /// Longest span of one fit (and one parallel chunk of a scan), days.
 pub(crate) const MAX_SEGMENT_DAYS: f64 = 1.0;
@@ -36,28 +37,17 @@ pub struct Place {
     pub direction: [f64; 3],
 }
 
-/// The observer's fixed quantities.
+/// The observer's fixed quantities: the site (Earth-fixed position and local frame,
+/// [`astro::track::Site`]) and the air.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Station {
-    itrs: [f64; 3],
-    /// East, north and up unit vectors in the Earth-fixed frame.
-    e: [f64; 3],
-    n: [f64; 3],
-    u: [f64; 3],
+    site: Site,
     atmosphere: Atmosphere,
 }
 
 impl Station {
     pub(crate) fn new(obs: &Observer, atmosphere: Atmosphere) -> Station {
-        let (sp, cp) = obs.lat.sin_cos();
-        let (sl, cl) = obs.lon.sin_cos();
-        Station {
-            itrs: obs.itrs_km(),
-            e: [-sl, cl, 0.0],
-            n: [-sp * cl, -sp * sl, cp],
-            u: [cp * cl, cp * sl, sp],
-            atmosphere,
-        }
+        Station { site: Site::new(obs), atmosphere }
     }
 
     /// The place of a body whose geocentric position (true of date, km) is `r`, at GAST
@@ -66,14 +56,9 @@ impl Station {
     /// angle in place of GAST.
     pub(crate) fn place(&self, r: [f64; 3], gast: f64, radius_km: f64, limb: bool) -> Place {
         let (s, c) = gast.sin_cos();
-        // True of date → Earth-fixed: Rz(GAST) (SOFA frame rotation), then less the observer.
-        let v = [c * r[0] + s * r[1] - self.itrs[0], -s * r[0] + c * r[1] - self.itrs[1], r[2] - self.itrs[2]];
-        let dot = |a: &[f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
-        let (e, n, u) = (dot(&self.e), dot(&self.n), dot(&self.u));
-        let horiz = (e * e + n * n).sqrt();
-        let dist = (horiz * horiz + u * u).sqrt();
-        let alt0 = u.atan2(horiz);
-        let azimuth = e.atan2(n).rem_euclid(std::f64::consts::TAU);
+        // True of date → Earth-fixed: Rz(GAST) (SOFA frame rotation), then seen from the site.
+        let p = self.site.local([c * r[0] + s * r[1], -s * r[0] + c * r[1], r[2]]);
+        let (alt0, azimuth, dist) = (p.altitude(), p.azimuth(), p.distance_km);
         let semidiameter = if limb && dist > radius_km { (radius_km / dist).asin() } else { 0.0 };
         let altitude = alt0 + self.atmosphere.refraction_from_true(alt0);
         let h_limb = alt0 + semidiameter;

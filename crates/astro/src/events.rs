@@ -17,7 +17,7 @@
 //!
 //! Search: coarse steps (30 minutes for rise, set, transit and twilights; 5 days for seasons;
 //! 1 day for the Moon's declination) that cannot miss an event separated from the next by more
-//! than the step, then bisection to 0.1 s (golden section for extremes). Times are computed in
+//! than the step, then Brent's method to 0.1 s (golden section for extremes). Times are computed in
 //! UT with ΔT from the chosen model. Rise, set, transit, twilights and standstills read the
 //! body's place from a [`Track`] fitted once over the span (Chebyshev segments of the
 //! geocentric apparent place, < 0.001″ from the direct computation), so each of the ~100 000
@@ -156,9 +156,9 @@ impl Ctx<'_> {
         }
     }
 
-    /// An event at `jd_ut` with the place from `track`.
-    fn event_on(&self, track: &Track, kind: EventKind, jd_ut: f64) -> Event {
-        let p = track.topocentric(self.obs, jd_ut);
+    /// An event at `jd_ut` with the place from `track` seen from `site` (this observer's).
+    fn event_on(&self, track: &Track, site: &Site, kind: EventKind, jd_ut: f64) -> Event {
+        let p = track.topocentric_at(site, jd_ut);
         Event {
             jd_ut,
             body: track.body(),
@@ -203,7 +203,7 @@ pub fn rise_set(body: Body, obs: &Observer, from: f64, to: f64, opts: &EventOpti
     let samples: Vec<f64> = track.scan(&site, from, to, STEP).iter().map(|&p| limb_alt(p)).collect();
     crossings_sampled(&samples, |t| limb_alt(track.topocentric_at(&site, t)), from, to, STEP, TOL)
         .into_iter()
-        .map(|x| c.event_on(&track, if x.rising { EventKind::Rise } else { EventKind::Set }, x.t))
+        .map(|x| c.event_on(&track, &site, if x.rising { EventKind::Rise } else { EventKind::Set }, x.t))
         .collect()
 }
 
@@ -217,7 +217,7 @@ pub fn transits(body: Body, obs: &Observer, from: f64, to: f64, opts: &EventOpti
     crossings_sampled(&samples, east, from, to, STEP, TOL)
         .into_iter()
         .filter(|x| !x.rising)
-        .map(|x| c.event_on(&track, EventKind::Transit, x.t))
+        .map(|x| c.event_on(&track, &site, EventKind::Transit, x.t))
         .collect()
 }
 

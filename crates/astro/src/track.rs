@@ -8,8 +8,8 @@
 //! intermediate reference system). The Earth-fixed direction then needs only the Earth rotation
 //! angle, Rz(ERA) · w = Rz(GAST) · r (GAST = ERA − EO), exactly as [`crate::sky::topocentric`]
 //! computes it. Segments are fitted at UT1 nodes (TT = UT1 + ΔT of the model) with
-//! [`Segment`] (degree 9 over 4 days for the Moon, 16 days for the other bodies): the
-//! interpolation error is below 10⁻⁴″ (the test measures it), far below the 0.1 s tolerance of
+//! [`Segment`] (12 nodes over 8 days for the Moon, 16 days for the other bodies): the
+//! interpolation error is below 0.001″ (the test measures it), far below the 0.1 s tolerance of
 //! the event searches (the Moon's altitude changes by about 15″ per second of time).
 
 use crate::chebyshev::Segment;
@@ -49,6 +49,20 @@ impl Site {
         let (sin_lon, cos_lon) = observer.lon.sin_cos();
         Site { itrs_km: observer.itrs_km(), sin_lat, cos_lat, sin_lon, cos_lon }
     }
+
+    /// The body at the Earth-fixed geocentric position `g` (km; x toward Greenwich on the
+    /// equator, z to the pole) as seen from here: the vector from the observer in the local
+    /// east, north, up frame (polar motion neglected, as in [`Observer::az_alt`]).
+    #[inline]
+    pub fn local(&self, g: [f64; 3]) -> TrackPoint {
+        let o = self.itrs_km;
+        let v = [g[0] - o[0], g[1] - o[1], g[2] - o[2]];
+        let (sp, cp, sl, cl) = (self.sin_lat, self.cos_lat, self.sin_lon, self.cos_lon);
+        let e = -sl * v[0] + cl * v[1];
+        let n = -sp * cl * v[0] - sp * sl * v[1] + cp * v[2];
+        let u = cp * cl * v[0] + cp * sl * v[1] + sp * v[2];
+        TrackPoint { east_km: e, north_km: n, up_km: u, distance_km: (e * e + n * n + u * u).sqrt() }
+    }
 }
 
 /// A topocentric position from a [`Track`]: the vector from the observer to the body in the
@@ -66,10 +80,11 @@ pub struct TrackPoint {
 }
 
 impl TrackPoint {
-    /// Airless topocentric altitude, radians.
+    /// Airless topocentric altitude, radians (atan2 of the up and horizontal components: exact
+    /// to the last bits at the zenith too, where an arcsine is not).
     #[inline]
     pub fn altitude(&self) -> f64 {
-        (self.up_km / self.distance_km).clamp(-1.0, 1.0).asin()
+        self.up_km.atan2(self.east_km.hypot(self.north_km))
     }
 
     /// Azimuth, radians from north through east, [0, 2π).
@@ -193,15 +208,8 @@ impl Track {
     pub fn topocentric_at(&self, site: &Site, jd_ut: f64) -> TrackPoint {
         let w = self.cirs_km(jd_ut);
         let (se, ce) = crate::orientation::earth_rotation_angle(jd_ut).sin_cos();
-        // Rz(ERA) · w (SOFA's frame rotation).
-        let g = [ce * w[0] + se * w[1], -se * w[0] + ce * w[1], w[2]];
-        let o = site.itrs_km;
-        let v = [g[0] - o[0], g[1] - o[1], g[2] - o[2]];
-        let (sp, cp, sl, cl) = (site.sin_lat, site.cos_lat, site.sin_lon, site.cos_lon);
-        let e = -sl * v[0] + cl * v[1];
-        let n = -sp * cl * v[0] - sp * sl * v[1] + cp * v[2];
-        let u = cp * cl * v[0] + cp * sl * v[1] + sp * v[2];
-        TrackPoint { east_km: e, north_km: n, up_km: u, distance_km: (e * e + n * n + u * u).sqrt() }
+        // Rz(ERA) · w (SOFA's frame rotation): Earth-fixed.
+        site.local([ce * w[0] + se * w[1], -se * w[0] + ce * w[1], w[2]])
     }
 }
 
