@@ -2,8 +2,6 @@
 
 use astro::events::{rise_set_transit, seasons, EventKind, EventOptions};
 use astro::topocentric::Observer;
-use scene::source::SceneRoot;
-use scene::SceneSource;
 
 /// The present moment, UT1 Julian date: the system clock (UTC) through the leap seconds and
 /// UT1 − UTC ([`astro::utc::civil_to_ut1`]).
@@ -39,18 +37,6 @@ pub fn start_moment(scene_id: &str, obs: &Observer, opts: &EventOptions) -> f64 
         .copied()
         .min_by(|a, b| (a - sol.jd_ut).abs().total_cmp(&(b - sol.jd_ut).abs()))
         .map_or(now, |r| r + 5.0 / 1440.0)
-}
-
-/// The id a scene source will have once loaded ([`scene::Scene::id`]): the folder's name, the
-/// embedded scene's id, or the model file's stem.
-pub fn source_id(src: &SceneSource) -> String {
-    match src {
-        SceneSource::Folder(SceneRoot::Dir(p)) => {
-            p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
-        }
-        SceneSource::Folder(SceneRoot::Embedded(e)) => e.id.to_string(),
-        SceneSource::ModelFile(_, file) => file.split('.').next().unwrap_or_default().to_string(),
-    }
 }
 
 /// Says on standard error which moment a command took when none was given.

@@ -28,6 +28,20 @@ pub enum SceneSource {
     ModelFile(SceneRoot, String),
 }
 
+impl SceneSource {
+    /// The id the scene has once loaded ([`Scene::id`]): the folder's name, the embedded
+    /// scene's id, or the model file's stem (without `.obj` / `.obj.gz`).
+    pub fn id(&self) -> String {
+        match self {
+            SceneSource::Folder(SceneRoot::Dir(p)) => {
+                p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
+            }
+            SceneSource::Folder(SceneRoot::Embedded(e)) => e.id.to_string(),
+            SceneSource::ModelFile(_, file) => crate::scene_info::model_file_stem(file),
+        }
+    }
+}
+
 /// Options for [`load_scene`].
 #[derive(Debug, Clone, Default)]
 pub struct LoadOptions {
@@ -195,21 +209,14 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     let t0 = Instant::now();
     let mut warnings = Warnings::default();
     let bare_model = matches!(source, SceneSource::ModelFile(..));
-    let (resolver, info, id) = match source {
+    let id = source.id();
+    let (resolver, info) = match source {
         SceneSource::Folder(root) => {
             let resolver = resolver_for(root, opts);
             let info = read_ini(&resolver, opts, &mut warnings)?;
-            let id = match resolver.root() {
-                SceneRoot::Dir(p) => p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
-                SceneRoot::Embedded(e) => e.id.to_string(),
-            };
-            (resolver, info, id)
+            (resolver, info)
         }
-        SceneSource::ModelFile(root, file) => {
-            let info = SceneInfo::for_model_file(&file);
-            let id = info.name.clone();
-            (resolver_for(root, opts), info, id)
-        }
+        SceneSource::ModelFile(root, file) => (resolver_for(root, opts), SceneInfo::for_model_file(&file)),
     };
     let path = resolver.root_display();
     let frame = info.grid_frame();

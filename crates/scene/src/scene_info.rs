@@ -261,6 +261,11 @@ impl Reader<'_> {
     }
 }
 
+/// The name of a bare model file without `.obj` / `.obj.gz`: the scene's name and id.
+pub(crate) fn model_file_stem(file_name: &str) -> String {
+    file_name.trim_end_matches(".gz").trim_end_matches(".obj").to_string()
+}
+
 impl SceneInfo {
     /// Reads a parsed `scenery3d.ini`. Bad values are warnings and fall back to the defaults;
     /// the only error is a missing `[model] scenery`, without which there is nothing to load.
@@ -458,7 +463,7 @@ impl SceneInfo {
 
     /// A scene made from a bare model file: Stellarium's defaults, no location.
     pub fn for_model_file(file_name: &str) -> SceneInfo {
-        let stem = file_name.trim_end_matches(".gz").trim_end_matches(".obj").to_string();
+        let stem = model_file_stem(file_name);
         let scenery = Entry { key: "scenery".into(), value: file_name.into(), line: 0, value_col: 0 };
         let ini = Ini {
             file: format!("{file_name} (no scenery3d.ini)"),

@@ -24,7 +24,7 @@ pub struct SkyArgs {
 pub fn run(a: SkyArgs) -> Result<()> {
     let obs = observer(&a.place)?;
     let id = match &a.place.scene {
-        Some(s) => Some(crate::start::source_id(&scene::discover::resolve_scene_arg(Some(s))?)),
+        Some(s) => Some(scene::discover::resolve_scene_arg(Some(s))?.id()),
         None => None,
     };
     let jd_ut = a.time.jd_ut_or_start(&obs, &a.model, id.as_deref())?;
