@@ -128,10 +128,15 @@ pub fn ut1_to_civil(jd_ut1: f64) -> (f64, CivilScale) {
     }
 }
 
+/// The scale a UT1 instant is printed in ([`ut1_to_civil`]): UTC from 1972, UT1 before.
+pub fn scale_of(jd_ut1: f64) -> CivilScale {
+    ut1_to_civil(jd_ut1).1
+}
+
 /// The scale of the civil times printed for UT1 instants from `jd_ut1_from` to `jd_ut1_to`,
 /// for a table header: `UTC`, `UT1`, or `UTC from 1972, UT1 before` for a span across 1972.
 pub fn civil_scale_label(jd_ut1_from: f64, jd_ut1_to: f64) -> &'static str {
-    match (ut1_to_civil(jd_ut1_from).1, ut1_to_civil(jd_ut1_to).1) {
+    match (scale_of(jd_ut1_from), scale_of(jd_ut1_to)) {
         (CivilScale::Utc, CivilScale::Utc) => "UTC",
         (CivilScale::Ut1, CivilScale::Ut1) => "UT1",
         _ => "UTC from 1972, UT1 before",

@@ -369,6 +369,13 @@ pub struct DayLight {
     pub covered_s: f64,
 }
 
+impl DayLight {
+    /// Whether the searched span covers the whole day (to within a second).
+    pub fn whole_day(&self) -> bool {
+        self.covered_s >= 86_399.0
+    }
+}
+
 /// Splits an [`Illumination`] into civil days: the days start at local midnight, local time
 /// being UT + `utc_offset_s` (seconds; e.g. 3600 for CET, or the scene's local mean time
 /// `longitude / 15° · 3600 s`), from the midnight at or before the span's start to the last

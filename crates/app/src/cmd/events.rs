@@ -109,7 +109,7 @@ pub fn run(a: EventsArgs) -> Result<()> {
         let list: Vec<serde_json::Value> = ev
             .iter()
             .map(|e| {
-                json!({"time": format_utc(e.jd_ut, cal), "scale": astro::utc::ut1_to_civil(e.jd_ut).1.name(), "jd_ut": e.jd_ut, "body": e.body.name(), "kind": e.kind.name(),
+                json!({"time": format_utc(e.jd_ut, cal), "scale": astro::utc::scale_of(e.jd_ut).name(), "jd_ut": e.jd_ut, "body": e.body.name(), "kind": e.kind.name(),
                        "azimuth_deg": e.azimuth.to_degrees(), "altitude_deg": e.altitude.to_degrees()})
             })
             .collect();

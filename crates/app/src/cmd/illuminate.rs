@@ -141,7 +141,7 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
                            "first_light": d.first_light_jd_ut.map(|j| format_utc(j, cal)),
                            "last_light": d.last_light_jd_ut.map(|j| format_utc(j, cal)),
                            "lit_s": d.lit_s, "intervals": d.intervals,
-                           "covered_s": d.covered_s, "whole_day": d.covered_s >= 86_399.0})
+                           "covered_s": d.covered_s, "whole_day": d.whole_day()})
                 })
                 .collect();
             let v = json!({"target": {"grid": grid, "world": world.to_array()}, "body": r.body, "days": list,
@@ -164,7 +164,7 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
         for d in &days {
             // A day the span only touches says which part of it was searched, so that "-" is
             // not read as "never lit".
-            let searched = if d.covered_s >= 86_399.0 {
+            let searched = if d.whole_day() {
                 "whole day".to_string()
             } else {
                 let from = d.day_start_jd_ut.max(r.from_jd_ut);
@@ -201,7 +201,7 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
             .iter()
             .map(|i| {
                 json!({"start": format_utc(i.start_jd_ut, cal), "end": format_utc(i.end_jd_ut, cal),
-                       "scale": astro::utc::ut1_to_civil(i.start_jd_ut).1.name(),
+                       "scale": astro::utc::scale_of(i.start_jd_ut).name(),
                        "start_lmt": lmt(i.start_jd_ut), "end_lmt": lmt(i.end_jd_ut),
                        "duration_s": i.duration_s, "start_lit_fraction": i.start_lit_fraction, "end_lit_fraction": i.end_lit_fraction,
                        "max_altitude_deg": i.max_altitude_deg, "max_altitude_time": format_utc(i.max_altitude_jd_ut, cal),

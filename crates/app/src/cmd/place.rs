@@ -117,9 +117,17 @@ fn julian_date(s: &str) -> Result<f64, String> {
 
 /// The observer of the arguments.
 pub fn observer(p: &PlaceArgs) -> Result<Observer> {
+    Ok(observer_and_scene(p)?.0)
+}
+
+/// The observer of the arguments and, with `--scene`, the id of that scene.
+pub fn observer_and_scene(p: &PlaceArgs) -> Result<(Observer, Option<String>)> {
+    let mut id = None;
     let (lat, lon, height) = match (&p.scene, p.lat, p.lon) {
         (Some(s), _, _) => {
-            let (info, _) = scene::load_info(resolve_scene_arg(Some(s))?, &Default::default())?;
+            let source = resolve_scene_arg(Some(s))?;
+            id = Some(source.id());
+            let (info, _) = scene::load_info(source, &Default::default())?;
             let loc = info.location.ok_or_else(|| {
                 anyhow!("{}: the scene has no [location] section; give --lat and --lon", info.ini_file)
             })?;
@@ -132,7 +140,7 @@ pub fn observer(p: &PlaceArgs) -> Result<Observer> {
         (None, Some(lat), Some(lon)) => (lat, lon, p.height.unwrap_or(0.0)),
         _ => bail!("give a place: --scene SCENE, or --lat DEG --lon DEG [--height M]"),
     };
-    Ok(Observer::from_degrees(lat, lon, height)?)
+    Ok((Observer::from_degrees(lat, lon, height)?, id))
 }
 
 /// The instant of a command: exactly one of `--at`, `--jd` and `--jd-tt`.

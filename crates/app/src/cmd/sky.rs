@@ -1,7 +1,7 @@
 //! `scenery3d sky`: where the Sun, the Moon and the planets are, how bright, and what light
 //! they give the scene.
 
-use super::place::{observer, InstantArgs, ModelArgs, PlaceArgs};
+use super::place::{observer_and_scene, InstantArgs, ModelArgs, PlaceArgs};
 use anyhow::Result;
 use astro::sky::{sky_at, SkyOptions};
 use astro::time::format_utc;
@@ -22,11 +22,7 @@ pub struct SkyArgs {
 }
 
 pub fn run(a: SkyArgs) -> Result<()> {
-    let obs = observer(&a.place)?;
-    let id = match &a.place.scene {
-        Some(s) => Some(scene::discover::resolve_scene_arg(Some(s))?.id()),
-        None => None,
-    };
+    let (obs, id) = observer_and_scene(&a.place)?;
     let jd_ut = a.time.jd_ut_or_start(&obs, &a.model, id.as_deref())?;
     let s = sky_at(&obs, jd_ut, &SkyOptions { atmosphere: a.model.atmosphere(), delta_t: a.model.delta_t() })?;
     let cal = a.model.calendar();
@@ -52,7 +48,7 @@ pub fn run(a: SkyArgs) -> Result<()> {
             })
             .collect();
         let v = json!({
-            "time": {"utc": format_utc(s.jd_ut, cal), "scale": astro::utc::ut1_to_civil(s.jd_ut).1.name(), "jd_ut": s.jd_ut, "jd_tt": s.jd_tt,
+            "time": {"utc": format_utc(s.jd_ut, cal), "scale": astro::utc::scale_of(s.jd_ut).name(), "jd_ut": s.jd_ut, "jd_tt": s.jd_tt,
                      "delta_t_s": s.delta_t.seconds, "delta_t_sigma_s": s.delta_t.sigma_s},
             "observer": {"lat_deg": obs.lat.to_degrees(), "lon_deg": obs.lon.to_degrees(), "height_m": obs.height_m},
             "bodies": bodies,
