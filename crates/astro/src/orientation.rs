@@ -388,7 +388,7 @@ mod tests {
         let mut n = 0;
         for r in rows(include_str!("../tests/data/gast_erfa.csv")) {
             let (ut, tt, gast, s06a) = (r[0], r[1], r[2], r[5]);
-            let year = julian_epoch_of(ut);
+            let year = crate::time::julian_epoch(ut);
             let d = diff_arcsec(Orientation::at(tt).gast(ut), gast);
             eprintln!("{year:.1}: GAST − gst06a = {d:+.4}″ (s06a {s06a:.3}″)");
             if (1000.0..=3001.0).contains(&year) {
@@ -408,10 +408,6 @@ mod tests {
         assert!(n >= 4, "{n} ancient rows checked");
     }
 
-    fn julian_epoch_of(jd: f64) -> f64 {
-        2000.0 + (jd - 2_451_545.0) / 365.25
-    }
-
     #[test]
     fn cio_locator_and_sidereal_time_against_the_long_term_integral() {
         // An independent integration of s along the full long-term pole (Vondrák 2011 + IAU
@@ -421,7 +417,7 @@ mod tests {
         for r in rows(include_str!("../tests/data/cio_locator_longterm.csv")) {
             let (year, tt, s_ref, gast_minus_era) = (r[0], r[1], r[2], r[3]);
             let o = Orientation::at(tt);
-            let s = cio_locator(julian_epoch_of(tt), &o.precession, &o.true_of_date) / ARCSEC;
+            let s = cio_locator(crate::time::julian_epoch(tt), &o.precession, &o.true_of_date) / ARCSEC;
             let ds = s - s_ref;
             let dg = diff_arcsec(-o.eo, gast_minus_era);
             // IAU 2000B instead of 2000A and the neglected secular nutation term: < 1″ in s.
