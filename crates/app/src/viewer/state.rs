@@ -173,7 +173,7 @@ impl Viewer {
         for t in &gs.downscaled {
             eprintln!("warning: {t}: larger than the device allows; scaled down");
         }
-        let renderer_samples = msaa_samples(&gpu, surface.config.format, settings.msaa);
+        let renderer_samples = gpu.msaa_samples(surface.config.format, settings.msaa);
         let renderer = Renderer::with_format(&gpu, &gs, renderer_samples, surface.config.format);
         let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
         let [fx, fy, fz] = sc.start.feet_world;
@@ -254,7 +254,7 @@ impl Viewer {
     /// Rebuilds the renderer when the MSAA setting changed (once: an unsupported count falls
     /// back to 1 and the setting says so).
     fn follow_msaa(&mut self) {
-        let want = msaa_samples(&self.gpu, self.surface.config.format, self.settings.msaa);
+        let want = self.gpu.msaa_samples(self.surface.config.format, self.settings.msaa);
         if want != self.settings.msaa {
             self.ui.say(format!("{}× MSAA is not supported here", self.settings.msaa));
             self.settings.msaa = want;
@@ -721,12 +721,6 @@ impl Viewer {
     pub fn uptime_s(&self) -> f64 {
         self.started.elapsed().as_secs_f64()
     }
-}
-
-/// `asked` samples per pixel (1 or 4) if the adapter can render the colour `format` and the
-/// depth buffer with that many, else 1 ([`Gpu::msaa_samples`]).
-fn msaa_samples(gpu: &Gpu, format: wgpu::TextureFormat, asked: u32) -> u32 {
-    gpu.msaa_samples(format, asked)
 }
 
 /// The user's viewpoints of scene `id`; problems go to the terminal.
