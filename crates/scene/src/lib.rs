@@ -20,6 +20,7 @@ pub mod coords;
 pub mod diag;
 pub mod discover;
 pub mod heightmap;
+pub mod horizon_line;
 pub mod ini;
 pub mod light_visibility;
 pub mod material;
