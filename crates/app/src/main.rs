@@ -4,6 +4,7 @@
 mod cmd;
 mod frame;
 mod progress;
+mod site;
 mod start;
 mod viewer;
 

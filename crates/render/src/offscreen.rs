@@ -12,6 +12,7 @@ use crate::main_pass::{MainPipelines, AOV_FORMATS, COLOR, DEPTH};
 use crate::readback;
 use crate::shadow::pass::{ShadowMaps, ShadowPass, ShadowStats};
 use crate::shadow::{self, ShadowPlan, ShadowSettings};
+use crate::sky::landscape::LandscapeLayer;
 use crate::sky::pass::{SkyPass, SkyView};
 use crate::sky::SkyFrame;
 use crate::RenderError;
@@ -290,6 +291,17 @@ impl Renderer {
         self.sky.upload(gpu, sky);
     }
 
+    /// Uploads the landscape drawn behind the model and over the sky with it (kept until the
+    /// next call; `None` removes it). See [`crate::sky::landscape`].
+    pub fn set_landscape(&mut self, gpu: &Gpu, layer: Option<&LandscapeLayer>) -> Result<(), RenderError> {
+        self.sky.set_landscape(gpu, layer)
+    }
+
+    /// Draws the uploaded landscape or not (the viewer's switch), keeping it uploaded.
+    pub fn show_landscape(&mut self, on: bool) {
+        self.sky.landscape_on = on;
+    }
+
     /// Forgets what the shadow maps hold, so the next frame draws them (benchmarks time whole
     /// frames this way, as a viewer sees them while the light moves).
     pub fn forget_shadow_maps(&mut self) {
@@ -471,7 +483,8 @@ impl Renderer {
                 None => rot,
             };
             let px = 2.0 * (s.camera.fov_deg.clamp(0.1, 179.0).to_radians() / 2.0).tan() / s.width as f64;
-            self.sky.bind_group(gpu, &SkyView { rot_vp, size: (tw, th), pixel_solid_angle: (px * px) as f32 })
+            let light = (s.light.direction, s.light.directional, s.light.ambient);
+            self.sky.bind_group(gpu, &SkyView { rot_vp, size: (tw, th), pixel_solid_angle: (px * px) as f32, light })
         } else {
             None
         };

@@ -115,7 +115,7 @@ impl CombinedHorizon {
         let step = 360.0 / n as f64;
         let mut line = HorizonLine { altitude_deg: vec![f64::NEG_INFINITY; n], distance_m: vec![None; n] };
         let mut source = vec![HorizonSource::None; n];
-        for k in 0..n {
+        for (k, src_k) in source.iter_mut().enumerate() {
             let az = k as f64 * step;
             for (src, part) in parts {
                 if part.is_empty() {
@@ -125,10 +125,10 @@ impl CombinedHorizon {
                 if a > line.altitude_deg[k] {
                     line.altitude_deg[k] = a;
                     line.distance_m[k] = part.distance_at(az);
-                    source[k] = *src;
+                    *src_k = *src;
                 }
             }
-            if source[k] == HorizonSource::None {
+            if *src_k == HorizonSource::None {
                 line.altitude_deg[k] = 0.0;
             }
         }

@@ -13,6 +13,7 @@
 //! Moon's disc a point sees (with alpha-tested holes): the reference for the GPU shadow maps.
 
 pub mod aabb;
+pub mod albedo;
 pub mod angle;
 pub mod builtin;
 pub mod bvh;

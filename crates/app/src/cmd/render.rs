@@ -105,6 +105,10 @@ pub struct RenderArgs {
     pub shadows: ShadowArgs,
     #[command(flatten)]
     pub model: ModelArgs,
+    /// Draw no ground beyond the model (and no landscape): below the horizon the sky's own
+    /// model of the ground.
+    #[arg(long)]
+    pub no_landscape: bool,
 }
 
 /// The shadow options of `render` (and the viewer).
@@ -301,6 +305,9 @@ pub fn run(a: RenderArgs) -> Result<()> {
         eprintln!("note: {} cannot render {asked} samples per pixel here; drawing with {samples}", gpu.summary);
     }
     let mut renderer = Renderer::new(&gpu, &gs, samples);
+    if !a.no_landscape {
+        renderer.set_landscape(&gpu, Some(&crate::site::ground_layer(&sc, cam.eye)))?;
+    }
     let series = times.len() > 1;
     let bar = series.then(|| crate::progress::Progress::new("render", times.len() as u64));
     if !series {

@@ -1,7 +1,9 @@
 // The sky pass: the atmosphere around the Sun and the Moon (two sky-view tables stacked in one
 // texture, rows from the nadir), the Sun's limb-darkened disc, the Moon's disc with its phase,
 // bright limb and earthshine (Lommel–Seeliger shading), and the stars and planets as points.
-// Everything arrives in display units and leaves tone-mapped. Drawn at depth 0 (reversed Z:
+// Over the sky, the landscape layer (render::sky::landscape): a horizon line with the ground
+// below it, or a photo panorama, lit by the frame's light and faded into the airlight with its
+// distance. Everything arrives in display units and leaves tone-mapped. Drawn at depth 0 (reversed Z:
 // the far end), with the depth test GreaterEqual, so only where no geometry was drawn.
 //
 // Prefixed at build time with tonemap.wgsl.
@@ -26,6 +28,20 @@ struct SkyLights {
 @group(0) @binding(1) var<uniform> lights: SkyLights;
 @group(0) @binding(2) var table: texture_2d<f32>;
 @group(0) @binding(3) var table_sampler: sampler;
+
+struct Landscape {
+    flags: vec4<f32>,      // x: drawn; y: has a panorama; z: has a line; w: horizon samples
+    ground: vec4<f32>,     // rgb: ground albedo; w: minimal brightness
+    line: vec4<f32>,       // rgb: line colour; w: eye height above the ground, m
+    light_dir: vec4<f32>,  // xyz: toward the light; w: haze e-folding distance, m
+    light: vec4<f32>,      // rgb: directional light; w: distance where unknown, m
+    ambient: vec4<f32>,    // rgb: ambient light
+};
+
+@group(0) @binding(4) var<uniform> land: Landscape;
+@group(0) @binding(5) var horizon: texture_2d<f32>;
+@group(0) @binding(6) var panorama: texture_2d<f32>;
+@group(0) @binding(7) var panorama_sampler: sampler;
 
 const PI: f32 = 3.14159265;
 
@@ -58,6 +74,70 @@ fn sky_table(which: f32, dir: vec3<f32>, light_az: f32) -> vec3<f32> {
     return textureSampleLevel(table, table_sampler, vec2<f32>(u, row / dims.y), 0.0).rgb;
 }
 
+// The horizon toward true azimuth `az` (radians, [0, 2π)): (altitude, distance in metres; 0 =
+// unknown), linear in azimuth between the samples (the distance of the nearer sample).
+fn horizon_at(az: f32) -> vec2<f32> {
+    let n = max(u32(land.flags.w), 1u);
+    let x = az / (2.0 * PI) * f32(n);
+    let f = fract(x);
+    let i = u32(floor(x)) % n;
+    let j = (i + 1u) % n;
+    let a = textureLoad(horizon, vec2<u32>(i, 0u), 0).rg;
+    let b = textureLoad(horizon, vec2<u32>(j, 0u), 0).rg;
+    return vec2<f32>(mix(a.x, b.x, f), select(a.y, b.y, f > 0.5));
+}
+
+// The landscape toward `dir`: its display colour and coverage (alpha). `px` is a pixel's angular
+// size (radians), for an antialiased edge and the line's width.
+fn landscape(dir: vec3<f32>, px: f32) -> vec4<f32> {
+    if (land.flags.x < 0.5) {
+        return vec4<f32>(0.0);
+    }
+    var az = atan2(dir.x, dir.y);
+    if (az < 0.0) {
+        az += 2.0 * PI;
+    }
+    let alt = asin(clamp(dir.z, -1.0, 1.0));
+    let h = horizon_at(az);
+    var albedo = land.ground.rgb;
+    var cover = 0.0;
+    if (land.flags.y > 0.5) {
+        let uv = vec2<f32>(az / (2.0 * PI), (0.5 * PI - alt) / PI);
+        let t = textureSampleLevel(panorama, panorama_sampler, uv, 0.0);
+        albedo = t.rgb;
+        cover = t.a;
+    } else {
+        cover = clamp((h.x - alt) / px + 0.5, 0.0, 1.0);
+    }
+    var c = vec3<f32>(0.0);
+    if (cover > 0.0) {
+        // A horizontal Lambertian surface under the frame's light, no darker than the minimum.
+        let irradiance = land.light.rgb * max(land.light_dir.z, 0.0) + land.ambient.rgb;
+        c = max(albedo * irradiance, albedo * land.ground.w);
+        if (land.flags.y < 0.5) {
+            // Aerial perspective: the airlight just above the horizon in this azimuth, taken in
+            // the fraction 1 − exp(−d / d_haze) of the distance d to the ground seen here.
+            var d = h.y;
+            if (d <= 0.0) {
+                d = land.light.w;
+            }
+            if (alt < 0.0) {
+                d = min(d, land.line.w / max(-sin(alt), 1e-6));
+            }
+            let towards = normalize(vec3<f32>(dir.xy, 0.0) + vec3<f32>(0.0, 0.0, 0.02));
+            let air = sky_table(0.0, towards, lights.sun_radiance.w) + sky_table(1.0, towards, lights.moon_radiance.w);
+            c = mix(c, air, 1.0 - exp(-d / land.light_dir.w));
+        }
+    }
+    if (land.flags.z > 0.5) {
+        // The horizon line, one pixel wide, not lit (Stellarium's horizon_line_color).
+        let w = clamp(1.0 - abs(alt - h.x) / px, 0.0, 1.0);
+        c = mix(c, land.line.rgb, w);
+        cover = max(cover, w);
+    }
+    return vec4<f32>(c, cover);
+}
+
 @fragment
 fn fs_sky(i: BgOut) -> @location(0) vec4<f32> {
     let p = cam.inv_rot_vp * vec4<f32>(i.ndc, 1.0, 1.0);
@@ -87,6 +167,8 @@ fn fs_sky(i: BgOut) -> @location(0) vec4<f32> {
             c += l;
         }
     }
+    let l = landscape(dir, sqrt(cam.viewport.z));
+    c = mix(c, l.rgb, l.a);
     return vec4<f32>(dither(tone_map(c), i.clip.xy), 1.0);
 }
 

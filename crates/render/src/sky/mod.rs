@@ -9,6 +9,7 @@
 //! (glass) shows it through ([`pass`]).
 
 pub mod compose;
+pub mod landscape;
 pub mod pass;
 
 /// Columns of each sky-view table (azimuth from the light, 0 … π).

@@ -1,8 +1,10 @@
 //! The sky's GPU side: two pipelines drawn inside the main pass after the opaque geometry (the
 //! background with the discs, then the stars and planets added), the sky-view tables as one
 //! Rgba16Float texture (the Sun's rows, then the Moon's), and the uploaded [`SkyFrame`] kept
-//! until the next upload, so the six faces of a cubemap or a viewer's frames share it.
+//! until the next upload, so the six faces of a cubemap or a viewer's frames share it; and the
+//! landscape layer ([`super::landscape`]) drawn over the sky in the same pipeline.
 
+use super::landscape::{horizon_texels, LandscapeLayer};
 use super::{SkyFrame, SkyPoint, VIEW_HEIGHT, VIEW_WIDTH};
 use crate::device::Gpu;
 use crate::fullscreen::UNIFORM;
@@ -31,6 +33,32 @@ struct LightsUniform {
     earthshine: [f32; 4],
 }
 
+/// Matches `Landscape` in sky.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct LandscapeUniform {
+    /// x: drawn (0/1); y: has a panorama; z: has a line; w: horizon samples.
+    flags: [f32; 4],
+    /// rgb: ground albedo; w: minimal brightness.
+    ground: [f32; 4],
+    /// rgb: line colour; w: eye height above the ground, metres.
+    line: [f32; 4],
+    /// xyz: toward the light; w: haze e-folding distance, metres.
+    light_dir: [f32; 4],
+    /// rgb: directional light; w: distance assumed where unknown, metres.
+    light: [f32; 4],
+    /// rgb: ambient light.
+    ambient: [f32; 4],
+}
+
+/// The uploaded landscape layer.
+struct UploadedLandscape {
+    layer: LandscapeLayer,
+    horizon: wgpu::TextureView,
+    panorama: wgpu::TextureView,
+    samples: u32,
+}
+
 fn v4(v: [f32; 3], w: f32) -> [f32; 4] {
     [v[0], v[1], v[2], w]
 }
@@ -50,6 +78,12 @@ pub struct SkyPass {
     points: wgpu::RenderPipeline,
     sampler: wgpu::Sampler,
     uploaded: Option<Uploaded>,
+    panorama_sampler: wgpu::Sampler,
+    /// A 1×1 horizon and panorama bound when no landscape is drawn.
+    empty: (wgpu::TextureView, wgpu::TextureView),
+    landscape: Option<UploadedLandscape>,
+    /// Draw the landscape (the viewer's switch).
+    pub landscape_on: bool,
 }
 
 /// The camera of one draw: the world-direction → clip matrix and the target's size.
@@ -61,6 +95,9 @@ pub struct SkyView {
     pub size: (u32, u32),
     /// Solid angle of one pixel at the centre of the full image, sr.
     pub pixel_solid_angle: f32,
+    /// The frame's light, which lights the landscape: (toward the light, world frame; its
+    /// directional term; the ambient term), as the main pass has them.
+    pub light: ([f32; 3], [f32; 3], [f32; 3]),
 }
 
 impl SkyPass {
@@ -90,6 +127,26 @@ impl SkyPass {
                     },
                 ),
                 entry(3, wgpu::ShaderStages::FRAGMENT, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
+                entry(4, wgpu::ShaderStages::FRAGMENT, UNIFORM),
+                entry(
+                    5,
+                    wgpu::ShaderStages::FRAGMENT,
+                    wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                ),
+                entry(
+                    6,
+                    wgpu::ShaderStages::FRAGMENT,
+                    wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                ),
+                entry(7, wgpu::ShaderStages::FRAGMENT, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
             ],
         });
         let pl = d.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -153,7 +210,66 @@ impl SkyPass {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-        SkyPass { layout, background, points, sampler, uploaded: None }
+        let panorama_sampler = d.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("landscape panorama"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        let empty = (horizon_texture(gpu, &[[-1.5708, 0.0]]), panorama_texture(gpu, 1, 1, &[0, 0, 0, 0]));
+        SkyPass {
+            layout,
+            background,
+            points,
+            sampler,
+            uploaded: None,
+            panorama_sampler,
+            empty,
+            landscape: None,
+            landscape_on: true,
+        }
+    }
+
+    /// Uploads the landscape layer drawn over the sky (replacing the previous one), or removes
+    /// it with `None`. A panorama larger than the device allows is refused with an error.
+    pub fn set_landscape(&mut self, gpu: &Gpu, layer: Option<&LandscapeLayer>) -> Result<(), crate::RenderError> {
+        let Some(layer) = layer else {
+            self.landscape = None;
+            return Ok(());
+        };
+        let texels = horizon_texels(layer);
+        let horizon = horizon_texture(gpu, &texels);
+        let panorama = match &layer.panorama {
+            Some(p) => {
+                let max = gpu.device.limits().max_texture_dimension_2d;
+                if p.width == 0 || p.height == 0 || p.width > max || p.height > max {
+                    return Err(crate::RenderError::Size(format!(
+                        "landscape panorama {}×{} (this device takes 1 to {max} pixels a side)",
+                        p.width, p.height
+                    )));
+                }
+                if p.rgba.len() != p.width as usize * p.height as usize * 4 {
+                    return Err(crate::RenderError::Size(format!(
+                        "landscape panorama {}×{} with {} bytes",
+                        p.width,
+                        p.height,
+                        p.rgba.len()
+                    )));
+                }
+                panorama_texture(gpu, p.width, p.height, &p.rgba)
+            }
+            None => panorama_texture(gpu, 1, 1, &[0, 0, 0, 0]),
+        };
+        self.landscape =
+            Some(UploadedLandscape { layer: layer.clone(), horizon, panorama, samples: texels.len() as u32 });
+        Ok(())
+    }
+
+    /// The landscape layer uploaded, if any.
+    pub fn landscape(&self) -> Option<&LandscapeLayer> {
+        self.landscape.as_ref().map(|l| &l.layer)
     }
 
     /// Whether a sky has been uploaded.
@@ -239,6 +355,42 @@ impl SkyPass {
             contents: bytemuck::bytes_of(&cam),
             usage: wgpu::BufferUsages::UNIFORM,
         });
+        let (dir, directional, ambient) = view.light;
+        let land = match self.landscape.as_ref().filter(|_| self.landscape_on) {
+            Some(l) => {
+                let y = &l.layer;
+                LandscapeUniform {
+                    flags: [
+                        1.0,
+                        y.panorama.is_some() as u8 as f32,
+                        y.line_color.is_some() as u8 as f32,
+                        l.samples as f32,
+                    ],
+                    ground: v4(y.ground_color, y.minimal_brightness.max(0.0)),
+                    line: v4(y.line_color.unwrap_or([0.0; 3]), y.eye_height_m.max(0.01)),
+                    light_dir: v4(dir, y.haze_distance_m.max(1.0)),
+                    light: v4(directional, y.default_distance_m.max(1.0)),
+                    ambient: v4(ambient, 0.0),
+                }
+            }
+            None => LandscapeUniform {
+                flags: [0.0, 0.0, 0.0, 1.0],
+                ground: [0.0; 4],
+                line: [0.0; 4],
+                light_dir: [0.0, 0.0, 1.0, 1.0],
+                light: [0.0, 0.0, 0.0, 1.0],
+                ambient: [0.0; 4],
+            },
+        };
+        let land_buffer = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("landscape"),
+            contents: bytemuck::bytes_of(&land),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let (horizon, panorama) = match self.landscape.as_ref() {
+            Some(l) => (&l.horizon, &l.panorama),
+            None => (&self.empty.0, &self.empty.1),
+        };
         Some(gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("sky"),
             layout: &self.layout,
@@ -247,6 +399,10 @@ impl SkyPass {
                 wgpu::BindGroupEntry { binding: 1, resource: u.lights.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&u.table) },
                 wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+                wgpu::BindGroupEntry { binding: 4, resource: land_buffer.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::TextureView(horizon) },
+                wgpu::BindGroupEntry { binding: 6, resource: wgpu::BindingResource::TextureView(panorama) },
+                wgpu::BindGroupEntry { binding: 7, resource: wgpu::BindingResource::Sampler(&self.panorama_sampler) },
             ],
         }))
     }
@@ -265,4 +421,44 @@ impl SkyPass {
             pass.draw(0..6, 0..u.n_points);
         }
     }
+}
+
+/// The horizon samples as a one-row Rg32Float texture (altitude in radians, distance in metres).
+fn horizon_texture(gpu: &Gpu, texels: &[[f32; 2]]) -> wgpu::TextureView {
+    let texture = gpu.device.create_texture_with_data(
+        &gpu.queue,
+        &wgpu::TextureDescriptor {
+            label: Some("landscape horizon"),
+            size: wgpu::Extent3d { width: texels.len().max(1) as u32, height: 1, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rg32Float,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        bytemuck::cast_slice(texels),
+    );
+    texture.create_view(&Default::default())
+}
+
+/// A panorama as an sRGB texture.
+fn panorama_texture(gpu: &Gpu, width: u32, height: u32, rgba: &[u8]) -> wgpu::TextureView {
+    let texture = gpu.device.create_texture_with_data(
+        &gpu.queue,
+        &wgpu::TextureDescriptor {
+            label: Some("landscape panorama"),
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba8UnormSrgb,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        rgba,
+    );
+    texture.create_view(&Default::default())
 }
