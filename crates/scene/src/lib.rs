@@ -23,6 +23,7 @@ pub mod discover;
 pub mod heightmap;
 pub mod horizon_line;
 pub mod ini;
+pub mod landscape;
 pub mod light_visibility;
 pub mod material;
 pub mod mesh;
