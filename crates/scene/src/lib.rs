@@ -18,6 +18,7 @@ pub mod angle;
 pub mod builtin;
 pub mod bvh;
 pub mod coords;
+pub mod dem;
 pub mod diag;
 pub mod discover;
 pub mod heightmap;
