@@ -63,6 +63,10 @@ pub enum EventKind {
     MajorStandstill,
     /// Trough of it.
     MinorStandstill,
+    /// The upper limb's first gleam over a real horizon (a landscape, a terrain, the model).
+    HorizonRise,
+    /// The upper limb's last gleam over a real horizon.
+    HorizonSet,
 }
 
 impl EventKind {
@@ -84,6 +88,8 @@ impl EventKind {
             EventKind::DecemberSolstice => "december_solstice",
             EventKind::MajorStandstill => "major_standstill",
             EventKind::MinorStandstill => "minor_standstill",
+            EventKind::HorizonRise => "horizon_rise",
+            EventKind::HorizonSet => "horizon_set",
         }
     }
 }
@@ -205,6 +211,68 @@ pub fn rise_set(body: Body, obs: &Observer, from: f64, to: f64, opts: &EventOpti
         .into_iter()
         .map(|x| c.event_on(&track, &site, if x.rising { EventKind::Rise } else { EventKind::Set }, x.t))
         .collect()
+}
+
+/// The fine step of [`rise_set_over`] near the horizon, days (20 seconds: the Sun moves 0.08°,
+/// so a notch in the horizon narrower than that can be missed).
+const HORIZON_STEP: f64 = 20.0 / 86_400.0;
+
+/// Every moment between `from` and `to` (UT Julian dates) when the upper limb of `body` (the
+/// centre for planets) appears over or disappears behind a real horizon: its apparent altitude
+/// (topocentric, refracted at the limb's own altitude, so the refraction is that of the
+/// horizon's altitude and not of 0°) equals `horizon(azimuth)`, the horizon's apparent altitude
+/// (radians) toward the body's true azimuth (radians from north through east). A ridge with
+/// notches gives several gleams a day. The search: the coarse 30-minute scan, then 20-second
+/// steps in every interval where the limb is within the horizon's altitude range (`range`:
+/// the lowest and highest altitude of the horizon, radians), then Brent's method to 0.1 s.
+pub fn rise_set_over(
+    body: Body,
+    obs: &Observer,
+    from: f64,
+    to: f64,
+    opts: &EventOptions,
+    horizon: &dyn Fn(f64) -> f64,
+    range: (f64, f64),
+) -> Vec<Event> {
+    let track = track_for(body, from, to, opts);
+    let c = Ctx { obs, opts };
+    let site = Site::new(obs);
+    let limb = matches!(body, Body::Sun | Body::Moon);
+    let limb_alt = |p: TrackPoint| {
+        let s = if limb { (body.radius_km() / p.distance_km).asin() } else { 0.0 };
+        let limb_alt = p.altitude() + s;
+        limb_alt + opts.atmosphere.refraction_from_true(limb_alt)
+    };
+    let over = |p: TrackPoint| limb_alt(p) - horizon(p.azimuth());
+    let g = |t: f64| over(track.topocentric_at(&site, t));
+    let (lo, hi) = (range.0 - 0.02, range.1 + 0.02);
+    let coarse: Vec<f64> = track.scan(&site, from, to, STEP).iter().map(|&p| limb_alt(p)).collect();
+    let mut out = Vec::new();
+    let ts: Vec<f64> = crate::search::grid(from, to, STEP).collect();
+    for (i, w) in coarse.windows(2).enumerate().take(ts.len().saturating_sub(1)) {
+        // Both ends above the highest horizon, or both below the lowest: no crossing between
+        // (the limb's altitude is monotonic within 30 minutes away from the meridian, and a
+        // body culminating inside the band is caught by the fine scan of that interval).
+        if (w[0] > hi && w[1] > hi) || (w[0] < lo && w[1] < lo) {
+            continue;
+        }
+        let (a, b) = (ts[i], ts[i + 1]);
+        let n = ((b - a) / HORIZON_STEP).ceil().max(1.0) as usize;
+        let mut t_prev = a;
+        let mut g_prev = g(a);
+        for k in 1..=n {
+            let t = if k == n { b } else { a + k as f64 * (b - a) / n as f64 };
+            let gt = g(t);
+            if g_prev.is_finite() && gt.is_finite() && (g_prev < 0.0) != (gt < 0.0) {
+                let x = crate::search::refine(g, t_prev, g_prev, t, gt, TOL);
+                let kind = if g_prev < 0.0 { EventKind::HorizonRise } else { EventKind::HorizonSet };
+                out.push(c.event_on(&track, &site, kind, x));
+            }
+            t_prev = t;
+            g_prev = gt;
+        }
+    }
+    out
 }
 
 /// Upper transits of `body` between `from` and `to` (UT Julian dates).

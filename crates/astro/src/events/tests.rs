@@ -204,3 +204,74 @@ fn ancient_rise_and_set_against_de406() {
     assert!(worst_sun < 2.0, "Sun {worst_sun:.2} s");
     assert!(worst_moon < 5.0, "Moon {worst_moon:.2} s");
 }
+
+/// Sunrise and sunset over synthetic ridges (a constant 2° and 5°, and a slope rising toward
+/// the south) against skyfield and DE421 (tools/horizon-reference/make_ridge_rise.py): the
+/// upper limb at the ridge's apparent altitude toward the Sun, refracted at the limb's own
+/// altitude (at the centre's it would be 1.3′ higher at 2°: 9 s at an equinox). The refraction
+/// formulas differ (Bennett's in skyfield, Sæmundsson's here: < 0.1′ at 2°).
+#[test]
+fn sunrise_over_a_ridge_against_skyfield() {
+    let text = include_str!("../../tests/data/ridge_rise_skyfield.csv");
+    let obs = Observer::from_degrees(51.19822, 11.86464, 160.0).expect("site");
+    let opts = EventOptions::default();
+    let ridge = |name: &str| -> Box<dyn Fn(f64) -> f64> {
+        match name {
+            "flat2" => Box::new(|_| 2f64.to_radians()),
+            "flat5" => Box::new(|_| 5f64.to_radians()),
+            _ => Box::new(|az: f64| (2.5 + 0.05 * (az.to_degrees() - 90.0)).to_radians()),
+        }
+    };
+    let (mut worst, mut n) = (0.0f64, 0);
+    for l in text.lines().filter(|l| !l.starts_with('#')) {
+        let f: Vec<&str> = l.split(',').collect();
+        let num = |i: usize| f[i].parse::<f64>().unwrap_or(f64::NAN);
+        let kind = if f[1] == "horizon_rise" { EventKind::HorizonRise } else { EventKind::HorizonSet };
+        let h = ridge(f[0]);
+        let from = num(2) - 0.25;
+        let found = rise_set_over(Body::Sun, &obs, from, from + 0.5, &opts, &*h, (-0.1, 0.3));
+        let Some(e) = found
+            .iter()
+            .filter(|e| e.kind == kind)
+            .min_by(|a, b| (a.jd_ut - num(2)).abs().total_cmp(&(b.jd_ut - num(2)).abs()))
+        else {
+            panic!("{l}: none found in {found:?}")
+        };
+        let ds = (e.jd_ut - num(2)) * 86_400.0;
+        assert!((e.azimuth.to_degrees() - num(3)).abs() < 0.01, "{l}: azimuth {} at {ds:.1} s", e.azimuth.to_degrees());
+        assert!((e.altitude.to_degrees() - num(4)).abs() < 0.3, "{l}: centre altitude {}", e.altitude.to_degrees());
+        worst = worst.max(ds.abs());
+        n += 1;
+    }
+    eprintln!("sunrise over ridges vs skyfield: worst {worst:.2} s over {n} events");
+    assert_eq!(n, 18);
+    assert!(worst < 2.0, "worst {worst:.2} s");
+    // The flat horizon's rise is earlier than the ridge's: the ridge delays it.
+    let flat = rise_set(Body::Sun, &obs, 2461119.5, 2461120.5, &opts);
+    let over = rise_set_over(Body::Sun, &obs, 2461119.5, 2461120.5, &opts, &|_| 2f64.to_radians(), (0.03, 0.04));
+    assert!(over[0].jd_ut - flat[0].jd_ut > 10.0 / 1440.0, "{:?} {:?}", over[0], flat[0]);
+}
+
+/// A notch in a high ridge: the Sun shows through it, then hides again, then rises over the
+/// ridge: three gleams in the morning, each found.
+#[test]
+fn a_notch_gives_several_gleams() {
+    let obs = Observer::from_degrees(51.19822, 11.86464, 160.0).expect("site");
+    let opts = EventOptions::default();
+    // 2026-12-21: the Sun rises near azimuth 128°; a 6° ridge with a 1°-deep notch 1.5° wide
+    // at 131°–132.5°... the Sun climbs about 0.3° per degree of azimuth there.
+    let h = |az: f64| {
+        let a = az.to_degrees();
+        if (131.0..132.5).contains(&a) {
+            1f64.to_radians()
+        } else {
+            6f64.to_radians()
+        }
+    };
+    let ev = rise_set_over(Body::Sun, &obs, 2461395.5, 2461396.0, &opts, &h, (1f64.to_radians(), 6f64.to_radians()));
+    let kinds: Vec<EventKind> = ev.iter().map(|e| e.kind).collect();
+    assert!(kinds.len() >= 3, "{ev:?}");
+    assert_eq!(kinds[0], EventKind::HorizonRise);
+    assert_eq!(kinds[1], EventKind::HorizonSet);
+    assert_eq!(kinds[2], EventKind::HorizonRise);
+}
