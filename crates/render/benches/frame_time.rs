@@ -71,6 +71,7 @@ fn terrain(target_tris: usize) -> scene::Scene {
         warnings: Default::default(),
         timings: Default::default(),
         mesh,
+        vertex_colors: Vec::new(),
         info,
     }
 }

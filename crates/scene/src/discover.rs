@@ -92,8 +92,8 @@ fn builtin_by_id(id: &str) -> Option<&'static EmbeddedScene> {
 }
 
 /// Turns a SCENE argument into a source: a scene folder, a path to its scenery3d.ini, a bare
-/// `.obj`/`.obj.gz` file, a scene id on the search path, or `builtin:ID`; `None` = the
-/// built-in default scene.
+/// model file (`.obj`, `.obj.gz`, `.gltf`, `.glb`, `.ply`, `.ply.gz`), a scene id on the search
+/// path, or `builtin:ID`; `None` = the built-in default scene.
 pub fn resolve_scene_arg(arg: Option<&str>) -> Result<SceneSource> {
     let Some(arg) = arg else {
         return Ok(SceneSource::Folder(SceneRoot::Embedded(builtin::DEFAULT)));
@@ -112,22 +112,15 @@ pub fn resolve_scene_arg(arg: Option<&str>) -> Result<SceneSource> {
         if lower == "scenery3d.ini" {
             return Ok(SceneSource::Folder(SceneRoot::Dir(dir)));
         }
-        if lower.ends_with(".obj") || lower.ends_with(".obj.gz") {
+        if crate::model_file::ModelFormat::of(&lower).is_some() {
             return Ok(SceneSource::ModelFile(SceneRoot::Dir(dir), name));
-        }
-        if lower.ends_with(".gltf") || lower.ends_with(".glb") {
-            return Err(Error::at(
-                arg,
-                None,
-                None,
-                "glTF scenes are not supported yet; use an OBJ file or a scene folder",
-            ));
         }
         return Err(Error::at(
             arg,
             None,
             None,
-            "not a scene: expected a scene folder, its scenery3d.ini, or an .obj/.obj.gz file",
+            "not a scene: expected a scene folder, its scenery3d.ini, or a model file (.obj, .obj.gz, .gltf, .glb, \
+             .ply, .ply.gz)",
         ));
     }
     // A scene id on the search path, then the built-in ones.

@@ -9,6 +9,7 @@ use crate::heightmap::Heightmap;
 use crate::ini::Ini;
 use crate::material::{LoadedMaps, Material};
 use crate::mesh::Mesh;
+use crate::model_file::scene_load::{load_ground, load_scenery};
 use crate::mtl::{parse_mtl, MaterialDef, TextureRef};
 use crate::obj::{load_obj, ObjCounts, ObjModel, ObjOptions};
 use crate::scene_info::{Altitude, GroundSpec, SceneInfo};
@@ -23,14 +24,15 @@ use std::time::Instant;
 pub enum SceneSource {
     /// A folder with a scenery3d.ini, or the ini file itself.
     Folder(SceneRoot),
-    /// A bare model file (`.obj`, `.obj.gz`) with Stellarium's defaults: (root folder, file
-    /// name in it).
+    /// A bare model file (`.obj`, `.obj.gz`, `.gltf`, `.glb`, `.ply`, `.ply.gz`) with
+    /// Stellarium's defaults: (root folder, file name in it).
     ModelFile(SceneRoot, String),
 }
 
 impl SceneSource {
     /// The id the scene has once loaded ([`Scene::id`]): the folder's name, the embedded
-    /// scene's id, or the model file's stem (without `.obj` / `.obj.gz`).
+    /// scene's id, or the model file's stem (without `.obj`, `.obj.gz`, `.gltf`, `.glb`, `.ply`,
+    /// `.ply.gz`).
     pub fn id(&self) -> String {
         match self {
             SceneSource::Folder(SceneRoot::Dir(p)) => {
@@ -120,6 +122,10 @@ pub struct Scene {
     pub description_html: String,
     /// The model in the world frame.
     pub mesh: Mesh,
+    /// Vertex colours, one per vertex of [`Scene::mesh`] (sRGB-encoded RGBA8, alpha linear;
+    /// the renderer multiplies the base colour by them), or empty when the model has none
+    /// (OBJ; glTF without COLOR_0; PLY without red/green/blue).
+    pub vertex_colors: Vec<[u8; 4]>,
     /// Materials, indexed by `MeshGroup::material`.
     pub materials: Vec<Material>,
     /// Decoded textures, indexed by the materials' `TextureId`s.
@@ -224,10 +230,134 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
 
     // The model.
     let model_loc = ini_file(&resolver, &info, info.scenery_line, "scenery file", &info.scenery)?;
+    let threshold = info.transparency_threshold as f32;
+    let generate = info.scenery_generate_normals;
+    // glTF and PLY (model_file/), else OBJ with its MTL files.
+    let other =
+        load_scenery(&resolver, &model_loc, &info.scenery, transform, generate, threshold, opts, &mut warnings)?;
+    let (model_mesh, materials, textures, missing_textures, counts, vertex_colors, t_parse_done, textures_ms) =
+        match other {
+            Some(m) => {
+                (m.mesh, m.materials, m.textures, m.missing_textures, m.counts, m.colors, m.parse_done, m.textures_ms)
+            }
+            None => obj_model(&resolver, &info, &model_loc, transform, opts, &mut warnings)?,
+        };
+
+    // Tangents where a normal or height map is drawn.
+    let mut mesh = model_mesh;
+    let need: Vec<usize> = mesh
+        .groups
+        .iter()
+        .enumerate()
+        .filter(|(_, g)| materials[g.material].traits.needs_tangents)
+        .map(|(i, _)| i)
+        .collect();
+    crate::tangents::generate(&mut mesh, &need);
+
+    // Ground for walking.
+    let (ground_tris, ground_bounds): (Option<Heightmap>, Aabb) = match &info.ground {
+        GroundSpec::Flat => (None, Aabb::EMPTY),
+        GroundSpec::Scenery => (Some(Heightmap::new(positions_of(&mesh), &mesh.indices, 0.0)), mesh.bounds),
+        GroundSpec::File(f) => {
+            let loc = ini_file(&resolver, &info, info.ground_line, "ground file", f)?;
+            let g = load_ground(&resolver, &loc, f, transform, opts, &mut warnings)?;
+            let hm = Heightmap::new(positions_of(&g), &g.indices, 0.0);
+            (Some(hm), g.bounds)
+        }
+    };
+    let lowest = |b: &Aabb| if b.is_empty() { 0.0 } else { b.min[2] as f64 };
+    let null_height = info.coord.zero_ground_height.unwrap_or_else(|| {
+        if ground_bounds.is_empty() {
+            lowest(&mesh.bounds)
+        } else {
+            lowest(&ground_bounds)
+        }
+    });
+    let heightmap = match ground_tris {
+        Some(mut h) => {
+            h.set_null_height(null_height as f32);
+            h
+        }
+        None => Heightmap::flat(null_height as f32),
+    };
+
+    // Start view.
+    let (sx, sy) = match info.coord.start_en {
+        Some([e, n]) => {
+            let w = frame.grid_to_world_xy(e, n);
+            (w.x, w.y)
+        }
+        None if !mesh.bounds.is_empty() => {
+            let c = mesh.bounds.center();
+            (c[0] as f64, c[1] as f64)
+        }
+        None => (0.0, 0.0),
+    };
+    // One query: a scan of the triangles, so the walking index is built only when walked on.
+    let sz = heightmap.height_scan(sx as f32, sy as f32) as f64;
+    let start = StartView {
+        feet_world: [sx, sy, sz],
+        eye_height: info.coord.start_eye,
+        az_alt_fov: info.coord.start_az_alt_fov.unwrap_or([0.0, 0.0, 60.0]),
+    };
+    let altitude_m = info.location.as_ref().and_then(|l| match l.altitude {
+        Some(Altitude::Metres(m)) => Some(m),
+        Some(Altitude::FromModel) if !mesh.bounds.is_empty() => {
+            Some(0.5 * (mesh.bounds.min[2] + mesh.bounds.max[2]) as f64 + info.coord.origin[2])
+        }
+        _ => None,
+    });
+
+    // Viewpoints and description (a bare model file has neither: the folder's files belong to
+    // the scene there, with its own grid).
+    let viewpoints = match resolver.find("", "viewpoints.ini").filter(|_| !bare_model) {
+        Some(loc) => {
+            let bytes = loc.read(opts.read_limits)?;
+            let ini = Ini::parse(&loc.display(), &bytes, &mut warnings);
+            parse_viewpoints(&ini, &mut warnings)
+        }
+        None => Vec::new(),
+    };
+    let description_html = if bare_model { String::new() } else { description(&resolver, &info, opts) };
+
+    Ok(Scene {
+        id,
+        path,
+        description_html,
+        mesh,
+        vertex_colors,
+        materials,
+        textures,
+        missing_textures,
+        heightmap,
+        viewpoints,
+        start,
+        altitude_m,
+        counts,
+        warnings,
+        timings: Timings { parse: (t_parse_done - t0).as_secs_f64() * 1000.0, textures: textures_ms, total: ms(t0) },
+        info,
+    })
+}
+
+/// What [`load_scene`] takes from a model: mesh, materials, textures, missing textures, counts,
+/// vertex colours, when parsing ended, milliseconds spent on textures.
+type ModelParts = (Mesh, Vec<Material>, Vec<TextureImage>, Vec<String>, ObjCounts, Vec<[u8; 4]>, Instant, f64);
+
+/// The scene's OBJ model with its MTL materials and textures.
+fn obj_model(
+    resolver: &Resolver,
+    info: &SceneInfo,
+    model_loc: &Located,
+    transform: ModelTransform,
+    opts: &LoadOptions,
+    warnings: &mut Warnings,
+) -> Result<ModelParts> {
     let model_name = model_loc.display();
+    let threshold = info.transparency_threshold as f32;
     let bytes = model_loc.read(opts.read_limits)?;
     let obj_opts = ObjOptions { transform, generate_normals: info.scenery_generate_normals, chunk_bytes: 0 };
-    let model = load_obj(&model_name, &bytes, &obj_opts, &mut warnings)?;
+    let model = load_obj(&model_name, &bytes, &obj_opts, warnings)?;
     drop(bytes);
     if model.mesh.indices.is_empty() {
         warnings.push(Diagnostic::warning(&model_name, None, None, "the model has no faces; nothing will be drawn"));
@@ -235,7 +365,7 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     let model_dir = parent_of(&info.scenery);
 
     // Materials.
-    let defs = load_material_libraries(&resolver, &model_dir, &model_name, &model, opts, &mut warnings);
+    let defs = load_material_libraries(resolver, &model_dir, &model_name, &model, opts, warnings);
     let t_parse_done = Instant::now();
 
     // Textures: find every map of every used material, decode each file once.
@@ -316,7 +446,6 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     let textures_ms = ms(t_tex);
 
     // Fix-up rules, one material per `usemtl` name.
-    let threshold = info.transparency_threshold as f32;
     let mut materials = Vec::with_capacity(model.material_names.len());
     let mut slot_iter = material_maps.into_iter();
     for (name, def) in model.material_names.iter().zip(&defs) {
@@ -341,104 +470,7 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
             None => materials.push(Material::default_named(name, threshold)),
         }
     }
-
-    // Tangents where a normal or height map is drawn.
-    let mut mesh = model.mesh;
-    let need: Vec<usize> = mesh
-        .groups
-        .iter()
-        .enumerate()
-        .filter(|(_, g)| materials[g.material].traits.needs_tangents)
-        .map(|(i, _)| i)
-        .collect();
-    crate::tangents::generate(&mut mesh, &need);
-
-    // Ground for walking.
-    let (ground_tris, ground_bounds): (Option<Heightmap>, Aabb) = match &info.ground {
-        GroundSpec::Flat => (None, Aabb::EMPTY),
-        GroundSpec::Scenery => (Some(Heightmap::new(positions_of(&mesh), &mesh.indices, 0.0)), mesh.bounds),
-        GroundSpec::File(f) => {
-            let loc = ini_file(&resolver, &info, info.ground_line, "ground file", f)?;
-            let bytes = loc.read(opts.read_limits)?;
-            let gopts = ObjOptions { transform, generate_normals: true, chunk_bytes: 0 };
-            let g = load_obj(&loc.display(), &bytes, &gopts, &mut warnings)?;
-            let hm = Heightmap::new(positions_of(&g.mesh), &g.mesh.indices, 0.0);
-            (Some(hm), g.mesh.bounds)
-        }
-    };
-    let lowest = |b: &Aabb| if b.is_empty() { 0.0 } else { b.min[2] as f64 };
-    let null_height = info.coord.zero_ground_height.unwrap_or_else(|| {
-        if ground_bounds.is_empty() {
-            lowest(&mesh.bounds)
-        } else {
-            lowest(&ground_bounds)
-        }
-    });
-    let heightmap = match ground_tris {
-        Some(mut h) => {
-            h.set_null_height(null_height as f32);
-            h
-        }
-        None => Heightmap::flat(null_height as f32),
-    };
-
-    // Start view.
-    let (sx, sy) = match info.coord.start_en {
-        Some([e, n]) => {
-            let w = frame.grid_to_world_xy(e, n);
-            (w.x, w.y)
-        }
-        None if !mesh.bounds.is_empty() => {
-            let c = mesh.bounds.center();
-            (c[0] as f64, c[1] as f64)
-        }
-        None => (0.0, 0.0),
-    };
-    // One query: a scan of the triangles, so the walking index is built only when walked on.
-    let sz = heightmap.height_scan(sx as f32, sy as f32) as f64;
-    let start = StartView {
-        feet_world: [sx, sy, sz],
-        eye_height: info.coord.start_eye,
-        az_alt_fov: info.coord.start_az_alt_fov.unwrap_or([0.0, 0.0, 60.0]),
-    };
-    let altitude_m = info.location.as_ref().and_then(|l| match l.altitude {
-        Some(Altitude::Metres(m)) => Some(m),
-        Some(Altitude::FromModel) if !mesh.bounds.is_empty() => {
-            Some(0.5 * (mesh.bounds.min[2] + mesh.bounds.max[2]) as f64 + info.coord.origin[2])
-        }
-        _ => None,
-    });
-
-    // Viewpoints and description (a bare model file has neither: the folder's files belong to
-    // the scene there, with its own grid).
-    let viewpoints = match resolver.find("", "viewpoints.ini").filter(|_| !bare_model) {
-        Some(loc) => {
-            let bytes = loc.read(opts.read_limits)?;
-            let ini = Ini::parse(&loc.display(), &bytes, &mut warnings);
-            parse_viewpoints(&ini, &mut warnings)
-        }
-        None => Vec::new(),
-    };
-    let description_html = if bare_model { String::new() } else { description(&resolver, &info, opts) };
-
-    let counts = model.counts;
-    Ok(Scene {
-        id,
-        path,
-        description_html,
-        mesh,
-        materials,
-        textures,
-        missing_textures,
-        heightmap,
-        viewpoints,
-        start,
-        altitude_m,
-        counts,
-        warnings,
-        timings: Timings { parse: (t_parse_done - t0).as_secs_f64() * 1000.0, textures: textures_ms, total: ms(t0) },
-        info,
-    })
+    Ok((model.mesh, materials, textures, missing_textures, model.counts, Vec::new(), t_parse_done, textures_ms))
 }
 
 /// A material definition with the file it came from, relative to the scene root.

@@ -261,9 +261,10 @@ impl Reader<'_> {
     }
 }
 
-/// The name of a bare model file without `.obj` / `.obj.gz`: the scene's name and id.
+/// The name of a bare model file without `.obj`, `.obj.gz`, `.gltf`, `.glb`, `.ply` or
+/// `.ply.gz` (any case, [`crate::model_file::ModelFormat::stem`]): the scene's name and id.
 pub(crate) fn model_file_stem(file_name: &str) -> String {
-    file_name.trim_end_matches(".gz").trim_end_matches(".obj").to_string()
+    crate::model_file::ModelFormat::stem(file_name).to_string()
 }
 
 impl SceneInfo {

@@ -97,6 +97,9 @@ pub enum Located {
     Disk(PathBuf),
     /// A built-in file: (display name, bytes).
     Embedded(String, &'static [u8]),
+    /// Bytes held in memory under a display name (an image inside a glTF buffer or a data
+    /// URI: `model.glb#image0`).
+    Memory(String, std::sync::Arc<[u8]>),
 }
 
 impl Located {
@@ -104,7 +107,7 @@ impl Located {
     pub fn display(&self) -> String {
         match self {
             Located::Disk(p) => p.display().to_string(),
-            Located::Embedded(name, _) => name.clone(),
+            Located::Embedded(name, _) | Located::Memory(name, _) => name.clone(),
         }
     }
 
@@ -112,7 +115,7 @@ impl Located {
     fn lower_name(&self) -> String {
         match self {
             Located::Disk(p) => p.file_name().map(|n| n.to_string_lossy().to_lowercase()).unwrap_or_default(),
-            Located::Embedded(n, _) => n.rsplit('/').next().unwrap_or("").to_lowercase(),
+            Located::Embedded(n, _) | Located::Memory(n, _) => n.rsplit('/').next().unwrap_or("").to_lowercase(),
         }
     }
 
@@ -139,6 +142,7 @@ impl Located {
                 }
             }
             Located::Embedded(_, b) => Bytes::Static(b),
+            Located::Memory(_, b) => Bytes::Owned(b.to_vec()),
         };
         let is_gz = self.lower_name().ends_with(".gz") || raw.starts_with(&[0x1f, 0x8b]);
         if !is_gz {

@@ -1,0 +1,227 @@
+//! Appending already-indexed parts (a glTF primitive, a PLY file) to one [`Mesh`]: world-frame
+//! positions, normals computed where the file has none, and per-vertex colours.
+
+use crate::aabb::Aabb;
+use crate::mesh::{Mesh, MeshGroup, MeshObject, Vertex};
+
+/// Opaque white, the colour of vertices of a part without colours when another part has them.
+pub const WHITE: [u8; 4] = [255; 4];
+
+/// One indexed piece of geometry with one material, in the world frame.
+#[derive(Debug, Default)]
+pub(crate) struct Part {
+    /// Index into the mesh's objects ([`MeshBuilder::object`]).
+    pub object: usize,
+    /// Index into the model's materials.
+    pub material: usize,
+    /// Positions, world frame, metres.
+    pub positions: Vec<[f32; 3]>,
+    /// Normals, world frame (any length), one per position, or empty: computed.
+    pub normals: Vec<[f32; 3]>,
+    /// Texture coordinates in OBJ's convention (v = 0 at the image's bottom), or empty.
+    pub uvs: Vec<[f32; 2]>,
+    /// sRGB-encoded RGBA colours, one per position, or empty.
+    pub colors: Vec<[u8; 4]>,
+    /// Triangles, counter-clockwise front faces in the world frame; every index is below
+    /// `positions.len()` (the loaders check).
+    pub triangles: Vec<[u32; 3]>,
+}
+
+/// How normals are made for a part without them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum MissingNormals {
+    /// Area-weighted vertex normals over the shared vertices (PLY scans).
+    Smooth,
+    /// One normal per triangle, vertices unshared (glTF 2.0 §3.7.2.1: "client implementations
+    /// MUST calculate flat normals").
+    Flat,
+}
+
+/// Builds a [`Mesh`] from parts.
+#[derive(Debug, Default)]
+pub(crate) struct MeshBuilder {
+    mesh: Mesh,
+    colors: Vec<[u8; 4]>,
+}
+
+impl MeshBuilder {
+    /// Adds a named object; returns its index.
+    pub fn object(&mut self, name: &str) -> usize {
+        self.mesh.objects.push(MeshObject { name: name.to_string(), bounds: Aabb::EMPTY });
+        self.mesh.objects.len() - 1
+    }
+
+    /// Number of triangles so far.
+    pub fn triangles(&self) -> usize {
+        self.mesh.indices.len() / 3
+    }
+
+    /// Appends a part. `generate` ignores the part's normals and computes them.
+    pub fn add(&mut self, mut part: Part, missing: MissingNormals, generate: bool) {
+        if part.triangles.is_empty() {
+            return;
+        }
+        if generate {
+            part.normals.clear();
+        }
+        if part.normals.is_empty() && missing == MissingNormals::Flat {
+            part = unshare(part);
+        }
+        if part.normals.is_empty() {
+            part.normals = smooth_normals(&part.positions, &part.triangles);
+        }
+        let base = self.mesh.vertices.len() as u32;
+        let n = part.positions.len();
+        if !part.colors.is_empty() && self.colors.len() < self.mesh.vertices.len() {
+            self.colors.resize(self.mesh.vertices.len(), WHITE);
+        }
+        self.mesh.vertices.reserve(n);
+        for i in 0..n {
+            self.mesh.vertices.push(Vertex {
+                position: part.positions[i],
+                normal: unit_or_up(part.normals[i]),
+                uv: part.uvs.get(i).copied().unwrap_or([0.0; 2]),
+            });
+        }
+        if !part.colors.is_empty() {
+            self.colors.extend_from_slice(&part.colors);
+            self.colors.resize(self.mesh.vertices.len(), WHITE);
+        } else if !self.colors.is_empty() {
+            self.colors.resize(self.mesh.vertices.len(), WHITE);
+        }
+        let first_index = self.mesh.indices.len() as u32;
+        let mut bounds = Aabb::EMPTY;
+        self.mesh.indices.reserve(part.triangles.len() * 3);
+        for t in &part.triangles {
+            for &i in t {
+                bounds.add(part.positions[i as usize]);
+                self.mesh.indices.push(base + i);
+            }
+        }
+        if let Some(o) = self.mesh.objects.get_mut(part.object) {
+            o.bounds = o.bounds.union(&bounds);
+        }
+        self.mesh.bounds = self.mesh.bounds.union(&bounds);
+        self.mesh.groups.push(MeshGroup {
+            object: part.object,
+            material: part.material,
+            first_index,
+            triangles: part.triangles.len() as u32,
+            bounds,
+        });
+    }
+
+    /// The mesh and its colours (one per vertex, or empty when no part had any).
+    pub fn finish(self) -> (Mesh, Vec<[u8; 4]>) {
+        (self.mesh, self.colors)
+    }
+}
+
+/// Three vertices of its own for every triangle, so each can carry the face normal.
+fn unshare(p: Part) -> Part {
+    let m = p.triangles.len() * 3;
+    let mut out = Part {
+        object: p.object,
+        material: p.material,
+        positions: Vec::with_capacity(m),
+        normals: Vec::with_capacity(m),
+        uvs: Vec::with_capacity(if p.uvs.is_empty() { 0 } else { m }),
+        colors: Vec::with_capacity(if p.colors.is_empty() { 0 } else { m }),
+        triangles: Vec::with_capacity(p.triangles.len()),
+    };
+    for (k, t) in p.triangles.iter().enumerate() {
+        let c = t.map(|i| p.positions[i as usize]);
+        let n = face_normal(c);
+        for &i in t {
+            out.positions.push(p.positions[i as usize]);
+            out.normals.push(n);
+            if let Some(uv) = p.uvs.get(i as usize) {
+                out.uvs.push(*uv);
+            }
+            if let Some(col) = p.colors.get(i as usize) {
+                out.colors.push(*col);
+            }
+        }
+        let b = 3 * k as u32;
+        out.triangles.push([b, b + 1, b + 2]);
+    }
+    out
+}
+
+/// The cross product of a triangle's edges (twice its area, along its front normal).
+fn face_normal(c: [[f32; 3]; 3]) -> [f32; 3] {
+    let u = [c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2]];
+    let v = [c[2][0] - c[0][0], c[2][1] - c[0][1], c[2][2] - c[0][2]];
+    [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+}
+
+/// Area-weighted vertex normals (the sum of the face normals around each vertex).
+pub(crate) fn smooth_normals(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> Vec<[f32; 3]> {
+    let mut n = vec![[0.0f32; 3]; positions.len()];
+    for t in triangles {
+        let f = face_normal(t.map(|i| positions[i as usize]));
+        for &i in t {
+            let a = &mut n[i as usize];
+            a[0] += f[0];
+            a[1] += f[1];
+            a[2] += f[2];
+        }
+    }
+    n
+}
+
+/// `n` normalised, or +z where it has no direction (a degenerate face, a NaN).
+fn unit_or_up(n: [f32; 3]) -> [f32; 3] {
+    let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    if l > 1e-30 && l.is_finite() {
+        [n[0] / l, n[1] / l, n[2] / l]
+    } else {
+        [0.0, 0.0, 1.0]
+    }
+}
+
+/// Linear [0, 1] → sRGB-encoded 8 bits (IEC 61966-2-1).
+pub fn linear_to_srgb8(c: f32) -> u8 {
+    let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
+    let s = if c <= 0.003_130_8 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 };
+    (s * 255.0 + 0.5) as u8
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn srgb_encoding_matches_the_standard() {
+        // IEC 61966-2-1 reference points: 0 → 0, 1 → 255, 0.5 linear → 0.7354 → 188, 0.2159 → 0.5020 → 128.
+        assert_eq!(linear_to_srgb8(0.0), 0);
+        assert_eq!(linear_to_srgb8(1.0), 255);
+        assert_eq!(linear_to_srgb8(0.5), 188);
+        assert_eq!(linear_to_srgb8(0.2159), 128);
+        assert_eq!(linear_to_srgb8(f32::NAN), 0);
+        assert_eq!(linear_to_srgb8(7.0), 255);
+    }
+
+    #[test]
+    fn colours_are_filled_with_white_for_parts_without_them() {
+        let tri = || Part {
+            positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            triangles: vec![[0, 1, 2]],
+            ..Default::default()
+        };
+        let mut b = MeshBuilder::default();
+        b.object("a");
+        b.add(tri(), MissingNormals::Smooth, false);
+        b.add(Part { colors: vec![[1, 2, 3, 4]; 3], ..tri() }, MissingNormals::Flat, false);
+        b.add(tri(), MissingNormals::Smooth, false);
+        let (mesh, colors) = b.finish();
+        assert_eq!(mesh.vertices.len(), 9);
+        assert_eq!(colors.len(), 9);
+        assert_eq!(colors[0], WHITE);
+        assert_eq!(colors[3], [1, 2, 3, 4]);
+        assert_eq!(colors[8], WHITE);
+        assert_eq!(mesh.vertices[4].normal, [0.0, 0.0, 1.0]);
+        assert_eq!(mesh.groups.len(), 3);
+        assert_eq!(mesh.indices[3..6], [3, 4, 5]);
+    }
+}

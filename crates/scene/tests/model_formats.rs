@@ -1,0 +1,201 @@
+//! glTF/GLB and PLY models against tools/model-reference/make_models.py: files written by
+//! pygltflib, trimesh and a hand-written PLY writer, with the expected triangle counts,
+//! world-frame bounds, colours and texture coordinates computed there with numpy
+//! (tests/data/models/expected.json). Then hostile files: clear errors, no panic.
+
+use scene::source::SceneRoot;
+use scene::{load_scene, LoadOptions, Scene, SceneSource};
+use serde_json::Value;
+use std::path::PathBuf;
+
+fn dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/models")
+}
+
+fn expected() -> Value {
+    let text = std::fs::read_to_string(dir().join("expected.json")).unwrap_or_else(|e| panic!("{e}"));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn load_in(folder: PathBuf, name: &str) -> scene::Result<Scene> {
+    load_scene(SceneSource::ModelFile(SceneRoot::Dir(folder), name.to_string()), &LoadOptions::default())
+}
+
+fn load(name: &str) -> Scene {
+    load_in(dir(), name).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or(f64::NAN)
+}
+
+fn vec3(v: &Value) -> [f64; 3] {
+    [f(&v[0]), f(&v[1]), f(&v[2])]
+}
+
+fn check_bounds(name: &str, s: &Scene, e: &Value) {
+    let (min, max) = (vec3(&e["bounds"]["min"]), vec3(&e["bounds"]["max"]));
+    for i in 0..3 {
+        assert!((s.mesh.bounds.min[i] as f64 - min[i]).abs() < 1e-4, "{name}: min {:?} vs {min:?}", s.mesh.bounds.min);
+        assert!((s.mesh.bounds.max[i] as f64 - max[i]).abs() < 1e-4, "{name}: max {:?} vs {max:?}", s.mesh.bounds.max);
+    }
+}
+
+fn colours(e: &Value) -> Vec<[u8; 4]> {
+    e.as_array()
+        .map(|a| {
+            a.iter().map(|c| std::array::from_fn(|i| c[i].as_u64().unwrap_or(999) as u8)).collect::<Vec<[u8; 4]>>()
+        })
+        .unwrap_or_default()
+}
+
+#[test]
+fn ply_files_in_every_encoding() {
+    let exp = expected();
+    for name in ["colored_ascii.ply", "colored_le.ply", "colored_be.ply"] {
+        let s = load(name);
+        let e = &exp[name];
+        assert!(s.warnings.is_empty(), "{name}: {:?}", s.warnings.to_strings());
+        assert_eq!(s.mesh.triangle_count() as u64, e["triangles"].as_u64().unwrap_or(0), "{name}");
+        assert_eq!(s.mesh.vertices.len() as u64, e["vertices"].as_u64().unwrap_or(0), "{name}");
+        check_bounds(name, &s, e);
+        assert_eq!(s.vertex_colors, colours(&e["colors"]), "{name}");
+        for (v, uv) in s.mesh.vertices.iter().zip(e["uvs"].as_array().into_iter().flatten()) {
+            assert_eq!(v.uv, [f(&uv[0]) as f32, f(&uv[1]) as f32], "{name}");
+        }
+        // The file's normals: the quad faces +z, the triangle −y.
+        assert_eq!(s.mesh.vertices[0].normal, [0.0, 0.0, 1.0], "{name}");
+        assert_eq!(s.mesh.vertices[4].normal, [0.0, -1.0, 0.0], "{name}");
+        assert_eq!(s.materials.len(), 1);
+        assert_eq!(s.materials[0].kd, [1.0; 3], "white under vertex colours");
+        assert_eq!(s.id, name.trim_end_matches(".ply"));
+    }
+}
+
+#[test]
+fn trimesh_scan_and_its_gzip() {
+    let exp = expected();
+    for name in ["scan_trimesh.ply", "scan_trimesh.ply.gz"] {
+        let s = load(name);
+        let e = &exp[name];
+        assert_eq!(s.mesh.triangle_count() as u64, e["triangles"].as_u64().unwrap_or(0), "{name}");
+        assert_eq!(s.mesh.vertices.len() as u64, e["vertices"].as_u64().unwrap_or(0), "{name}");
+        check_bounds(name, &s, e);
+        let fl = colours(&e["colors_first_last"]);
+        assert_eq!([s.vertex_colors[0], s.vertex_colors[199]], [fl[0], fl[1]], "{name}");
+        // No normals in the file: computed, pointing up on this gentle terrain.
+        assert!(s.mesh.vertices.iter().all(|v| v.normal[2] > 0.5), "{name}");
+        assert_eq!(s.id, "scan_trimesh");
+        // The ground is the model itself: walking works on it.
+        let h = s.heightmap.height(10.0, 5.0);
+        assert!(h.is_finite() && h.abs() <= 0.5, "{h}");
+    }
+}
+
+#[test]
+fn meshlab_corner_texcoords_and_texture_file() {
+    let e = &expected()["meshlab_textured.ply"];
+    let s = load("meshlab_textured.ply");
+    assert_eq!(s.mesh.triangle_count(), 2);
+    assert_eq!(s.mesh.vertices.len() as u64, e["vertices"].as_u64().unwrap_or(0));
+    let uvs: Vec<[f32; 2]> = s.mesh.vertices.iter().map(|v| v.uv).collect();
+    let want: Vec<[f32; 2]> =
+        e["uvs"].as_array().into_iter().flatten().map(|u| [f(&u[0]) as f32, f(&u[1]) as f32]).collect();
+    assert_eq!(uvs, want);
+    assert_eq!(s.textures.len(), 1);
+    assert!(s.materials[0].map_kd.is_some());
+    assert!(s.vertex_colors.is_empty());
+}
+
+#[test]
+fn gltf_hierarchy_colours_strips_quantization() {
+    let exp = expected();
+    let s = load("hierarchy.gltf");
+    let e = &exp["hierarchy.gltf"];
+    assert_eq!(s.mesh.triangle_count(), 1);
+    check_bounds("hierarchy.gltf", &s, e);
+    assert_eq!(s.vertex_colors, colours(&e["colors"]));
+    assert_eq!(s.id, "hierarchy");
+    assert_eq!(s.mesh.objects[0].name, "child");
+
+    let s = load("strip_fan.glb");
+    let e = &exp["strip_fan.glb"];
+    assert_eq!(s.mesh.triangle_count(), 7);
+    check_bounds("strip_fan.glb", &s, e);
+    assert!(s.warnings.to_strings().iter().any(|w| w.contains("POINTS")), "{:?}", s.warnings.to_strings());
+    // The strip is a floor in glTF's xz plane: every one of its triangles faces up (+z).
+    for t in s.mesh.indices[..12].chunks(3) {
+        let p = |i: u32| s.mesh.vertices[i as usize].position;
+        let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+        let nz = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        assert!(nz > 0.0, "strip triangle {t:?} faces down");
+    }
+
+    let s = load("quantized.glb");
+    let e = &exp["quantized.glb"];
+    assert_eq!(s.mesh.triangle_count(), 2);
+    check_bounds("quantized.glb", &s, e);
+    let mut seen = s.vertex_colors.clone();
+    seen.dedup();
+    assert_eq!(seen, colours(&e["colors"]));
+    let n = vec3(&e["normal_world"]);
+    assert!(s.mesh.vertices.iter().all(|v| (0..3).all(|i| (v.normal[i] as f64 - n[i]).abs() < 1e-6)));
+}
+
+#[test]
+fn gltf_texture_transform_and_material() {
+    let e = &expected()["textured.gltf"];
+    let s = load("textured.gltf");
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings.to_strings());
+    check_bounds("textured.gltf", &s, e);
+    let want: Vec<[f32; 2]> =
+        e["uvs"].as_array().into_iter().flatten().map(|u| [f(&u[0]) as f32, f(&u[1]) as f32]).collect();
+    // Without normals the triangle is flat-shaded (its own three vertices, in order).
+    for (v, w) in s.mesh.vertices.iter().zip(&want) {
+        assert!((v.uv[0] - w[0]).abs() < 1e-5 && (v.uv[1] - w[1]).abs() < 1e-5, "{:?} vs {w:?}", v.uv);
+    }
+    let m = &s.materials[0];
+    assert_eq!(m.kd, [0.5, 0.25, 1.0]);
+    assert_eq!(m.ke, [4.0, 2.0, 0.0]);
+    assert!(m.alpha_test && m.backface && !m.traits.has_transparency);
+    assert_eq!(m.alpha_threshold, 0.3);
+    assert_eq!(s.textures.len(), 1);
+    assert!(m.map_kd.is_some());
+}
+
+#[test]
+fn unsupported_required_extension_is_named() {
+    let err = load_in(dir(), "draco_required.gltf").err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(err.contains("KHR_draco_mesh_compression") && err.contains("draco_required.gltf"), "{err}");
+}
+
+#[test]
+fn hostile_files_give_clear_errors() {
+    let exp = expected();
+    let cases = exp["hostile"].as_object().cloned().unwrap_or_default();
+    assert!(cases.len() >= 10);
+    for (name, want) in cases {
+        let folder = if name == "pointcloud.ply" { dir() } else { dir().join("hostile") };
+        let r = load_in(folder, &name);
+        let msg = match r {
+            Ok(_) => panic!("{name} loaded"),
+            Err(e) => e.to_string(),
+        };
+        let want = want.as_str().unwrap_or("?");
+        assert!(msg.contains(want) && msg.contains(&name), "{name}: {msg}");
+        assert!(msg.len() < 600, "{name}: a long message: {msg}");
+    }
+}
+
+#[test]
+fn gltf_buffers_outside_the_folder_are_refused() {
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let inner = d.path().join("scene");
+    std::fs::create_dir(&inner).unwrap_or_else(|e| panic!("{e}"));
+    std::fs::copy(dir().join("textured.bin"), d.path().join("secret.bin")).unwrap_or_else(|e| panic!("{e}"));
+    let text = std::fs::read_to_string(dir().join("textured.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(inner.join("m.gltf"), text.replace("\"textured.bin\"", "\"../secret.bin\""))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let err = load_in(inner, "m.gltf").err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(err.contains("outside the scene folder") && err.contains("secret.bin"), "{err}");
+}
