@@ -1,10 +1,239 @@
-//! The site around a scene: the ground beyond the model to the horizon, a Stellarium landscape
-//! and a terrain's horizon, as the renderer draws them and as the light is hidden by them.
+//! The site around a scene: a Stellarium landscape, a terrain elevation model, and the plain
+//! ground beyond the model, as the renderer draws them, as they hide the light, and as the
+//! horizon of `horizon`, `events` and `illuminate`.
+//!
+//! Where the eye is on Earth: the scene's `[location]` is taken as the world origin's place;
+//! an eye at world (x, y) is `x` metres east and `y` north of it (on the ellipsoid's local
+//! radii of curvature; within a few kilometres of the origin this is exact to centimetres), or,
+//! for a scene whose grid is UTM (`convergence_angle = from_utm`), the grid position through the
+//! inverse UTM projection. Its height above sea level is the grid height H = z + orig_H.
 
+use anyhow::{anyhow, Context, Result};
+use glam::DVec3;
 use render::offscreen::FrameLight;
-use render::sky::landscape::LandscapeLayer;
-use scene::horizon_line::HorizonLine;
+use render::sky::landscape::{LandscapeLayer, Panorama};
+use scene::dem::Dem;
+use scene::horizon_line::{CombinedHorizon, HorizonLine, HorizonSource};
+use scene::landscape::{load_landscape, Landscape, LandscapeKind, LandscapeOptions};
 use scene::Scene;
+use std::path::PathBuf;
+
+/// The options of every command that knows the site's horizon.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct SiteArgs {
+    /// A Stellarium landscape around the scene: a folder, its landscape.ini, or an id looked up
+    /// in ~/.stellarium/landscapes, SCENERY3D_PATH, $XDG_DATA_HOME/scenery3d/landscapes and
+    /// Stellarium's installed landscapes (default: the scene's `[model] landscape`).
+    #[arg(long, value_name = "PATH|ID")]
+    pub landscape: Option<String>,
+    /// Draw and use no landscape and no terrain (not even the scene's own).
+    #[arg(long)]
+    pub no_landscape: bool,
+    /// Terrain elevation files around the scene: SRTM/NASADEM .hgt tiles (1″ or 3″) or GeoTIFF
+    /// rasters in EPSG:4326 or UTM (default: the scene's `[location] dem`).
+    #[arg(long, value_name = "FILE", num_args = 1..)]
+    pub dem: Vec<PathBuf>,
+    /// Coefficient of terrestrial refraction for the terrain's horizon (0.13: daytime over
+    /// land; 0 switches it off).
+    #[arg(long, default_value_t = 0.13, allow_negative_numbers = true)]
+    pub refraction_coefficient: f64,
+    /// How far the terrain's horizon is searched, kilometres.
+    #[arg(long, default_value_t = 150.0)]
+    pub terrain_radius: f64,
+}
+
+/// The site's landscape and terrain, loaded once.
+pub struct Site {
+    /// The Stellarium landscape, if one is used.
+    pub landscape: Option<Landscape>,
+    /// The terrain, if one is used.
+    pub dem: Option<Dem>,
+    /// The terrain horizon's settings.
+    pub terrain: analysis::terrain::TerrainOptions,
+    /// Nothing at all beyond the model (`--no-landscape`).
+    pub bare: bool,
+}
+
+impl Site {
+    /// Loads what the arguments and the scene name. A landscape that is not found is a
+    /// warning naming every place looked at (the scene still opens); one that is found but
+    /// cannot be read, and a DEM that cannot be read, are errors.
+    pub fn load(a: &SiteArgs, scene: Option<&Scene>) -> Result<Site> {
+        let k = a.refraction_coefficient;
+        if !(k.is_finite() && k > -1.0 && k < 1.0) {
+            anyhow::bail!("--refraction-coefficient {k}: expected a number between -1 and 1 (0.13 is usual)");
+        }
+        let r = a.terrain_radius;
+        if !(r.is_finite() && r > 0.0 && r <= 2000.0) {
+            anyhow::bail!("--terrain-radius {r}: expected more than 0 and at most 2000 km");
+        }
+        let terrain = analysis::terrain::TerrainOptions { radius_m: r * 1000.0, refraction_k: k, ..Default::default() };
+        if a.no_landscape {
+            return Ok(Site { landscape: None, dem: None, terrain, bare: true });
+        }
+        let scene_dir = scene.and_then(scene_folder);
+        let wanted = a
+            .landscape
+            .clone()
+            .or_else(|| scene.map(|s| s.info.landscape.trim().to_string()).filter(|l| !l.is_empty()));
+        let landscape = match wanted {
+            Some(arg) => {
+                let search = scene::landscape::resolve::SearchPath::from_env();
+                let found = scene::landscape::resolve::resolve(&arg, scene_dir.as_deref(), &search);
+                match found.found {
+                    Some((dir, _)) => {
+                        let (l, warnings) = load_landscape(&dir, &LandscapeOptions::default())?;
+                        for w in warnings.to_strings() {
+                            eprintln!("warning: {w}");
+                        }
+                        Some(l)
+                    }
+                    None => {
+                        eprintln!("warning: {}", found.not_found_message(&arg));
+                        None
+                    }
+                }
+            }
+            None => None,
+        };
+        let dem_files: Vec<PathBuf> = if !a.dem.is_empty() {
+            a.dem.clone()
+        } else {
+            match (scene, &scene_dir) {
+                (Some(s), Some(dir)) => {
+                    s.info.location.as_ref().map(|l| l.dem.iter().map(|f| dir.join(f)).collect()).unwrap_or_default()
+                }
+                _ => Vec::new(),
+            }
+        };
+        let dem =
+            if dem_files.is_empty() { None } else { Some(Dem::open(&dem_files).context("terrain elevation model")?) };
+        Ok(Site { landscape, dem, terrain, bare: false })
+    }
+
+    /// The terrain's horizon from geodetic `lat`, `lon` (degrees) with the eye at
+    /// `eye_elevation_m` above sea level, but never below `eye_above_ground_m` over the DEM's
+    /// ground there (a model whose ground lies under the DEM's would see the DEM's own cells
+    /// around it as a wall).
+    pub fn terrain_horizon(
+        &self,
+        lat: f64,
+        lon: f64,
+        eye_elevation_m: f64,
+        eye_above_ground_m: f64,
+    ) -> Result<Option<HorizonLine>> {
+        let Some(dem) = &self.dem else { return Ok(None) };
+        let ground = dem.elevation_at(lat, lon);
+        let eye = ground.map_or(eye_elevation_m, |g| eye_elevation_m.max(g + eye_above_ground_m));
+        Ok(Some(analysis::terrain::terrain_horizon(dem, lat, lon, eye, &self.terrain)?))
+    }
+
+    /// The horizons of the landscape and the terrain, with where each comes from.
+    pub fn horizons(&self, terrain: Option<&HorizonLine>) -> Vec<(HorizonSource, HorizonLine)> {
+        let mut v = Vec::new();
+        if let Some(l) = &self.landscape {
+            v.push((HorizonSource::Landscape, l.horizon.clone()));
+        }
+        if let Some(t) = terrain {
+            v.push((HorizonSource::Terrain, t.clone()));
+        }
+        v
+    }
+
+    /// The landscape layer the renderer draws for an eye at `eye` (world frame) of `scene`,
+    /// with the terrain's horizon `terrain` from there; `None` with `--no-landscape`.
+    pub fn layer(&self, scene: &Scene, eye: DVec3, terrain: Option<&HorizonLine>) -> Option<LandscapeLayer> {
+        if self.bare {
+            return None;
+        }
+        let mut layer = ground_layer(scene, eye);
+        let parts = self.horizons(terrain);
+        if !parts.is_empty() {
+            let refs: Vec<(HorizonSource, &HorizonLine)> = parts.iter().map(|(s, l)| (*s, l)).collect();
+            let n = parts.iter().map(|(_, l)| l.len()).max().unwrap_or(3600).clamp(360, 7200);
+            let c = CombinedHorizon::of(&refs, n);
+            // The flat ground's dip stays the floor: a landscape below it shows the ground.
+            let floor = layer.horizon_alt_rad[0] as f64;
+            layer.horizon_alt_rad = c.line.altitude_deg.iter().map(|a| a.to_radians().max(floor) as f32).collect();
+            layer.horizon_dist_m = c.line.distance_m.iter().map(|d| d.unwrap_or(0.0) as f32).collect();
+        }
+        if let Some(l) = &self.landscape {
+            if l.kind == LandscapeKind::Polygonal || l.panorama.is_none() {
+                layer.ground_color = l.ground_color;
+            }
+            layer.line_color = l.horizon_line_color;
+            layer.minimal_brightness = l.minimal_brightness.unwrap_or(0.0).clamp(0.0, 1.0) * MINIMAL_BRIGHTNESS_DISPLAY;
+            // A photo's own haze is in the photo; a terrain beyond it is not drawn over it.
+            if terrain.is_none() {
+                if let Some(p) = &l.panorama {
+                    layer.panorama = Some(Panorama { width: p.width, height: p.height, rgba: p.rgba.clone() });
+                }
+            }
+        }
+        Some(layer)
+    }
+
+    /// The horizon that hides the light (the landscape's and the terrain's; the model hides it
+    /// by its own shadows), or `None` where there is none beyond the flat ground.
+    pub fn light_horizon(&self, terrain: Option<&HorizonLine>) -> Option<HorizonLine> {
+        let parts = self.horizons(terrain);
+        if parts.is_empty() {
+            return None;
+        }
+        let refs: Vec<(HorizonSource, &HorizonLine)> = parts.iter().map(|(s, l)| (*s, l)).collect();
+        let n = parts.iter().map(|(_, l)| l.len()).max().unwrap_or(3600).clamp(360, 7200);
+        Some(CombinedHorizon::of(&refs, n).line)
+    }
+}
+
+/// The display value (before the tone map) that Stellarium's `minimal_brightness` of 1 stands
+/// for: a white surface in full daylight is 0.9 ([`render::sky::compose::key_value`]).
+pub const MINIMAL_BRIGHTNESS_DISPLAY: f32 = 0.9;
+
+/// The folder of a scene loaded from disk (a built-in scene has none).
+fn scene_folder(scene: &Scene) -> Option<PathBuf> {
+    let p = PathBuf::from(&scene.path);
+    if scene.path.starts_with("builtin:") {
+        return None;
+    }
+    if p.is_dir() {
+        Some(p)
+    } else {
+        p.parent().map(|d| d.to_path_buf())
+    }
+}
+
+/// WGS 84 semi-major axis (m) and first eccentricity squared.
+const WGS84_A: f64 = 6_378_137.0;
+const WGS84_E2: f64 = 6.694_379_990_141_3e-3;
+
+/// Geodetic latitude and longitude (degrees) and height above sea level (metres) of a point
+/// of `scene` at `world` (see the module documentation for the method).
+pub fn geographic(scene: &Scene, world: DVec3) -> Result<(f64, f64, f64)> {
+    let info = &scene.info;
+    let loc = info.location.as_ref().ok_or_else(|| {
+        anyhow!(
+            "{}: the scene has no [location]; a terrain or landscape needs its latitude and longitude",
+            info.ini_file
+        )
+    })?;
+    let frame = info.grid_frame();
+    let grid = frame.world_to_grid(world);
+    if matches!(info.coord.convergence_spec, scene::scene_info::ConvergenceSpec::FromUtm) {
+        let zone = scene::coords::utm_zone(loc.lat_deg, loc.lon_deg);
+        if let Some(z) = scene::dem::utm::UtmZone::from_epsg(if loc.lat_deg >= 0.0 { 32600 } else { 32700 } + zone) {
+            let (lat, lon) = scene::dem::utm::inverse(z, grid.x, grid.y);
+            return Ok((lat, lon, grid.z));
+        }
+    }
+    let phi = loc.lat_deg.to_radians();
+    let w = (1.0 - WGS84_E2 * phi.sin().powi(2)).sqrt();
+    let meridian = WGS84_A * (1.0 - WGS84_E2) / (w * w * w);
+    let normal = WGS84_A / w;
+    let lat = loc.lat_deg + (world.y / meridian).to_degrees();
+    let lon = loc.lon_deg + (world.x / (normal * phi.cos().max(1e-9))).to_degrees();
+    Ok((lat, lon, grid.z))
+}
 
 /// The part of a disc of angular radius `radius` whose centre is `above` the horizon (both
 /// radians) that shows over it: the area above a chord, 1 − (acos x − x√(1 − x²))/π with
@@ -28,9 +257,9 @@ pub fn light_over(light: FrameLight, horizon: &HorizonLine) -> FrameLight {
     FrameLight { directional: light.directional.map(|c| c * f), ..light }
 }
 
-/// The eye's height above the ground the flat fill lies on, metres: above the scene's lowest
-/// walkable ground height there (at least 0.1 m).
-pub fn eye_height_over_ground(scene: &Scene, eye: glam::DVec3) -> f32 {
+/// The eye's height above the ground the flat fill lies on, metres: above the scene's walkable
+/// ground there (at least 0.1 m).
+pub fn eye_height_over_ground(scene: &Scene, eye: DVec3) -> f32 {
     let ground = scene.heightmap.height_scan(eye.x as f32, eye.y as f32) as f64;
     (eye.z - ground).max(0.1) as f32
 }
@@ -38,7 +267,7 @@ pub fn eye_height_over_ground(scene: &Scene, eye: glam::DVec3) -> f32 {
 /// The landscape layer of a scene without a landscape or terrain: its ground continued as a
 /// plane to the horizon, in the mean colour of the model's upward-facing surfaces, so the world
 /// does not end at the model's edge.
-pub fn ground_layer(scene: &Scene, eye: glam::DVec3) -> LandscapeLayer {
+pub fn ground_layer(scene: &Scene, eye: DVec3) -> LandscapeLayer {
     LandscapeLayer::flat_ground(eye_height_over_ground(scene, eye), scene::albedo::ground_albedo(scene))
 }
 

@@ -47,6 +47,11 @@ pub struct Location {
     pub state: Option<String>,
     /// IANA time zone name, if given.
     pub timezone: Option<String>,
+    /// `dem` (a scenery3d extension): terrain elevation files (SRTM `.hgt`, GeoTIFF) for the
+    /// horizon beyond the model, relative to the scene folder, as written (comma separated).
+    pub dem: Vec<String>,
+    /// The line of `dem` in scenery3d.ini.
+    pub dem_line: Option<u32>,
 }
 
 /// How the meridian convergence was given (`[coord] convergence_angle`).
@@ -160,7 +165,7 @@ const KNOWN: &[(&str, &[&str])] = &[
     ("general", &["transparency_threshold", "scenery_generate_normals", "ground_generate_normals"]),
     (
         "location",
-        &["name", "planetName", "latitude", "longitude", "altitude", "country", "state", "timezone", "landscapeKey"],
+        &["name", "planetName", "latitude", "longitude", "altitude", "country", "state", "timezone", "landscapeKey", "dem"],
     ),
     (
         "coord",
@@ -357,6 +362,11 @@ impl SceneInfo {
                 country: r.string("location", "country"),
                 state: r.string("location", "state"),
                 timezone: r.string("location", "timezone"),
+                dem: r
+                    .string("location", "dem")
+                    .map(|v| v.split(',').map(|f| f.trim().to_string()).filter(|f| !f.is_empty()).collect())
+                    .unwrap_or_default(),
+                dem_line: r.entry("location", "dem").map(|e| e.line),
             })
         } else {
             None

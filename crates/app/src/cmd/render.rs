@@ -105,10 +105,8 @@ pub struct RenderArgs {
     pub shadows: ShadowArgs,
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Draw no ground beyond the model (and no landscape): below the horizon the sky's own
-    /// model of the ground.
-    #[arg(long)]
-    pub no_landscape: bool,
+    #[command(flatten)]
+    pub site: crate::site::SiteArgs,
 }
 
 /// The shadow options of `render` (and the viewer).
@@ -305,9 +303,18 @@ pub fn run(a: RenderArgs) -> Result<()> {
         eprintln!("note: {} cannot render {asked} samples per pixel here; drawing with {samples}", gpu.summary);
     }
     let mut renderer = Renderer::new(&gpu, &gs, samples);
-    if !a.no_landscape {
-        renderer.set_landscape(&gpu, Some(&crate::site::ground_layer(&sc, cam.eye)))?;
-    }
+    let site = crate::site::Site::load(&a.site, Some(&sc))?;
+    let terrain = match &site.dem {
+        Some(_) => {
+            crate::progress::stage("render", "computing the terrain's horizon");
+            let (lat, lon, elev) = crate::site::geographic(&sc, cam.eye)?;
+            let above = crate::site::eye_height_over_ground(&sc, cam.eye) as f64;
+            site.terrain_horizon(lat, lon, elev, above)?
+        }
+        None => None,
+    };
+    renderer.set_landscape(&gpu, site.layer(&sc, cam.eye, terrain.as_ref()).as_ref())?;
+    let light_horizon = site.light_horizon(terrain.as_ref());
     let series = times.len() > 1;
     let bar = series.then(|| crate::progress::Progress::new("render", times.len() as u64));
     if !series {
@@ -320,7 +327,8 @@ pub fn run(a: RenderArgs) -> Result<()> {
     for (k, &jd_ut) in times.iter().enumerate() {
         let out = if series { numbered(&a.out, k) } else { a.out.clone() };
         gs.set_time(&gpu, &sc, jd_ut);
-        let view = View { cam, cam_desc: &cam_desc, size: (w, h, samples), shadows };
+        let view =
+            View { cam, cam_desc: &cam_desc, size: (w, h, samples), shadows, light_horizon: light_horizon.as_ref() };
         let stats = frame(&a, &sc, &gpu, &gs, &mut renderer, &obs, jd_ut, &view, &out)?;
         if let Some(b) = &bar {
             b.set(k as u64 + 1, times.len() as u64, &out.display().to_string());
@@ -380,7 +388,10 @@ fn frame(
     let exposure = Exposure { ev100: a.ev100, compensation_ev: a.exposure_compensation };
     let lit = lit_frame(&sky, &a.model.atmosphere(), cam, (size.0, size.1), &look, view.shadows, mode, &exposure);
     renderer.set_sky(gpu, lit.sky.as_ref());
-    let settings = FrameSettings { aovs: !a.aov.is_empty(), ..lit.settings };
+    let mut settings = FrameSettings { aovs: !a.aov.is_empty(), ..lit.settings };
+    if let Some(h) = view.light_horizon {
+        settings.light = crate::site::light_over(settings.light, h);
+    }
     let projection =
         Projection::ALL.iter().find(|(n, _)| *n == a.projection).map_or(Projection::Perspective, |(_, p)| *p);
     let f = renderer.render_projected(gpu, gs, sc, &settings, projection, a.face_size)?;
@@ -425,6 +436,8 @@ struct View<'a> {
     cam_desc: &'a str,
     size: (u32, u32, u32),
     shadows: ShadowSettings,
+    /// The landscape's and terrain's horizon, which hides the light behind it.
+    light_horizon: Option<&'a scene::horizon_line::HorizonLine>,
 }
 
 /// `out` with its extension replaced by `suffix` (`render.png` → `render.depth.exr`).

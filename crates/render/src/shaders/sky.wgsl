@@ -34,7 +34,7 @@ struct Landscape {
     ground: vec4<f32>,     // rgb: ground albedo; w: minimal brightness
     line: vec4<f32>,       // rgb: line colour; w: eye height above the ground, m
     light_dir: vec4<f32>,  // xyz: toward the light; w: haze e-folding distance, m
-    light: vec4<f32>,      // rgb: directional light; w: distance where unknown, m
+    light: vec4<f32>,      // rgb: directional light; w: distance where unknown, m (0: no haze)
     ambient: vec4<f32>,    // rgb: ambient light
 };
 
@@ -122,11 +122,12 @@ fn landscape(dir: vec3<f32>, px: f32) -> vec4<f32> {
                 d = land.light.w;
             }
             if (alt < 0.0) {
-                d = min(d, land.line.w / max(-sin(alt), 1e-6));
+                let dg = land.line.w / max(-sin(alt), 1e-6);
+                d = select(dg, min(d, dg), d > 0.0);
             }
             let towards = normalize(vec3<f32>(dir.xy, 0.0) + vec3<f32>(0.0, 0.0, 0.02));
             let air = sky_table(0.0, towards, lights.sun_radiance.w) + sky_table(1.0, towards, lights.moon_radiance.w);
-            c = mix(c, air, 1.0 - exp(-d / land.light_dir.w));
+            c = mix(c, air, 1.0 - exp(-max(d, 0.0) / land.light_dir.w));
         }
     }
     if (land.flags.z > 0.5) {

@@ -48,7 +48,9 @@ pub struct LandscapeLayer {
     /// The e-folding distance of the aerial perspective, metres (the meteorological visual range
     /// divided by 3.912, Koschmieder 1924).
     pub haze_distance_m: f32,
-    /// Distance assumed where the horizon's is unknown (a landscape's list), metres.
+    /// Distance assumed where the horizon's is unknown (a landscape's list), metres; 0: no
+    /// haze there, as Stellarium draws a polygonal landscape (below altitude 0 the flat
+    /// ground's distance still hazes it).
     pub default_distance_m: f32,
 }
 
@@ -68,7 +70,7 @@ impl LandscapeLayer {
             minimal_brightness: 0.0,
             eye_height_m: eye_height_m.max(0.1),
             haze_distance_m: DEFAULT_HAZE_DISTANCE_M,
-            default_distance_m: 20_000.0,
+            default_distance_m: 0.0,
         }
     }
 }

@@ -369,7 +369,7 @@ impl SkyPass {
                     ground: v4(y.ground_color, y.minimal_brightness.max(0.0)),
                     line: v4(y.line_color.unwrap_or([0.0; 3]), y.eye_height_m.max(0.01)),
                     light_dir: v4(dir, y.haze_distance_m.max(1.0)),
-                    light: v4(directional, y.default_distance_m.max(1.0)),
+                    light: v4(directional, y.default_distance_m.max(0.0)),
                     ambient: v4(ambient, 0.0),
                 }
             }
