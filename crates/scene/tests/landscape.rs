@@ -42,7 +42,13 @@ fn great_circle_alt(a1: f64, h1: f64, a2: f64, h2: f64, a: f64) -> f64 {
 #[test]
 fn geneva_horizon_matches_the_list() {
     let (l, w) = load("geneva");
-    assert!(w.is_empty(), "{:?}", w.to_strings());
+    assert_eq!(
+        w.to_strings(),
+        vec![format!(
+            "{}:21:1: [location] atmospheric_exinction_coefficient: not a key Stellarium reads (did you mean `atmospheric_extinction_coefficient`?); ignored",
+            data("geneva").join("landscape.ini").display()
+        )]
+    );
     assert_eq!((l.id.as_str(), l.name.as_str(), l.kind), ("geneva", "Geneva", LandscapeKind::Polygonal));
     assert_eq!(l.horizon_source, HorizonOrigin::List);
     assert_eq!(l.horizon.len(), 3600);

@@ -2,7 +2,8 @@
 //! horizon line it defines.
 //!
 //! Behaviour follows `Landscape::createPolygonalHorizon` in Stellarium's
-//! `src/core/modules/Landscape.cpp` (read at commit 00dbe8f, GPL; this is our own code):
+//! `src/core/modules/Landscape.cpp` (read in its Qt 5 form, commit 00dbe8f, and its Qt 6 form of
+//! Stellarium 24; GPL, this is our own code):
 //! - one point a line, the first two white-space separated fields; lines that are empty, white
 //!   space only or start with `#` are skipped. We also accept `;` comments, comments after the
 //!   numbers (`10 2.5 # Jura`), and commas as separators (CSV), which Stellarium does not.
@@ -17,9 +18,13 @@
 //!   edges fold over each other; `getOpacity` then reports ground up to the highest edge above
 //!   that azimuth (with a sliver of sky between the folds, an artefact). The horizon line here is
 //!   that upper envelope: at each azimuth the highest altitude of any edge that spans it.
-//! - `polygonal_horizon_inverted` makes Stellarium build the same ground region the other way
-//!   round (reversed contour, complement taken twice): a workaround for lists below 0° in its
-//!   polygon code, not a different horizon. The line is the same.
+//! - `polygonal_horizon_inverted` made Stellarium (0.19–0.22) build the same ground region the
+//!   other way round (reversed contour, complement taken twice): a workaround for lists below
+//!   0° in its polygon code, not a different horizon. Stellarium 24 (Qt 6) no longer reads the
+//!   key and inverts by itself when the ground would contain the zenith. The line is the same.
+//! - Stellarium's mode table lists `azGrad_zdGrad` twice and not `azGrad_altGrad`, so
+//!   Stellarium itself refuses `azGrad_altGrad` ("invalid polygonal_horizon_list_mode"); this
+//!   reader takes it as documented (gon azimuth and altitude).
 //!
 //! Where Stellarium silently reads text as 0 (`QString::toFloat`), this reader refuses the file
 //! with the place and the value: nothing half-loaded.

@@ -88,3 +88,109 @@ pub fn srgb_to_linear(v: f64) -> f32 {
     let v = v.clamp(0.0, 1.0);
     (if v <= 0.04045 { v / 12.92 } else { ((v + 0.055) / 1.055).powf(2.4) }) as f32
 }
+
+/// The keys Stellarium reads in `[landscape]` (Landscape.cpp, all types; `texN`, `lightN`,
+/// `sideN` are matched by prefix).
+const LANDSCAPE_KEYS: &[&str] = &[
+    "name",
+    "author",
+    "description",
+    "type",
+    "version",
+    "polygonal_horizon_list",
+    "polygonal_horizon_list_mode",
+    "polygonal_angle_rotatez",
+    "polygonal_horizon_inverted",
+    "ground_color",
+    "horizon_line_color",
+    "minimal_brightness",
+    "minimal_altitude",
+    "tesselate_rows",
+    "tesselate_cols",
+    "maptex",
+    "maptex_top",
+    "maptex_bottom",
+    "maptex_fog",
+    "maptex_fog_top",
+    "maptex_fog_bottom",
+    "maptex_illum",
+    "maptex_illum_top",
+    "maptex_illum_bottom",
+    "angle_rotatez",
+    "bottom_cap_color",
+    "texturefov",
+    "tan_mode",
+    "nbsidetex",
+    "nbside",
+    "groundtex",
+    "ground",
+    "fogtex",
+    "fog",
+    "nb_decor_repeat",
+    "decor_alt_angle",
+    "decor_angle_shift",
+    "decor_angle_rotatez",
+    "ground_angle_shift",
+    "ground_angle_rotatez",
+    "fog_alt_angle",
+    "fog_angle_shift",
+    "draw_ground_first",
+    "calibrated",
+];
+
+/// The keys Stellarium reads in `[location]` (`Landscape::loadCommon`).
+const LOCATION_KEYS: &[&str] = &[
+    "planet",
+    "latitude",
+    "longitude",
+    "altitude",
+    "country",
+    "state",
+    "name",
+    "timezone",
+    "light_pollution",
+    "display_fog",
+    "atmospheric_extinction_coefficient",
+    "atmospheric_temperature",
+    "atmospheric_pressure",
+];
+
+/// Levenshtein distance of two short ASCII strings.
+fn distance(a: &str, b: &str) -> usize {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, &ca) in a.iter().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, &cb) in b.iter().enumerate() {
+            cur[j + 1] = (prev[j] + usize::from(ca != cb)).min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// Warnings for keys that Stellarium does not read but that are within two edits of one it
+/// does (a typo such as Geneva's `atmospheric_exinction_coefficient`): Stellarium ignores
+/// them silently; so does the loader, but it says so.
+pub(crate) fn typo_warnings(ini: &Ini, warnings: &mut crate::diag::Warnings) {
+    for (section, known) in [("landscape", LANDSCAPE_KEYS), ("location", LOCATION_KEYS)] {
+        let Some(s) = ini.section(section) else { continue };
+        for e in &s.entries {
+            let k = e.key.as_str();
+            let numbered = ["tex", "light", "side"]
+                .iter()
+                .any(|p| k.strip_prefix(p).is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit())));
+            if numbered || known.contains(&k) {
+                continue;
+            }
+            if let Some(best) = known.iter().filter(|c| distance(k, c) <= 2).min_by_key(|c| distance(k, c)) {
+                warnings.push(crate::diag::Diagnostic::warning(
+                    &ini.file,
+                    Some(e.line),
+                    Some(1),
+                    format!("[{section}] {}: not a key Stellarium reads (did you mean `{best}`?); ignored", quote(k)),
+                ));
+            }
+        }
+    }
+}

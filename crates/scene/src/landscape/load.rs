@@ -60,6 +60,7 @@ pub fn load_landscape(path: &Path, opts: &LandscapeOptions) -> Result<(Landscape
     let mut warnings = Warnings::default();
     let ini = Ini::parse(&file, &bytes, &mut warnings);
     let k = Keys { ini: &ini };
+    super::keys::typo_warnings(&ini, &mut warnings);
     let ctx = Ctx { folder: &folder, opts, k: &k };
 
     let name = k.string("landscape", "name").unwrap_or_default();
@@ -513,7 +514,7 @@ impl Ctx<'_> {
             rot_deg: k.number("landscape", "decor_angle_rotatez", 0.0)?,
             ground_shift_deg: k.number("landscape", "ground_angle_shift", 0.0)?,
             ground_rot_deg: k.number("landscape", "ground_angle_rotatez", 0.0)?,
-            ground_first: k.int("landscape", "draw_ground_first", 0)? != 0,
+            ground_first: k.bool("landscape", "draw_ground_first", false)?,
             tan_mode: k.bool("landscape", "tan_mode", false)?,
             calibrated: k.bool("landscape", "calibrated", false)?,
             fog: Band {
