@@ -394,3 +394,33 @@ fn resolve_by_path_id_and_name() {
     assert!(msg.contains("name ="), "{msg}");
     assert_eq!(resolve("", None, &sp).found, None);
 }
+
+#[test]
+fn spherical_crop_and_bottom_cap() {
+    let d = tempfile::tempdir().expect("tempdir");
+    copy_dir(&data("synth_spherical"), d.path());
+    let ini = d.path().join("landscape.ini");
+    let text = std::fs::read_to_string(&ini).expect("read")
+        + "maptex_top = 60\nmaptex_bottom = -30\nbottom_cap_color = 1,0,1\n";
+    std::fs::write(&ini, text).expect("write");
+    let (l, _) = load_landscape(d.path(), &opts()).expect("loads");
+    let p = l.panorama.as_ref().expect("panorama");
+    // The 180 rows now span 60° … −30°, ½° a row: the red quarter's skyline (row 80 from the
+    // top) is at 60 − 80·½ = 20°, the green one's (row 70) at 25°.
+    for (az, top) in [(165.0, 20.0), (255.0, 25.0)] {
+        let h = l.horizon.altitude_at(az);
+        assert!((top - 0.051..=top + 1e-9).contains(&h), "{az}: {h}");
+    }
+    // Above maptex_top: sky; below maptex_bottom: the cap colour, opaque.
+    assert_eq!(px(p, 165.0, 70.0)[3], 0);
+    assert_eq!(px(p, 165.0, -45.0), [255, 0, 255, 255]);
+    assert_eq!(px(p, 165.0, -20.0), [255, 0, 0, 255]);
+    // maptex_bottom above maptex_top is refused.
+    std::fs::write(
+        &ini,
+        "[landscape]\nname = X\ntype = spherical\nmaptex = pano.png\nmaptex_top = -40\nmaptex_bottom = -20\n",
+    )
+    .expect("write");
+    let e = load_landscape(d.path(), &opts()).err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(e.contains("maptex_top = -40 and maptex_bottom = -20: need −90 ≤ bottom < top ≤ 90"), "{e}");
+}

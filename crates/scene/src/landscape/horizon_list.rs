@@ -94,7 +94,8 @@ pub struct HorizonPoint {
 
 /// Parses the text of a horizon list (`file` names it in messages) in `mode`, adding
 /// `rotate_deg` (Stellarium's `polygonal_angle_rotatez`) to every azimuth. Errors name
-/// `file:line:col` and the offending field; a list without any point is an error.
+/// `file:line:col` and the offending field; a list without any point, or one whose edges wind
+/// round more than [`MAX_TURNS`] times, is an error.
 pub fn parse_list(file: &str, text: &str, mode: ListMode, rotate_deg: f64) -> Result<Vec<HorizonPoint>> {
     let mut points: Vec<HorizonPoint> = Vec::new();
     for (idx, raw) in text.split('\n').enumerate() {
@@ -158,8 +159,31 @@ pub fn parse_list(file: &str, text: &str, mode: ListMode, rotate_deg: f64) -> Re
     if points.is_empty() {
         return Err(Error::at(file, None, None, "the horizon list has no points"));
     }
+    // The work of the horizon line grows with the azimuth the edges span: a real list goes
+    // round once (with a few folds); one that winds round and round is not a horizon.
+    let turns: f64 = (0..points.len())
+        .map(|i| {
+            let d = (points[(i + 1) % points.len()].azimuth_deg - points[i].azimuth_deg).rem_euclid(360.0);
+            d.min(360.0 - d)
+        })
+        .sum::<f64>()
+        / 360.0;
+    if turns > MAX_TURNS {
+        return Err(Error::at(
+            file,
+            None,
+            None,
+            format!("the horizon list's edges span {turns:.0} turns of azimuth (at most {MAX_TURNS:.0}): not a horizon line"),
+        ));
+    }
     Ok(points)
 }
+
+/// The most turns of azimuth the edges of a horizon list may span together (see [`parse_list`]).
+pub const MAX_TURNS: f64 = 100.0;
+
+/// The largest horizon list file read, bytes (64 MiB: a point every 0.0001° is 40 MB).
+pub const MAX_LIST_BYTES: u64 = 64 << 20;
 
 /// A unit vector in the east-north-up frame for (true azimuth, altitude) in radians.
 fn enu(az: f64, alt: f64) -> [f64; 3] {
@@ -284,6 +308,8 @@ mod tests {
         assert!((p[0].azimuth_deg - 180.0).abs() < 1e-9);
         let p = parse_list("h.txt", "350 80\n", ListMode::AzDegZdDeg, 20.0).expect("parses");
         assert!((p[0].azimuth_deg - 10.0).abs() < 1e-9 && (p[0].altitude_deg - 10.0).abs() < 1e-12);
+        let p = parse_list("h.txt", "-10 2\n-370 3\n", ListMode::AzDegAltDeg, -5.0).expect("parses");
+        assert!((p[0].azimuth_deg - 345.0).abs() < 1e-9 && (p[1].azimuth_deg - 345.0).abs() < 1e-9);
     }
 
     #[test]
@@ -296,6 +322,12 @@ mod tests {
         assert!(e.starts_with("h.txt:1:3: altitude 95°"), "{e}");
         let e = parse_list("h.txt", "# only comments\n\n", ListMode::AzDegAltDeg, 0.0).unwrap_err().to_string();
         assert_eq!(e, "h.txt: the horizon list has no points");
+        // 0, 179, 0, 179, …: each edge spans 179°; 300 of them wind round 149 times.
+        let zigzag: String = (0..300).map(|i| format!("{} 1\n", if i % 2 == 0 { 0 } else { 179 })).collect();
+        let e = parse_list("h.txt", &zigzag, ListMode::AzDegAltDeg, 0.0).unwrap_err().to_string();
+        assert!(e.starts_with("h.txt: the horizon list's edges span 149 turns"), "{e}");
+        // A real list with folds is far below the limit.
+        assert!(parse_list("h.txt", "0 1\n120 2\n100 3\n240 1\n", ListMode::AzDegAltDeg, 0.0).is_ok());
     }
 
     #[test]

@@ -105,6 +105,18 @@ pub fn load_landscape(path: &Path, opts: &LandscapeOptions) -> Result<(Landscape
             k.err(entry, format!("polygonal_horizon_list `{}` not found in {}", quote(&list_name), folder.display()))
         })?;
         let list_file = list_path.display().to_string();
+        let size = std::fs::metadata(&list_path).map_err(|error| Error::Io { path: list_file.clone(), error })?.len();
+        if size > super::horizon_list::MAX_LIST_BYTES {
+            return Err(Error::at(
+                &list_file,
+                None,
+                None,
+                format!(
+                    "{size} bytes is larger than a horizon list may be ({} bytes)",
+                    super::horizon_list::MAX_LIST_BYTES
+                ),
+            ));
+        }
         let text = std::fs::read(&list_path).map_err(|error| Error::Io { path: list_file.clone(), error })?;
         if let Some(kind) = crate::text::utf16_kind(&text) {
             return Err(Error::at(&list_file, None, None, crate::text::utf16_message(kind)));
