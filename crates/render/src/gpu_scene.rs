@@ -213,7 +213,7 @@ impl GpuScene {
         } else {
             vec![[1.0, 0.0, 0.0, 1.0]; mesh.vertices.len()]
         };
-        let mesh_buffers = MeshBuffers::upload(gpu, mesh, &tangents);
+        let mesh_buffers = MeshBuffers::upload(gpu, mesh, &tangents, &scene.vertex_colors);
         let tex_entry = |binding| wgpu::BindGroupLayoutEntry {
             binding,
             visibility: wgpu::ShaderStages::FRAGMENT,

@@ -103,6 +103,8 @@ impl MainPipelines {
         });
         let vattrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
         let tattrs = wgpu::vertex_attr_array![3 => Float32x4];
+        // Vertex colours (scene::Scene::vertex_colors), sRGB-encoded: decoded in vs_main.
+        let cattrs = wgpu::vertex_attr_array![4 => Unorm8x4];
         let buffers = [
             Some(wgpu::VertexBufferLayout {
                 array_stride: 32,
@@ -113,6 +115,11 @@ impl MainPipelines {
                 array_stride: 16,
                 step_mode: wgpu::VertexStepMode::Vertex,
                 attributes: &tattrs,
+            }),
+            Some(wgpu::VertexBufferLayout {
+                array_stride: 4,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &cattrs,
             }),
         ];
         let make = |two_sided: bool, blend: bool, aov: bool| {

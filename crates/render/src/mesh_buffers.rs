@@ -82,6 +82,8 @@ pub struct MeshChunk {
     pub vertices: wgpu::Buffer,
     /// Tangents (16 bytes a vertex).
     pub tangents: wgpu::Buffer,
+    /// Vertex colours (4 bytes a vertex, sRGB-encoded RGBA8; white where the scene has none).
+    pub colors: wgpu::Buffer,
     /// Triangle indices.
     pub indices: wgpu::Buffer,
 }
@@ -95,8 +97,9 @@ pub struct MeshBuffers {
 }
 
 impl MeshBuffers {
-    /// Uploads `mesh` with `tangents` (one per vertex) in chunks that fit the device.
-    pub fn upload(gpu: &Gpu, mesh: &Mesh, tangents: &[[f32; 4]]) -> MeshBuffers {
+    /// Uploads `mesh` with `tangents` (one per vertex) and `colors` (one per vertex, sRGB-encoded
+    /// RGBA8, `scene::Scene::vertex_colors`; empty = white) in chunks that fit the device.
+    pub fn upload(gpu: &Gpu, mesh: &Mesh, tangents: &[[f32; 4]], colors: &[[u8; 4]]) -> MeshBuffers {
         let max = gpu.device.limits().max_buffer_size;
         let plans = plan_chunks(mesh, (max / VERTEX_BYTES) as usize, (max / 4) as usize);
         let d = &gpu.device;
@@ -104,32 +107,35 @@ impl MeshBuffers {
             let contents = if bytes.is_empty() { &[0u8; 64][..] } else { bytes };
             d.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
         };
-        let vertex_bytes = |ids: &mut dyn Iterator<Item = usize>| -> (Vec<u8>, Vec<u8>) {
+        let vertex_bytes = |ids: &mut dyn Iterator<Item = usize>| -> (Vec<u8>, Vec<u8>, Vec<u8>) {
             let mut v = Vec::new();
             let mut t = Vec::new();
+            let mut c = Vec::new();
             for i in ids {
                 let (Some(x), Some(tg)) = (mesh.vertices.get(i), tangents.get(i)) else { continue };
                 for f in x.position.iter().chain(&x.normal).chain(&x.uv) {
                     v.extend_from_slice(&f.to_le_bytes());
                 }
                 t.extend_from_slice(bytemuck::cast_slice(tg));
+                c.extend_from_slice(colors.get(i).unwrap_or(&[255; 4]));
             }
             debug_assert_eq!(v.len() as u64 / VERTEX_BYTES, t.len() as u64 / TANGENT_BYTES);
-            (v, t)
+            (v, t, c)
         };
         let mut draws = vec![Vec::new(); mesh.groups.len()];
         let mut chunks = Vec::with_capacity(plans.len());
         for (k, p) in plans.iter().enumerate() {
-            let (v, t, i) = if p.vertex_ids.is_empty() {
-                let (v, t) = vertex_bytes(&mut (0..mesh.vertices.len()));
-                (v, t, bytemuck::cast_slice(&mesh.indices).to_vec())
+            let (v, t, c, i) = if p.vertex_ids.is_empty() {
+                let (v, t, c) = vertex_bytes(&mut (0..mesh.vertices.len()));
+                (v, t, c, bytemuck::cast_slice(&mesh.indices).to_vec())
             } else {
-                let (v, t) = vertex_bytes(&mut p.vertex_ids.iter().map(|&g| g as usize));
-                (v, t, bytemuck::cast_slice(&p.indices).to_vec())
+                let (v, t, c) = vertex_bytes(&mut p.vertex_ids.iter().map(|&g| g as usize));
+                (v, t, c, bytemuck::cast_slice(&p.indices).to_vec())
             };
             chunks.push(MeshChunk {
                 vertices: buffer("vertices", &v, wgpu::BufferUsages::VERTEX),
                 tangents: buffer("tangents", &t, wgpu::BufferUsages::VERTEX),
+                colors: buffer("vertex colours", &c, wgpu::BufferUsages::VERTEX),
                 indices: buffer("indices", &i, wgpu::BufferUsages::INDEX),
             });
             for (gi, r) in &p.draws {
@@ -142,7 +148,8 @@ impl MeshBuffers {
     }
 
     /// Records the draws of group `gi` into `pass`, binding a chunk's buffers when it changes
-    /// (`bound` remembers the chunk bound last; `tangents` binds slot 1 too).
+    /// (`bound` remembers the chunk bound last; `tangents` binds slot 1 (tangents) and slot 2
+    /// (vertex colours) too: the main pass's layout).
     pub fn draw_group(&self, pass: &mut wgpu::RenderPass<'_>, gi: usize, bound: &mut Option<usize>, tangents: bool) {
         for (k, r) in self.draws.get(gi).into_iter().flatten() {
             let Some(c) = self.chunks.get(*k) else { continue };
@@ -150,6 +157,7 @@ impl MeshBuffers {
                 pass.set_vertex_buffer(0, c.vertices.slice(..));
                 if tangents {
                     pass.set_vertex_buffer(1, c.tangents.slice(..));
+                    pass.set_vertex_buffer(2, c.colors.slice(..));
                 }
                 pass.set_index_buffer(c.indices.slice(..), wgpu::IndexFormat::Uint32);
                 *bound = Some(*k);

@@ -24,6 +24,7 @@ struct VsIn {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) tangent: vec4<f32>,
+    @location(4) color: vec4<f32>,   // vertex colour, sRGB-encoded (Unorm8x4)
 };
 
 struct VsOut {
@@ -32,7 +33,19 @@ struct VsOut {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) tangent: vec4<f32>,
+    @location(4) color: vec4<f32>,   // vertex colour, linear
 };
+
+// sRGB decoding (IEC 61966-2-1) of a vertex colour's rgb; alpha is linear.
+fn srgb_to_linear(c: vec3<f32>) -> vec3<f32> {
+    return select(pow((c + 0.055) / 1.055, vec3<f32>(2.4)), c / 12.92, c <= vec3<f32>(0.04045));
+}
+
+// The vertex colour that multiplies the diffuse colour and opacity; an interpolated white stays
+// exactly white (scenes without vertex colours draw as before, to the bit).
+fn vertex_colour(c: vec4<f32>) -> vec4<f32> {
+    return select(c, vec4<f32>(1.0), c >= vec4<f32>(0.99999));
+}
 
 @vertex
 fn vs_main(v: VsIn) -> VsOut {
@@ -42,6 +55,7 @@ fn vs_main(v: VsIn) -> VsOut {
     o.normal = v.normal;
     o.uv = image_uv(v.uv);
     o.tangent = v.tangent;
+    o.color = vec4<f32>(srgb_to_linear(v.color.rgb), v.color.a);
     return o;
 }
 
@@ -104,7 +118,7 @@ fn surface(i: VsOut, front: bool) -> Surface {
     }
     s.uv = uv;
     // As in Stellarium, the diffuse texture modulates the ambient and the diffuse terms.
-    s.albedo = material_diffuse(uv, ddx, ddy);
+    s.albedo = material_diffuse(uv, ddx, ddy) * vertex_colour(i.color);
     if (mat.flags.y > 0.5 && frame.factors.z > 0.5) {
         let t = normalize(i.tangent.xyz - n * dot(n, i.tangent.xyz));
         let b = cross(n, t) * i.tangent.w;
