@@ -424,3 +424,35 @@ fn spherical_crop_and_bottom_cap() {
     let e = load_landscape(d.path(), &opts()).err().map(|e| e.to_string()).unwrap_or_default();
     assert!(e.contains("maptex_top = -40 and maptex_bottom = -20: need −90 ≤ bottom < top ≤ 90"), "{e}");
 }
+
+/// The reference horizon of tools/landscape-reference/horizon_refs.py (numpy, the classical
+/// great-circle formula, the upper envelope of the edges in file order).
+#[allow(clippy::expect_used)] // a test helper: a failure is a test failure
+fn reference(name: &str) -> Vec<(f64, f64)> {
+    let text = std::fs::read_to_string(data(&format!("{name}_horizon_ref.csv"))).expect("reference");
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let (a, h) = l.split_once(',').expect("two columns");
+            (a.parse().expect("azimuth"), h.parse().expect("altitude"))
+        })
+        .collect()
+}
+
+#[test]
+fn polygonal_horizons_match_the_independent_script() {
+    for name in ["geneva", "zero"] {
+        let (l, _) = load(name);
+        let r = reference(name);
+        assert_eq!(r.len(), l.horizon.len());
+        let worst = r
+            .iter()
+            .enumerate()
+            .map(|(k, &(az, h))| {
+                assert!((l.horizon.azimuth_deg(k) - az).abs() < 1e-9);
+                (l.horizon.altitude_deg[k] - h).abs()
+            })
+            .fold(0.0f64, f64::max);
+        assert!(worst < 1e-6, "{name}: worst difference {worst}°");
+    }
+}
