@@ -79,6 +79,48 @@ fn peak_rss_kb() -> u64 {
         .unwrap_or(0)
 }
 
+/// FNV-1a over bytes, for [`dump`].
+fn fnv(h: &mut u64, bytes: &[u8]) {
+    for b in bytes {
+        *h = (*h ^ *b as u64).wrapping_mul(0x100_0000_01b3);
+    }
+}
+
+/// `--child dump FILE...`: per file, a hash of the whole loaded mesh (vertices, indices, groups,
+/// objects, bounds, counts, warnings) or the error, to compare the loader before and after a
+/// change bit for bit.
+fn dump(paths: &[String]) {
+    // As loaded by default, and with generated normals in chunks of 61 bytes (many chunks).
+    let opts = [
+        scene::obj::ObjOptions::default(),
+        scene::obj::ObjOptions { generate_normals: true, chunk_bytes: 61, ..Default::default() },
+    ];
+    for (p, o) in paths.iter().flat_map(|p| opts.iter().map(move |o| (p, o))) {
+        let loc = scene::source::Located::Disk(PathBuf::from(p));
+        let mut w = scene::Warnings::default();
+        let r = loc.read(Default::default()).and_then(|b| scene::obj::load_obj(&loc.display(), &b, o, &mut w));
+        let mut h = 0xcbf2_9ce4_8422_2325u64;
+        match r {
+            Ok(m) => {
+                let me = &m.mesh;
+                for v in &me.vertices {
+                    for x in v.position.iter().chain(&v.normal).chain(&v.uv) {
+                        fnv(&mut h, &x.to_bits().to_le_bytes());
+                    }
+                }
+                for i in &me.indices {
+                    fnv(&mut h, &i.to_le_bytes());
+                }
+                fnv(&mut h, format!("{:?}{:?}{:?}{:?}", me.groups, me.objects, me.bounds, m.counts).as_bytes());
+                fnv(&mut h, format!("{:?}{:?}", m.material_names, m.mtllibs).as_bytes());
+            }
+            Err(e) => fnv(&mut h, e.to_string().as_bytes()),
+        }
+        fnv(&mut h, w.to_strings().join("\n").as_bytes());
+        println!("{h:016x} {p} (normals generated: {})", o.generate_normals);
+    }
+}
+
 fn child(which: &str, path: &Path) {
     let t = Instant::now();
     let (verts, tris) = match which {
@@ -238,6 +280,10 @@ fn median(v: &mut [f64]) -> f64 {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if let Some(i) = args.iter().position(|a| a == "--child") {
+        if args.get(i + 1).map(String::as_str) == Some("dump") {
+            dump(&args[i + 2..]);
+            return;
+        }
         child(&args[i + 1], Path::new(&args[i + 2]));
         return;
     }

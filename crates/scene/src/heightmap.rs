@@ -83,12 +83,11 @@ impl Heightmap {
     /// no ground). The index is built on the first query, in parallel, in time and memory
     /// linear in the triangles.
     pub fn new(points: Vec<[f32; 3]>, indices: &[u32], null_height: f32) -> Heightmap {
-        Heightmap {
-            points,
-            indices: indices[..indices.len() / 3 * 3].to_vec(),
-            grid: std::sync::OnceLock::new(),
-            null_height,
-        }
+        use rayon::prelude::*;
+        // Copied in parallel (a large model's index list is tens of MB).
+        let mut own = Vec::with_capacity(indices.len() / 3 * 3);
+        own.par_extend(indices[..indices.len() / 3 * 3].par_iter().copied());
+        Heightmap { points, indices: own, grid: std::sync::OnceLock::new(), null_height }
     }
 
     /// Builds the index now (else the first query does).

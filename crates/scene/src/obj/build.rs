@@ -8,7 +8,7 @@
 //! group (so faces in one group share vertices and average their normals) or the face itself
 //! (flat shading for `s off`).
 
-use super::merge::{events, resolve, Dropped, Merged, NonFinite, SKIPPED};
+use super::merge::{events, needs_resolve, resolve, Dropped, Merged, NonFinite, SKIPPED};
 use super::parse::{Event, MISSING};
 use super::triangulate::{is_convex, newell_normal, triangulate};
 use super::{MtlLibRef, ObjCounts, ObjModel, ObjOptions};
@@ -16,6 +16,7 @@ use crate::aabb::Aabb;
 use crate::diag::{Diagnostic, Warnings};
 use crate::mesh::{Mesh, MeshGroup, MeshObject, Vertex};
 use std::collections::HashMap;
+use std::sync::atomic::AtomicU32;
 
 /// Normal key of a vertex in a smoothing group (the file's normal indices stay below 2^31).
 const NK_SMOOTH: u32 = 0x8000_0000;
@@ -124,28 +125,68 @@ fn runs(m: &Merged, file_stem: &str) -> Runs {
 }
 
 /// How a face is cut into triangles, decided in parallel before the sequential pass.
-const TRI_FAN: u8 = 0; // (0,1,2), (0,2,3), ... : triangles and convex quads
-const TRI_QUAD_ALT: u8 = 1; // (1,2,3), (1,3,0): a quad concave at corner 0 or 2
+pub(crate) const TRI_FAN: u8 = 0; // (0,1,2), (0,2,3), ... : triangles and convex quads
+pub(crate) const TRI_QUAD_ALT: u8 = 1; // (1,2,3), (1,3,0): a quad concave at corner 0 or 2
 const TRI_LIST: u8 = 2; // triangles listed in the chunk's `big` list (n ≥ 5)
+
+/// A run of a chunk's faces in one group: the group, its triangles and kept faces, and the
+/// bounds of their corners.
+pub(crate) struct Segment {
+    pub group: usize,
+    /// The chunk's face (local number) where the segment starts.
+    pub first_face: usize,
+    pub triangles: u64,
+    pub faces: usize,
+    pub bounds: Aabb,
+}
 
 /// Per-chunk results of the parallel geometric pass.
 #[derive(Default)]
-struct Shapes {
-    code: Vec<u8>,
-    big: Vec<[u32; 3]>,
+pub(crate) struct Shapes {
+    pub code: Vec<u8>,
+    pub big: Vec<[u32; 3]>,
     /// Face normals (Newell, area-weighted), only for chunks with faces needing generated ones.
-    normals: Vec<[f32; 3]>,
+    pub normals: Vec<[f32; 3]>,
+    /// The chunk's faces by group, in order.
+    pub segments: Vec<Segment>,
 }
 
-fn shapes(c: &mut super::parse::Chunk, positions: &[[f32; 3]], flip: bool, want_normals: bool) -> Shapes {
+/// Winding, triangulation pattern, face normals and per-group counts and bounds of the faces of
+/// chunk `c`, whose first face is the file's face `face_base` (`runs` as in [`Runs::runs`]).
+fn shapes(
+    c: &mut super::parse::Chunk,
+    positions: &[[f32; 3]],
+    flip: bool,
+    want_normals: bool,
+    runs: &[(usize, usize, u32)],
+    face_base: usize,
+    first_use: Option<(&[AtomicU32], u32)>,
+) -> Shapes {
     let mut sh = Shapes { code: Vec::with_capacity(c.face_len.len()), ..Default::default() };
-    let any_generated = want_normals || c.corners.iter().any(|k| k[2] == MISSING);
+    let any_generated = want_normals || c.normal_missing;
     if any_generated {
         sh.normals.reserve(c.face_len.len());
     }
     let mut pts: Vec<[f32; 3]> = Vec::new();
     let mut start = 0usize;
-    for &len in &c.face_len {
+    // The run of the chunk's first face (runs[0] starts at face 0).
+    let mut run_i = runs.partition_point(|r| r.0 <= face_base).saturating_sub(1);
+    let mut seg = Segment {
+        group: runs.get(run_i).map_or(0, |r| r.1),
+        first_face: 0,
+        triangles: 0,
+        faces: 0,
+        bounds: Aabb::EMPTY,
+    };
+    for (f, &len) in c.face_len.iter().enumerate() {
+        let face = face_base + f;
+        if run_i + 1 < runs.len() && runs[run_i + 1].0 <= face {
+            while run_i + 1 < runs.len() && runs[run_i + 1].0 <= face {
+                run_i += 1;
+            }
+            let next = Segment { group: runs[run_i].1, first_face: f, triangles: 0, faces: 0, bounds: Aabb::EMPTY };
+            sh.segments.push(std::mem::replace(&mut seg, next));
+        }
         let n = (len & !SKIPPED) as usize;
         let corners = &mut c.corners[start..start + n];
         start += n;
@@ -156,8 +197,19 @@ fn shapes(c: &mut super::parse::Chunk, positions: &[[f32; 3]], flip: bool, want_
             }
             continue;
         }
+        seg.triangles += n as u64 - 2;
+        seg.faces += 1;
+        for k in corners.iter() {
+            seg.bounds.add(positions[k[0] as usize]);
+        }
         if flip {
             corners.reverse();
+        }
+        if let Some((first, base)) = first_use {
+            let g = base + (start - n) as u32;
+            for (j, k) in corners.iter().enumerate() {
+                super::dedup::note_use(first, k[0], g + j as u32);
+            }
         }
         let p = |i: usize| positions[corners[i][0] as usize];
         let mut big_normal = [0.0f32; 3];
@@ -206,6 +258,7 @@ fn shapes(c: &mut super::parse::Chunk, positions: &[[f32; 3]], flip: bool, want_
             });
         }
     }
+    sh.segments.push(seg);
     sh
 }
 
@@ -242,14 +295,44 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
         positions: any(0).then_some(m.positions.as_slice()),
         normals: any(1).then_some(m.normals.as_slice()),
     };
+    let mut face_bases = Vec::with_capacity(m.chunks.len());
+    let mut fb = 0usize;
+    for c in &m.chunks {
+        face_bases.push(fb);
+        fb += c.face_len.len();
+    }
+    // Step 1 of the parallel deduplication (dedup.rs) rides on this pass when every corner
+    // should carry a file normal.
+    let mut corner_bases = Vec::with_capacity(m.chunks.len());
+    let mut cb = 0usize;
+    for c in &m.chunks {
+        corner_bases.push(cb.min(u32::MAX as usize) as u32);
+        cb += c.corners.len();
+    }
+    let try_parallel = use_file_normals
+        && nonfinite.normals.is_none()
+        && cb <= super::dedup::MAX_CORNERS
+        && !m.chunks.iter().any(|c| c.normal_missing);
+    let first_use: Vec<AtomicU32> = if try_parallel {
+        (0..m.positions.len()).into_par_iter().map(|_| AtomicU32::new(u32::MAX)).collect()
+    } else {
+        Vec::new()
+    };
     type Resolved = (Vec<(u32, String)>, Dropped, Shapes);
+    let runs_list = &r.runs;
     let results: Vec<Resolved> = m
         .chunks
         .par_iter_mut()
-        .zip(m.bases.par_iter())
-        .map(|(c, base)| {
-            let (problems, dropped) = resolve(c, *base, totals, nonfinite);
-            (problems, dropped, shapes(c, positions, flip, !use_file_normals))
+        .zip(m.bases.par_iter().zip(face_bases.par_iter().zip(corner_bases.par_iter())))
+        .map(|(c, (base, (&face_base, &corner_base)))| {
+            let (problems, dropped) = if needs_resolve(c, totals, nonfinite) {
+                resolve(c, *base, totals, nonfinite)
+            } else {
+                c.face_line = Vec::new();
+                (Vec::new(), Dropped::default())
+            };
+            let first = try_parallel.then_some((first_use.as_slice(), corner_base));
+            (problems, dropped, shapes(c, positions, flip, !use_file_normals, runs_list, face_base, first))
         })
         .collect();
     let mut shapes = Vec::with_capacity(results.len());
@@ -280,24 +363,14 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
         warnings.push(Diagnostic::warning(file, Some(line), None, format!("{what}; {then}{all}")));
     }
 
-    // Triangles per group.
+    // Triangles, kept faces and bounds per group.
     let mut tri_count = vec![0u64; r.groups.len()];
+    let mut group_bounds = vec![Aabb::EMPTY; r.groups.len()];
     let mut kept_faces = 0usize;
-    {
-        let mut run_i = 0usize;
-        let mut face = 0usize;
-        for c in &m.chunks {
-            for &len in &c.face_len {
-                while run_i + 1 < r.runs.len() && r.runs[run_i + 1].0 <= face {
-                    run_i += 1;
-                }
-                if len & SKIPPED == 0 {
-                    tri_count[r.runs[run_i].1] += len as u64 - 2;
-                    kept_faces += 1;
-                }
-                face += 1;
-            }
-        }
+    for seg in shapes.iter().flat_map(|sh| &sh.segments) {
+        tri_count[seg.group] += seg.triangles;
+        group_bounds[seg.group] = group_bounds[seg.group].union(&seg.bounds);
+        kept_faces += seg.faces;
     }
     // Group order: by object, then first appearance (stable), so objects are contiguous.
     let mut order: Vec<usize> = (0..r.groups.len()).filter(|&g| tri_count[g] > 0).collect();
@@ -309,126 +382,136 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
         acc += tri_count[g] * 3;
     }
     let mut indices = vec![0u32; acc as usize];
-    let mut cursor: Vec<usize> = first.iter().map(|&f| f as usize).collect();
 
-    // Sequential: deduplicate corners into vertex keys and write the indices.
-    let mut dedup = Dedup::new(m.positions.len());
-    let mut keys: Vec<[u32; 3]> = Vec::with_capacity(m.positions.len() + m.positions.len() / 8);
-    // Generated normals are summed per vertex (only when some face needs them).
-    let need_acc = shapes.iter().any(|sh| !sh.normals.is_empty());
-    let mut normal_acc: Vec<[f32; 3]> = if need_acc { Vec::with_capacity(keys.capacity()) } else { Vec::new() };
-    let mut big_ids: Vec<u32> = Vec::new();
-    let mut run_i = 0usize;
-    let mut face = 0usize;
-    for (c, sh) in m.chunks.iter_mut().zip(&shapes) {
-        let mut cstart = 0usize;
-        let mut big = sh.big.iter();
-        for (f, &len) in c.face_len.iter().enumerate() {
-            let n = (len & !SKIPPED) as usize;
-            let corners = &c.corners[cstart..cstart + n];
-            cstart += n;
-            while run_i + 1 < r.runs.len() && r.runs[run_i + 1].0 <= face {
-                run_i += 1;
-            }
-            face += 1;
-            if len & SKIPPED != 0 {
-                continue;
-            }
-            let (_, g, smooth) = r.runs[run_i];
-            let mut small = [0u32; 4];
-            if n > 4 {
-                big_ids.clear();
-                big_ids.resize(n, 0);
-            }
-            let ids: &mut [u32] = if n > 4 { &mut big_ids } else { &mut small[..n] };
-            for (slot, k) in ids.iter_mut().zip(corners) {
-                let (v, t, nn) = (k[0], k[1], k[2]);
-                let file_n = use_file_normals && nn != MISSING;
-                // Flat faces (smoothing off, normals generated) share no vertices.
-                let (id, new) = if !file_n && smooth == 0 {
-                    (keys.len() as u32, true)
-                } else {
-                    let nk = if file_n { nn } else { NK_SMOOTH | smooth.min(0x7FFF_FFFF) };
-                    dedup.get(v, t, nk, keys.len() as u32)
-                };
-                if new {
-                    // keys[2] == MISSING marks a vertex whose normal is generated.
-                    keys.push([v, t, if file_n { nn } else { MISSING }]);
-                    if need_acc {
-                        normal_acc.push([0.0; 3]);
-                    }
-                }
-                if !file_n {
-                    let fnormal = sh.normals[f];
-                    let a = &mut normal_acc[id as usize];
-                    a[0] += fnormal[0];
-                    a[1] += fnormal[1];
-                    a[2] += fnormal[2];
-                }
-                *slot = id;
-            }
-            let out = &mut indices[cursor[g]..cursor[g] + (n - 2) * 3];
-            cursor[g] += (n - 2) * 3;
-            match sh.code[f] {
-                TRI_FAN => {
-                    for (j, slot) in out.chunks_exact_mut(3).enumerate() {
-                        slot.copy_from_slice(&[ids[0], ids[j + 1], ids[j + 2]]);
-                    }
-                }
-                TRI_QUAD_ALT => out.copy_from_slice(&[ids[1], ids[2], ids[3], ids[1], ids[3], ids[0]]),
-                _ => {
-                    for slot in out.chunks_exact_mut(3) {
-                        let t = big.next().copied().unwrap_or([0, 1, 2]);
-                        slot.copy_from_slice(&[ids[t[0] as usize], ids[t[1] as usize], ids[t[2] as usize]]);
-                    }
-                }
-            }
+    let parallel = try_parallel && !m.chunks.iter().any(|c| c.normal_missing);
+    let vertices = if parallel {
+        let v = super::dedup::parallel(
+            &m.chunks,
+            &shapes,
+            &corner_bases,
+            &first_use,
+            &first,
+            &mut indices,
+            &m.positions,
+            &m.texcoords,
+            &m.normals,
+        );
+        drop(first_use);
+        for c in &mut m.chunks {
+            c.corners = Vec::new();
+            c.face_len = Vec::new();
         }
-        // This chunk's corners are done: give their memory back before the next chunk.
-        c.corners = Vec::new();
-        c.face_len = Vec::new();
-    }
-    drop(dedup);
-    drop(shapes);
-
-    // Parallel: vertices from their keys.
-    let (pos, tex, nrm) = (&m.positions, &m.texcoords, &m.normals);
-    let vertices: Vec<Vertex> = keys
-        .par_iter()
-        .enumerate()
-        .map(|(i, k)| {
-            let normal = if k[2] == MISSING {
-                normalize(normal_acc.get(i).copied().unwrap_or([0.0; 3])).unwrap_or([0.0, 0.0, 1.0])
-            } else {
-                normalize(nrm[k[2] as usize]).unwrap_or([0.0, 0.0, 1.0])
-            };
-            let uv = if k[1] == MISSING { [0.0, 0.0] } else { tex[k[1] as usize] };
-            Vertex { position: pos[k[0] as usize], normal, uv }
-        })
-        .collect();
-    if use_file_normals && keys.iter().any(|k| k[2] == MISSING) && keys.iter().any(|k| k[2] != MISSING) {
-        warnings.push(Diagnostic::warning(
-            file,
-            None,
-            None,
-            "some faces have no normals; normals were generated for them",
-        ));
-    }
-    drop(keys);
-
-    // Parallel: bounds per group.
-    let bounds: Vec<Aabb> = order
-        .par_iter()
-        .map(|&g| {
-            let s = first[g] as usize;
-            let mut b = Aabb::EMPTY;
-            for &i in &indices[s..s + tri_count[g] as usize * 3] {
-                b.add(vertices[i as usize].position);
+        v
+    } else {
+        let mut cursor: Vec<usize> = first.iter().map(|&f| f as usize).collect();
+        // Sequential: deduplicate corners into vertex keys and write the indices.
+        let mut dedup = Dedup::new(m.positions.len());
+        let mut keys: Vec<[u32; 3]> = Vec::with_capacity(m.positions.len() + m.positions.len() / 8);
+        // Generated normals are summed per vertex (only when some face needs them).
+        let need_acc = shapes.iter().any(|sh| !sh.normals.is_empty());
+        let mut normal_acc: Vec<[f32; 3]> = if need_acc { Vec::with_capacity(keys.capacity()) } else { Vec::new() };
+        let mut big_ids: Vec<u32> = Vec::new();
+        let mut run_i = 0usize;
+        let mut face = 0usize;
+        for (c, sh) in m.chunks.iter_mut().zip(&shapes) {
+            let mut cstart = 0usize;
+            let mut big = sh.big.iter();
+            for (f, &len) in c.face_len.iter().enumerate() {
+                let n = (len & !SKIPPED) as usize;
+                let corners = &c.corners[cstart..cstart + n];
+                cstart += n;
+                while run_i + 1 < r.runs.len() && r.runs[run_i + 1].0 <= face {
+                    run_i += 1;
+                }
+                face += 1;
+                if len & SKIPPED != 0 {
+                    continue;
+                }
+                let (_, g, smooth) = r.runs[run_i];
+                let mut small = [0u32; 4];
+                if n > 4 {
+                    big_ids.clear();
+                    big_ids.resize(n, 0);
+                }
+                let ids: &mut [u32] = if n > 4 { &mut big_ids } else { &mut small[..n] };
+                for (slot, k) in ids.iter_mut().zip(corners) {
+                    let (v, t, nn) = (k[0], k[1], k[2]);
+                    let file_n = use_file_normals && nn != MISSING;
+                    // Flat faces (smoothing off, normals generated) share no vertices.
+                    let (id, new) = if !file_n && smooth == 0 {
+                        (keys.len() as u32, true)
+                    } else {
+                        let nk = if file_n { nn } else { NK_SMOOTH | smooth.min(0x7FFF_FFFF) };
+                        dedup.get(v, t, nk, keys.len() as u32)
+                    };
+                    if new {
+                        // keys[2] == MISSING marks a vertex whose normal is generated.
+                        keys.push([v, t, if file_n { nn } else { MISSING }]);
+                        if need_acc {
+                            normal_acc.push([0.0; 3]);
+                        }
+                    }
+                    if !file_n {
+                        let fnormal = sh.normals[f];
+                        let a = &mut normal_acc[id as usize];
+                        a[0] += fnormal[0];
+                        a[1] += fnormal[1];
+                        a[2] += fnormal[2];
+                    }
+                    *slot = id;
+                }
+                let out = &mut indices[cursor[g]..cursor[g] + (n - 2) * 3];
+                cursor[g] += (n - 2) * 3;
+                match sh.code[f] {
+                    TRI_FAN => {
+                        for (j, slot) in out.chunks_exact_mut(3).enumerate() {
+                            slot.copy_from_slice(&[ids[0], ids[j + 1], ids[j + 2]]);
+                        }
+                    }
+                    TRI_QUAD_ALT => out.copy_from_slice(&[ids[1], ids[2], ids[3], ids[1], ids[3], ids[0]]),
+                    _ => {
+                        for slot in out.chunks_exact_mut(3) {
+                            let t = big.next().copied().unwrap_or([0, 1, 2]);
+                            slot.copy_from_slice(&[ids[t[0] as usize], ids[t[1] as usize], ids[t[2] as usize]]);
+                        }
+                    }
+                }
             }
-            b
-        })
-        .collect();
+            // This chunk's corners are done: give their memory back before the next chunk.
+            c.corners = Vec::new();
+            c.face_len = Vec::new();
+        }
+        drop(dedup);
+        drop(shapes);
 
+        // Parallel: vertices from their keys.
+        let (pos, tex, nrm) = (&m.positions, &m.texcoords, &m.normals);
+        let vertices: Vec<Vertex> = keys
+            .par_iter()
+            .enumerate()
+            .map(|(i, k)| {
+                let normal = if k[2] == MISSING {
+                    normalize(normal_acc.get(i).copied().unwrap_or([0.0; 3])).unwrap_or([0.0, 0.0, 1.0])
+                } else {
+                    normalize(nrm[k[2] as usize]).unwrap_or([0.0, 0.0, 1.0])
+                };
+                let uv = if k[1] == MISSING { [0.0, 0.0] } else { tex[k[1] as usize] };
+                Vertex { position: pos[k[0] as usize], normal, uv }
+            })
+            .collect();
+        if use_file_normals && keys.iter().any(|k| k[2] == MISSING) && keys.iter().any(|k| k[2] != MISSING) {
+            warnings.push(Diagnostic::warning(
+                file,
+                None,
+                None,
+                "some faces have no normals; normals were generated for them",
+            ));
+        }
+        drop(keys);
+        vertices
+    };
+
+    let bounds: Vec<Aabb> = order.iter().map(|&g| group_bounds[g]).collect();
     let mut mesh_objects: Vec<MeshObject> =
         r.objects.iter().map(|n| MeshObject { name: n.clone(), bounds: Aabb::EMPTY }).collect();
     let mut groups = Vec::with_capacity(order.len());
@@ -470,7 +553,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
 }
 
 #[inline]
-fn normalize(n: [f32; 3]) -> Option<[f32; 3]> {
+pub(crate) fn normalize(n: [f32; 3]) -> Option<[f32; 3]> {
     let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
     if l > 1e-30 && l.is_finite() {
         Some([n[0] / l, n[1] / l, n[2] / l])

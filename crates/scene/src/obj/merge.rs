@@ -122,6 +122,7 @@ pub(crate) fn resolve(
     const NAMES: [&str; 3] = ["vertex", "texture coordinate", "normal"];
     let mut problems = Vec::new();
     let mut dropped = Dropped::default();
+    let mut lost_normal = false;
     let mut start = 0usize;
     for (f, len) in c.face_len.iter_mut().enumerate() {
         let n = *len as usize;
@@ -151,6 +152,7 @@ pub(crate) fn resolve(
                         dropped.count(k - 1, line, || what);
                     }
                     corner[k] = MISSING;
+                    lost_normal |= k == 2;
                     continue;
                 }
                 corner[k] = g as u32;
@@ -163,6 +165,7 @@ pub(crate) fn resolve(
                     }
                 } else if k == 2 && nonfinite.normals.is_some_and(|p| p[g][0].is_nan()) {
                     corner[k] = MISSING;
+                    lost_normal = true;
                     if !lost[1] {
                         lost[1] = true;
                         dropped.count(1, line, || format!("face uses normal {}, which is not finite", g + 1));
@@ -180,9 +183,19 @@ pub(crate) fn resolve(
         }
         start += n;
     }
+    c.normal_missing |= lost_normal;
     // Face lines are only needed for these messages.
     c.face_line = Vec::new();
     (problems, dropped)
+}
+
+/// Whether [`resolve`] would change anything in `c`: some index is chunk-local or past the
+/// file's totals ([`Chunk::max_index`]), or some position or normal is not finite. When not,
+/// every index is already global and in range.
+pub(crate) fn needs_resolve(c: &Chunk, totals: [usize; 3], nonfinite: NonFinite<'_>) -> bool {
+    nonfinite.positions.is_some()
+        || nonfinite.normals.is_some()
+        || (0..3).any(|k| c.max_index[k] as usize > totals[k] || totals[k] >= LOCAL as usize)
 }
 
 /// Iterates the events of all chunks with global face numbers (used by the builder).

@@ -16,6 +16,7 @@
 //! is UTF-16 text.
 
 mod build;
+mod dedup;
 mod merge;
 pub(crate) mod parse;
 pub mod triangulate;

@@ -8,7 +8,7 @@
 use super::MAX_FACE_CORNERS;
 use crate::coords::ModelTransform;
 use crate::diag::quote_bytes;
-use crate::number::{parse_f64_lenient, parse_i64, Lenient, NumberError};
+use crate::number::{eight_digits, parse_f64_lenient, parse_i64, Lenient, NumberError, POW10_U64};
 
 /// An index as stored between parsing and merging: either a 0-based global index (high bit
 /// clear) or a chunk-local one (high bit set, biased by [`LOCAL_BIAS`]) that came from a
@@ -69,6 +69,13 @@ pub(crate) struct Chunk {
     pub lines: u32,
     /// Positions and normals stored as NaN because the file's value was not finite.
     pub nonfinite: [usize; 2],
+    /// Per kind (v, vt, vn): the largest encoded index + 1 over the corners (wrapping, so a
+    /// missing one counts 0 and a chunk-local one at least [`LOCAL`] + 1). When each is at most
+    /// the file's total of its kind, every index is global and in range, and the merge's
+    /// check ([`super::merge::resolve`]) has nothing to do.
+    pub max_index: [u32; 3],
+    /// Whether some corner has no normal index.
+    pub normal_missing: bool,
 }
 
 const MAX_CHUNK_WARNINGS: usize = 200;
@@ -84,6 +91,22 @@ impl Chunk {
         } else {
             self.suppressed += 1;
         }
+    }
+
+    /// Records the corners from `start` on (a face just kept) in [`Chunk::max_index`] and
+    /// [`Chunk::normal_missing`].
+    #[inline(always)]
+    fn note_face(&mut self, start: usize) {
+        let mut m = self.max_index;
+        let mut missing = false;
+        for k in &self.corners[start..] {
+            for (mk, e) in m.iter_mut().zip(k) {
+                *mk = (*mk).max(e.wrapping_add(1));
+            }
+            missing |= k[2] == MISSING;
+        }
+        self.max_index = m;
+        self.normal_missing |= missing;
     }
 
     fn warn_once(&mut self, key: &str, line: u32, col: u32, message: String) {
@@ -257,19 +280,12 @@ fn fast_float(d: &[u8], k: &mut usize) -> Option<f64> {
     let mut m: u64 = 0;
     let mut nd = 0u32;
     let mut e: i32 = 0;
-    while i < d.len() && d[i].is_ascii_digit() {
-        m = m.wrapping_mul(10).wrapping_add((d[i] - b'0') as u64);
-        nd += 1;
-        i += 1;
-    }
+    nd += digits(d, &mut i, &mut m);
     if i < d.len() && d[i] == b'.' {
         i += 1;
-        while i < d.len() && d[i].is_ascii_digit() {
-            m = m.wrapping_mul(10).wrapping_add((d[i] - b'0') as u64);
-            nd += 1;
-            e -= 1;
-            i += 1;
-        }
+        let frac = digits(d, &mut i, &mut m);
+        nd += frac;
+        e -= frac as i32;
     }
     if nd == 0 || nd > 19 {
         return None;
@@ -298,6 +314,27 @@ fn fast_float(d: &[u8], k: &mut usize) -> Option<f64> {
     let v = if e >= 0 { m as f64 * POW10[e as usize] } else { m as f64 / POW10[(-e) as usize] };
     *k = i;
     Some(if neg { -v } else { v })
+}
+
+/// Appends the run of digits at `d[*i]` to `m` (wrapping, as `m = 10 m + digit` one by one
+/// would) and returns how many there were; eight bytes at a time where the data allows.
+#[inline(always)]
+fn digits(d: &[u8], i: &mut usize, m: &mut u64) -> u32 {
+    let mut n = 0u32;
+    while let Some((v, k)) = eight_digits(d, *i) {
+        *m = m.wrapping_mul(POW10_U64[k]).wrapping_add(v);
+        *i += k;
+        n += k as u32;
+        if k < 8 {
+            return n;
+        }
+    }
+    while *i < d.len() && d[*i].is_ascii_digit() {
+        *m = m.wrapping_mul(10).wrapping_add((d[*i] - b'0') as u64);
+        *i += 1;
+        n += 1;
+    }
+    n
 }
 
 /// `v x y z`, `vt u [v [w]]` and `vn x y z` lines.
@@ -347,17 +384,26 @@ fn fast_index(d: &[u8], k: &mut usize) -> Option<i64> {
         i += 1;
     }
     let s = i;
-    let mut v: i64 = 0;
-    while i < d.len() && d[i].is_ascii_digit() {
-        v = v * 10 + (d[i] - b'0') as i64;
-        i += 1;
-        if i - s > 10 {
-            return None;
+    let mut m: u64 = 0;
+    // A run of more than 10 digits is left to the general path (it stops reading at 11).
+    let n = match eight_digits(d, i) {
+        Some((v, k)) if k < 8 => {
+            m = v;
+            i += k;
+            k
         }
-    }
-    if i == s {
+        _ => {
+            while i < d.len() && d[i].is_ascii_digit() && i - s <= 10 {
+                m = m * 10 + (d[i] - b'0') as u64;
+                i += 1;
+            }
+            i - s
+        }
+    };
+    if n == 0 || n > 10 {
         return None;
     }
+    let v = m as i64;
     *k = i;
     Some(if neg { -v } else { v })
 }
@@ -407,6 +453,7 @@ fn fast_face(c: &mut Chunk, d: &[u8], pos: usize, line: u32) -> Option<usize> {
     if n < 3 {
         return fail(c);
     }
+    c.note_face(start);
     c.face_len.push(n as u32);
     c.face_line.push(line);
     Some(after_end(d, k))
@@ -742,6 +789,7 @@ fn face(c: &mut Chunk, tk: &mut Tokens<'_>, ln: u32, fcol: u32) {
         c.warn(ln, fcol, format!("face with {n} vertices (needs at least 3); skipped"));
         return;
     }
+    c.note_face(start);
     c.face_len.push(n as u32);
     c.face_line.push(ln);
 }

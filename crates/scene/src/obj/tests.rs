@@ -318,3 +318,86 @@ fn fast_number_path_rounds_like_std() {
     }
     assert_eq!(seen, n);
 }
+
+/// Vertices numbered in order of first use of (v, vt, vn), written out by hand: a position
+/// used with a second texture coordinate (corner 3/5/1) becomes a second vertex; a skipped face
+/// (vertex 9 past the end) owns nothing. One chunk, and every line a chunk of its own (owners
+/// and second uses in other chunks).
+#[test]
+fn deduplication_numbers_vertices_by_first_use() {
+    let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.5\nvn 0 0 1\n\
+                f 1/1/1 9/1/1 2/2/1\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\nf 3/5/1 4/4/1 2/2/1\nf 3/5/1 1/1/1 2/2/1\n";
+    for chunk_bytes in [0, 1] {
+        let (m, w) = load_with(text, &ObjOptions { chunk_bytes, ..Default::default() });
+        let m = m.unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(w.to_strings().len(), 1, "{:?}", w.to_strings());
+        assert_eq!(m.mesh.indices, [0, 1, 2, 0, 2, 3, 4, 3, 1, 4, 0, 1], "chunk_bytes {chunk_bytes}");
+        let pv: Vec<([f32; 3], [f32; 2])> = m.mesh.vertices.iter().map(|v| (v.position, v.uv)).collect();
+        assert_eq!(
+            pv,
+            [
+                ([0.0, 0.0, 0.0], [0.0, 0.0]),
+                ([1.0, 0.0, 0.0], [1.0, 0.0]),
+                ([1.0, 1.0, 0.0], [1.0, 1.0]),
+                ([0.0, 1.0, 0.0], [0.0, 1.0]),
+                ([1.0, 1.0, 0.0], [0.5, 0.5]),
+            ]
+        );
+        assert!(m.mesh.vertices.iter().all(|v| v.normal == [0.0, 0.0, 1.0]));
+        assert_eq!(m.counts.faces, 4);
+    }
+}
+
+/// The parallel deduplication (every corner has a file normal) against the sequential one (taken
+/// when some face has none): a file and the same file with one more face without normals, in
+/// an object of its own, must agree on everything before that face. The grid has texture seams
+/// (positions with two texture coordinates), relative indices, several objects and materials, and
+/// is cut into chunks of many sizes.
+#[test]
+fn parallel_and_sequential_deduplication_agree() {
+    let side = 24usize;
+    let mut s = String::from("mtllib a.mtl\n");
+    for y in 0..side {
+        for x in 0..side {
+            s += &format!("v {x} {y} {}\nvt {} {}\n", (x * y % 7) as f32 * 0.1, x as f32 / 8.0, y as f32 / 8.0);
+        }
+    }
+    s += "vt 0.5 0.5\nvn 0 0 1\nvn 0 0.6 0.8\n";
+    for y in 0..side - 1 {
+        if y % 5 == 0 {
+            s += &format!("o band{}\nusemtl m{}\n", y / 5, y % 3);
+        }
+        for x in 0..side - 1 {
+            let a = y * side + x + 1;
+            let (b, c, d) = (a + 1, a + side + 1, a + side);
+            let n = 1 + (x + y) % 2;
+            if x % 6 == 3 {
+                // A seam: this quad's first corner takes the extra texture coordinate.
+                s += &format!("f {a}/{}/{n} {b}/{b}/{n} {c}/{c}/{n} {d}/{d}/{n}\n", side * side + 1);
+            } else if x % 6 == 5 {
+                s += &format!(
+                    "f {a}/{a}/{n} -{}/{b}/-1 {c}/{c}/{n}\nf {a}/{a}/{n} {c}/{c}/{n} {d}/{d}/{n}\n",
+                    side * side - b + 1
+                );
+            } else {
+                s += &format!("f {a}/{a}/{n} {b}/{b}/{n} {c}/{c}/{n} {d}/{d}/{n}\n");
+            }
+        }
+    }
+    let extra = format!("{s}o extra\nf 1/1 2/2 3/3\n");
+    for chunk_bytes in [0, 1, 61, 4096] {
+        let opts = ObjOptions { chunk_bytes, ..Default::default() };
+        let (a, wa) = load_with(&s, &opts);
+        let (b, wb) = load_with(&extra, &opts);
+        let (a, b) = (a.expect("loads"), b.expect("loads"));
+        assert!(wa.is_empty(), "{:?}", wa.to_strings());
+        assert_eq!(wb.to_strings().len(), 1, "{:?}", wb.to_strings());
+        let (va, vb) = (&a.mesh.vertices, &b.mesh.vertices);
+        assert!(va.len() > side * side, "seams add vertices: {}", va.len());
+        assert_eq!(vb.len(), va.len() + 3);
+        assert_eq!(&vb[..va.len()], &va[..], "chunk_bytes {chunk_bytes}");
+        assert_eq!(&b.mesh.indices[..a.mesh.indices.len()], &a.mesh.indices[..], "chunk_bytes {chunk_bytes}");
+        assert_eq!(&b.mesh.groups[..a.mesh.groups.len()], &a.mesh.groups[..]);
+        assert_eq!(a.mesh.bounds, b.mesh.bounds);
+    }
+}

@@ -1,0 +1,295 @@
+//! Vertex deduplication on all cores, for the common case where every corner of every kept
+//! face names its normal in the file (so a vertex is the triple (v, vt, vn) and no normal is
+//! accumulated). It gives the same vertices in the same order and the same index list as the
+//! sequential pass in [`super::build`], which handles every other case.
+//!
+//! The sequential pass numbers vertices in order of first use, keeping per position the first
+//! (vt, vn) pair seen with it in a dense table and any other pair in a hash map. Here:
+//!
+//! 1. (during [`super::build`]'s parallel pass over chunks) every kept corner lowers `first[v]`
+//!    to its global corner number: the *owner* of position v is its first corner in file order,
+//!    the corner that fills the dense slot in the sequential pass;
+//! 2. in parallel, each corner that is not its position's owner is compared with the owner's
+//!    (vt, vn): equal means the owner's vertex, different means the corner goes to the overflow
+//!    list (rare: positions used with several texture coordinates or normals);
+//! 3. sequentially, the overflow corners, in file order, are looked up in a hash map, which
+//!    decides which of them start a vertex;
+//! 4. a prefix sum over the chunks' new vertices gives each chunk its first vertex id; in
+//!    parallel, each chunk numbers its owners and new overflow vertices in order and writes them;
+//! 5. in parallel, each chunk writes its triangles' indices into its ranges of each group.
+
+use super::build::{normalize, Segment, Shapes, TRI_FAN, TRI_QUAD_ALT};
+use super::merge::SKIPPED;
+use super::parse::{Chunk, MISSING};
+use crate::mesh::Vertex;
+use rayon::prelude::*;
+use std::collections::HashMap;
+use std::mem::MaybeUninit;
+use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
+
+/// Set in an overflow corner's entry number when the corner starts a new vertex.
+const NEW: u32 = 0x8000_0000;
+
+/// The most corners the parallel pass numbers (global corner numbers and entries stay below
+/// [`NEW`]); larger files take the sequential pass.
+pub(crate) const MAX_CORNERS: usize = (NEW - 1) as usize;
+
+/// Step 1 for one corner: position `v` is used by the corner numbered `g`.
+#[inline(always)]
+pub(crate) fn note_use(first: &[AtomicU32], v: u32, g: u32) {
+    if let Some(a) = first.get(v as usize) {
+        if g < a.load(Relaxed) {
+            a.fetch_min(g, Relaxed);
+        }
+    }
+}
+
+/// Calls `f(local corner number, corner)` for the corners of the kept faces of `c`, in order.
+#[inline(always)]
+fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, &[u32; 3])) {
+    let mut start = 0usize;
+    for &len in &c.face_len {
+        let n = (len & !SKIPPED) as usize;
+        if len & SKIPPED == 0 {
+            for (j, k) in c.corners[start..start + n].iter().enumerate() {
+                f(start + j, k);
+            }
+        }
+        start += n;
+    }
+}
+
+/// Per chunk after step 2: owners (new dense vertices) and overflow corners (local numbers).
+struct Classified {
+    owners: u32,
+    overflow: Vec<u32>,
+}
+
+/// Steps 2 to 5. `corner_base[i]` is the global number of chunk i's first corner; `first` is
+/// filled by step 1; `group_first[g]` is where group g's indices start in `indices`. Returns
+/// the vertices.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn parallel(
+    chunks: &[Chunk],
+    shapes: &[Shapes],
+    corner_base: &[u32],
+    first: &[AtomicU32],
+    group_first: &[u64],
+    indices: &mut [u32],
+    positions: &[[f32; 3]],
+    texcoords: &[[f32; 2]],
+    normals: &[[f32; 3]],
+) -> Vec<Vertex> {
+    // The corner with global number g.
+    let corner_at = |g: u32| -> [u32; 3] {
+        let ci = corner_base.partition_point(|&b| b <= g).saturating_sub(1);
+        chunks[ci].corners.get((g - corner_base[ci]) as usize).copied().unwrap_or([MISSING; 3])
+    };
+    // Step 2.
+    let classified: Vec<Classified> = chunks
+        .par_iter()
+        .zip(corner_base.par_iter())
+        .map(|(c, &base)| {
+            let mut out = Classified { owners: 0, overflow: Vec::new() };
+            let end = base + c.corners.len() as u32;
+            kept_corners(c, |i, k| {
+                let g = base + i as u32;
+                let o = first.get(k[0] as usize).map_or(g, |a| a.load(Relaxed));
+                if o == g {
+                    out.owners += 1;
+                    return;
+                }
+                let ok = if o >= base && o < end { c.corners[(o - base) as usize] } else { corner_at(o) };
+                if ok[1] != k[1] || ok[2] != k[2] {
+                    out.overflow.push(i as u32);
+                }
+            });
+            out
+        })
+        .collect();
+    // Step 3: which overflow corners start a vertex, in file order.
+    let mut map: HashMap<[u32; 3], u32> = HashMap::new();
+    let mut entries: Vec<Vec<u32>> = Vec::with_capacity(chunks.len());
+    let mut new_per_chunk: Vec<(u32, u32)> = Vec::with_capacity(chunks.len());
+    for (c, cl) in chunks.iter().zip(&classified) {
+        let mut e = Vec::with_capacity(cl.overflow.len());
+        let mut fresh = 0u32;
+        for &i in &cl.overflow {
+            let next = map.len() as u32;
+            let id = *map.entry(c.corners[i as usize]).or_insert(next);
+            if id == next {
+                fresh += 1;
+                e.push(id | NEW);
+            } else {
+                e.push(id);
+            }
+        }
+        entries.push(e);
+        new_per_chunk.push((cl.owners + fresh, fresh));
+    }
+    drop(map);
+    // Step 4: vertex ids. Each chunk writes its own range of `vertices` and of `entry_ids`.
+    let total: usize = new_per_chunk.iter().map(|n| n.0 as usize).sum();
+    let mut vertices: Vec<Vertex> = Vec::with_capacity(total);
+    let entry_total: usize = new_per_chunk.iter().map(|n| n.1 as usize).sum();
+    let mut entry_ids: Vec<u32> = vec![0; entry_total];
+    let id_of_pos: Vec<AtomicU32> = (0..positions.len()).into_par_iter().map(|_| AtomicU32::new(0)).collect();
+    {
+        let mut vrest: &mut [MaybeUninit<Vertex>] = &mut vertices.spare_capacity_mut()[..total];
+        let mut erest: &mut [u32] = &mut entry_ids;
+        let mut jobs = Vec::with_capacity(chunks.len());
+        let (mut id_base, mut entry_base) = (0u32, 0u32);
+        for (ci, &(n, fresh)) in new_per_chunk.iter().enumerate() {
+            let (v, vt) = std::mem::take(&mut vrest).split_at_mut(n as usize);
+            let (e, et) = std::mem::take(&mut erest).split_at_mut(fresh as usize);
+            vrest = vt;
+            erest = et;
+            jobs.push((ci, v, e, id_base, entry_base));
+            id_base += n;
+            entry_base += fresh;
+        }
+        let vertex = |k: &[u32; 3]| Vertex {
+            position: positions.get(k[0] as usize).copied().unwrap_or_default(),
+            normal: normals.get(k[2] as usize).and_then(|n| normalize(*n)).unwrap_or([0.0, 0.0, 1.0]),
+            uv: texcoords.get(k[1] as usize).copied().unwrap_or([0.0, 0.0]),
+        };
+        jobs.into_par_iter().for_each(|(ci, vout, eout, id_base, entry_base)| {
+            let c = &chunks[ci];
+            let (over, ent) = (&classified[ci].overflow, &entries[ci]);
+            let base = corner_base[ci];
+            let mut written = 0usize;
+            let mut p = 0usize;
+            kept_corners(c, |i, k| {
+                if p < over.len() && over[p] as usize == i {
+                    let e = ent[p];
+                    p += 1;
+                    if e & NEW != 0 && written < vout.len() {
+                        if let Some(slot) = eout.get_mut(((e & !NEW) - entry_base) as usize) {
+                            *slot = id_base + written as u32;
+                        }
+                        vout[written].write(vertex(k));
+                        written += 1;
+                    }
+                    return;
+                }
+                let Some(a) = first.get(k[0] as usize) else { return };
+                if a.load(Relaxed) == base + i as u32 && written < vout.len() {
+                    id_of_pos[k[0] as usize].store(id_base + written as u32, Relaxed);
+                    vout[written].write(vertex(k));
+                    written += 1;
+                }
+            });
+            // Every slot is written (the counts come from the same walk); should one not be,
+            // it holds a default vertex rather than uninitialised memory.
+            for slot in &mut vout[written..] {
+                slot.write(Vertex::default());
+            }
+        });
+    }
+    // SAFETY: the first `total` elements were each initialised above (every chunk's range was
+    // written up to its end, the rest filled with defaults).
+    unsafe { vertices.set_len(total) };
+    // Step 5: indices. Each (chunk, segment) has its own range of `indices`: per group, the
+    // chunks' segments follow each other in file order.
+    let mut cursor: Vec<u64> = group_first.to_vec();
+    let mut ranges: Vec<(u64, u64, usize, usize)> = Vec::new();
+    for (ci, sh) in shapes.iter().enumerate() {
+        for (si, seg) in sh.segments.iter().enumerate() {
+            let start = cursor[seg.group];
+            cursor[seg.group] += seg.triangles * 3;
+            ranges.push((start, seg.triangles * 3, ci, si));
+        }
+    }
+    ranges.sort_unstable_by_key(|r| (r.0, r.1));
+    let mut slots: Vec<Vec<Option<&mut [u32]>>> =
+        shapes.iter().map(|sh| (0..sh.segments.len()).map(|_| None).collect()).collect();
+    let mut rest: &mut [u32] = indices;
+    let mut at = 0u64;
+    for &(start, len, ci, si) in &ranges {
+        if start < at || (start - at) as usize > rest.len() {
+            continue;
+        }
+        let skip = (start - at) as usize;
+        let tail = std::mem::take(&mut rest).split_at_mut(skip).1;
+        let len = (len as usize).min(tail.len());
+        let (mine, tail) = tail.split_at_mut(len);
+        rest = tail;
+        at = start + len as u64;
+        slots[ci][si] = Some(mine);
+    }
+    let outs: Vec<Vec<&mut [u32]>> =
+        slots.into_iter().map(|s| s.into_iter().map(Option::unwrap_or_default).collect()).collect();
+    let entry_ids = &entry_ids;
+    chunks.par_iter().zip(shapes.par_iter()).zip(classified.par_iter().zip(&entries).zip(outs)).for_each(
+        |((c, sh), ((cl, ent), mut outs))| write_indices(c, sh, &cl.overflow, ent, entry_ids, &id_of_pos, &mut outs),
+    );
+    vertices
+}
+
+/// Step 5 for one chunk: the vertex id of every kept corner, and its triangles into `outs`
+/// (one slice per segment of `sh`).
+fn write_indices(
+    c: &Chunk,
+    sh: &Shapes,
+    over: &[u32],
+    ent: &[u32],
+    entry_ids: &[u32],
+    id_of_pos: &[AtomicU32],
+    outs: &mut [&mut [u32]],
+) {
+    let segs: &[Segment] = &sh.segments;
+    let mut si = 0usize;
+    let mut pos_in_seg = 0usize;
+    let mut big = sh.big.iter();
+    let mut p = 0usize;
+    let mut start = 0usize;
+    let mut ids: Vec<u32> = Vec::new();
+    for (f, &len) in c.face_len.iter().enumerate() {
+        while si + 1 < segs.len() && segs[si + 1].first_face <= f {
+            si += 1;
+            pos_in_seg = 0;
+        }
+        let n = (len & !SKIPPED) as usize;
+        let corners = &c.corners[start..start + n];
+        let cstart = start;
+        start += n;
+        if len & SKIPPED != 0 {
+            continue;
+        }
+        ids.clear();
+        for (j, k) in corners.iter().enumerate() {
+            let id = if p < over.len() && over[p] as usize == cstart + j {
+                let e = ent[p];
+                p += 1;
+                entry_ids.get((e & !NEW) as usize).copied().unwrap_or(0)
+            } else {
+                id_of_pos.get(k[0] as usize).map_or(0, |a| a.load(Relaxed))
+            };
+            ids.push(id);
+        }
+        let Some(out) = outs.get_mut(si).and_then(|o| o.get_mut(pos_in_seg..pos_in_seg + (n - 2) * 3)) else {
+            continue;
+        };
+        pos_in_seg += (n - 2) * 3;
+        write_face(out, &ids, sh.code.get(f).copied().unwrap_or(TRI_FAN), &mut big);
+    }
+}
+
+/// One face's triangles (`ids`: its corners' vertex ids) by its triangulation `code`.
+#[inline(always)]
+pub(crate) fn write_face<'a>(out: &mut [u32], ids: &[u32], code: u8, big: &mut impl Iterator<Item = &'a [u32; 3]>) {
+    match code {
+        TRI_FAN => {
+            for (j, slot) in out.chunks_exact_mut(3).enumerate() {
+                slot.copy_from_slice(&[ids[0], ids[j + 1], ids[j + 2]]);
+            }
+        }
+        TRI_QUAD_ALT => out.copy_from_slice(&[ids[1], ids[2], ids[3], ids[1], ids[3], ids[0]]),
+        _ => {
+            for slot in out.chunks_exact_mut(3) {
+                let t = big.next().copied().unwrap_or([0, 1, 2]);
+                slot.copy_from_slice(&[ids[t[0] as usize], ids[t[1] as usize], ids[t[2] as usize]]);
+            }
+        }
+    }
+}
