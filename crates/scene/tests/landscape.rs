@@ -5,7 +5,7 @@
 
 use scene::horizon_line::HorizonLine;
 use scene::landscape::export::{export_polygonal, landscape_ini_text, ExportSpec};
-use scene::landscape::resolve::{resolve, FoundBy, SearchPath};
+use scene::landscape::resolve::{find_and_load, resolve, FoundBy, SearchPath};
 use scene::landscape::{load_landscape, HorizonOrigin, Landscape, LandscapeKind, LandscapeOptions, Pressure};
 use scene::texture::TextureImage;
 use std::path::{Path, PathBuf};
@@ -393,6 +393,38 @@ fn resolve_by_path_id_and_name() {
     assert!(msg.contains(&r2.join("gamma/landscape.ini").display().to_string()), "{msg}");
     assert!(msg.contains("name ="), "{msg}");
     assert_eq!(resolve("", None, &sp).found, None);
+    // find_and_load: a missing one is a warning, a found but broken one (no type) an error.
+    let (none, w) = find_and_load("gamma", None, &sp, &opts()).expect("a warning, not an error");
+    assert!(none.is_none() && w.to_strings()[0].contains("landscape `gamma` not found"), "{:?}", w.to_strings());
+    assert!(find_and_load("alpha", None, &sp, &opts()).is_err_and(|e| e.to_string().contains("type is missing")));
+    let geneva = SearchPath { roots: vec![data("")] };
+    let (g, _) = find_and_load("Geneva", None, &geneva, &opts()).expect("loads");
+    assert_eq!(g.map(|g| g.id), Some("geneva".to_string()));
+}
+
+#[test]
+fn old_style_fog_and_lights() {
+    let d = tempfile::tempdir().expect("tempdir");
+    copy_dir(&data("synth_old_style"), d.path());
+    image::RgbaImage::from_pixel(16, 8, image::Rgba([200, 200, 200, 255])).save(d.path().join("fog.png")).expect("png");
+    image::RgbaImage::from_pixel(64, 32, image::Rgba([255, 220, 0, 255])).save(d.path().join("l2.png")).expect("png");
+    let ini = d.path().join("landscape.ini");
+    let text = std::fs::read_to_string(&ini).expect("read")
+        + "fogtex = fog.png\nfog = fogtex:0:0:1:1\nfog_angle_shift = -5\nfog_alt_angle = 10\nlight2 = l2.png\n";
+    std::fs::write(&ini, text).expect("write");
+    let (l, _) = load_landscape(d.path(), &opts()).expect("loads");
+    // Calibrated fog: a cylinder from tan(−5°) to tan(5°): the band −5° … 5° all round.
+    let fog = l.fog.as_ref().expect("fog");
+    for az in [0.0, 100.0, 250.0] {
+        assert_eq!(px(fog, az, 0.0), [200, 200, 200, 255], "{az}");
+        assert_eq!(px(fog, az, 8.0)[3], 0);
+        assert_eq!(px(fog, az, -8.0)[3], 0);
+    }
+    // light2 belongs to tex2 (blue, 280°–10° with the 10° rotation); the other panels are dark.
+    let lights = l.illumination.as_ref().expect("illumination");
+    assert_eq!(px(lights, 325.0, 0.0), [255, 220, 0, 255]);
+    assert_eq!(px(lights, 145.0, 0.0)[3], 0);
+    assert_eq!(px(lights, 325.0, 40.0)[3], 0);
 }
 
 #[test]

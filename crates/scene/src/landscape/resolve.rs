@@ -165,3 +165,23 @@ fn ini_name(path: &Path) -> Option<String> {
     let ini = crate::ini::Ini::parse(&path.display().to_string(), &bytes, &mut w);
     ini.get("landscape", "name").map(|e| e.value.trim().to_string())
 }
+
+/// Finds (see [`resolve`]) and loads the landscape `arg` names. Not found: `Ok((None, w))` with
+/// one warning in `w` naming every place tried ([`Resolution::not_found_message`]), so that a
+/// scene still opens; found but unreadable: the loader's error.
+pub fn find_and_load(
+    arg: &str,
+    base: Option<&Path>,
+    search: &SearchPath,
+    opts: &super::LandscapeOptions,
+) -> crate::diag::Result<(Option<super::Landscape>, crate::diag::Warnings)> {
+    let r = resolve(arg, base, search);
+    match r.found {
+        Some((folder, _)) => super::load_landscape(&folder, opts).map(|(l, w)| (Some(l), w)),
+        None => {
+            let mut w = crate::diag::Warnings::default();
+            w.push(crate::diag::Diagnostic::warning("--landscape", None, None, r.not_found_message(arg)));
+            Ok((None, w))
+        }
+    }
+}
