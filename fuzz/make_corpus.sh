@@ -48,3 +48,14 @@ cp "$mini"/scenery3d.ini "$out/ini/seed-mini.ini"
 cp "$mini"/viewpoints.ini "$out/ini/seed-mini-viewpoints.ini"
 cp "$goseck"/scenery3d.ini "$out/ini/seed-goseck.ini"
 cp "$goseck"/viewpoints.ini "$out/ini/seed-goseck-viewpoints.ini"
+
+# glTF and PLY seeds: the model-format test files (tools/model-reference/make_models.py and the
+# Khronos samples), hostile ones included.
+models=crates/scene/tests/data/models
+mkdir -p "$out/gltf" "$out/ply"
+for f in "$models"/*.gltf "$models"/*.glb "$models"/hostile/*.gltf "$models"/hostile/*.glb "$models"/khronos/*.gltf "$models"/khronos/*.glb; do
+    cp "$f" "$out/gltf/seed-$(basename "$f")"
+done
+for f in "$models"/*.ply "$models"/hostile/*.ply; do
+    cp "$f" "$out/ply/seed-$(basename "$f")"
+done

@@ -335,5 +335,42 @@ expected["hostile"] = {
     "no_end_header.ply": "end_header", "pointcloud.ply": "point cloud",
 }
 
+# ---------------------------------------------------------------------------------------------
+# KhronosGroup sample models in khronos/ (brought in, not written here; licences in
+# khronos/LICENSE.md): triangle counts from their index accessors and world bounds from the
+# exporters' POSITION min/max (corners through the node matrices; exact for these axis-aligned
+# and quarter-turn transforms). SimpleSparseAccessor's min/max include the sparse substitution.
+def node_matrix(n):
+    if n.matrix:
+        return np.array(n.matrix, dtype=float).reshape(4, 4).T
+    M = trs(t=n.translation or (0, 0, 0), r=n.rotation or (0, 0, 0, 1), s=n.scale or (1, 1, 1))
+    return M
+
+
+def khronos_expect(name):
+    d = g.GLTF2().load(str(OUT / "khronos" / name))
+    corners, tris = [], 0
+    stack = [(i, np.eye(4)) for i in d.scenes[d.scene or 0].nodes]
+    while stack:
+        i, parent = stack.pop()
+        n = d.nodes[i]
+        M = parent @ node_matrix(n)
+        if n.mesh is not None:
+            for p in d.meshes[n.mesh].primitives:
+                a = d.accessors[p.attributes.POSITION]
+                lo, hi = np.array(a.min), np.array(a.max)
+                box = np.array([[(lo, hi)[k >> j & 1][j] for j in range(3)] for k in range(8)])
+                corners.append(apply(M, box))
+                tris += (d.accessors[p.indices].count if p.indices is not None else a.count) // 3
+        stack += [(c, M) for c in n.children or []]
+    return {"triangles": tris, "bounds": bounds(gltf_to_world(np.concatenate(corners)))}
+
+
+for name, extra in [("Box.gltf", {"kd": [0.800000011920929, 0.0, 0.0]}), ("SimpleSparseAccessor.gltf", {}),
+                    ("RiggedSimple.glb", {"warning_contains": "skinned"}),
+                    ("BoxAnimated.glb", {"warning_contains": "animations"})]:
+    expected["khronos/" + name] = {**khronos_expect(name), **extra}
+expected["khronos/Box-Draco.gltf"] = {"error_contains": "KHR_draco_mesh_compression"}
+
 (OUT / "expected.json").write_text(json.dumps(expected, indent=1, sort_keys=True) + "\n")
 print("wrote", sorted(p.name for p in OUT.iterdir()))

@@ -90,3 +90,49 @@ fn mtl_and_ini_seeds() {
         let _ = scene::viewpoints::parse_viewpoints(&ini, &mut w);
     }
 }
+
+/// The glTF and PLY seeds, and for each a few dozen truncations and byte flips (a cheap,
+/// deterministic mutation pass): a model or an error, never a panic, and the model's invariants
+/// (`FormatModel::check`) hold.
+#[test]
+fn gltf_and_ply_seeds_and_mutations() {
+    use scene::coords::ModelTransform;
+    use scene::gltf_model::{load_gltf, GltfOptions};
+    use scene::ply::{load_ply, PlyOptions};
+    use scene::source::{ReadLimits, Resolver, SceneRoot};
+    let resolver = Resolver::new(SceneRoot::Dir("/nonexistent-scenery3d-fuzz".into()));
+    let gopts = GltfOptions {
+        transform: ModelTransform::identity(),
+        generate_normals: false,
+        read_limits: ReadLimits::default(),
+    };
+    let popts = PlyOptions { transform: ModelTransform::identity(), generate_normals: false };
+    for target in ["gltf", "ply"] {
+        let mut loaded = 0;
+        for (name, data) in seeds(target) {
+            let mut variants = vec![data.clone()];
+            let step = (data.len() / 32).max(1);
+            for cut in (0..data.len()).step_by(step) {
+                variants.push(data[..cut].to_vec());
+                let mut flipped = data.clone();
+                flipped[cut] ^= 0xA5;
+                variants.push(flipped);
+            }
+            for (k, v) in variants.iter().enumerate() {
+                let mut w = Warnings::default();
+                let r = if target == "gltf" {
+                    load_gltf("fuzz.glb", v, &resolver, "", &gopts, &mut w)
+                } else {
+                    load_ply("fuzz.ply", v, &resolver, "", &popts, &mut w)
+                };
+                if let Ok(m) = r {
+                    loaded += 1;
+                    if let Err(e) = m.check() {
+                        panic!("{name} variant {k}: {e}");
+                    }
+                }
+            }
+        }
+        assert!(loaded >= 5, "{target}: {loaded}");
+    }
+}

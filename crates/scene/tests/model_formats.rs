@@ -199,3 +199,50 @@ fn gltf_buffers_outside_the_folder_are_refused() {
     let err = load_in(inner, "m.gltf").err().map(|e| e.to_string()).unwrap_or_default();
     assert!(err.contains("outside the scene folder") && err.contains("secret.bin"), "{err}");
 }
+
+#[test]
+fn khronos_sample_models() {
+    let exp = expected();
+    let cases: Vec<(String, Value)> = exp
+        .as_object()
+        .into_iter()
+        .flatten()
+        .filter(|(k, _)| k.starts_with("khronos/"))
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect();
+    assert_eq!(cases.len(), 5);
+    for (key, e) in cases {
+        let name = key.trim_start_matches("khronos/");
+        let r = load_in(dir().join("khronos"), name);
+        if let Some(want) = e["error_contains"].as_str() {
+            let msg = r.err().map(|e| e.to_string()).unwrap_or_default();
+            assert!(msg.contains(want) && msg.contains(name), "{name}: {msg}");
+            continue;
+        }
+        let s = r.unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(s.mesh.triangle_count() as u64, e["triangles"].as_u64().unwrap_or(0), "{name}");
+        check_bounds(name, &s, &e);
+        if let Some(w) = e["warning_contains"].as_str() {
+            assert!(s.warnings.to_strings().iter().any(|m| m.contains(w)), "{name}: {:?}", s.warnings.to_strings());
+        }
+        if e["kd"].is_array() {
+            let kd = vec3(&e["kd"]);
+            assert_eq!(s.materials[0].kd.map(|c| c as f64), kd.map(|c| c as f32 as f64), "{name}");
+        }
+        // Box's normals point out of the cube (its faces are wound counter-clockwise).
+        if name == "Box.gltf" {
+            for t in s.mesh.indices.chunks(3) {
+                let v = |i: u32| s.mesh.vertices[i as usize];
+                let c: Vec<f32> = (0..3).map(|k| (0..3).map(|j| v(t[j]).position[k]).sum::<f32>() / 3.0).collect();
+                let n = v(t[0]).normal;
+                assert!(n[0] * c[0] + n[1] * c[1] + n[2] * c[2] > 0.0, "{name}: inward normal {n:?} at {c:?}");
+                // The winding agrees with the normal (front faces outside).
+                let [a, b, cc] = [0, 1, 2].map(|j| v(t[j]).position);
+                let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+                let w = [cc[0] - a[0], cc[1] - a[1], cc[2] - a[2]];
+                let x = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+                assert!(x[0] * n[0] + x[1] * n[1] + x[2] * n[2] > 0.0, "{name}: a back face outside");
+            }
+        }
+    }
+}

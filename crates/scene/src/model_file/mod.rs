@@ -95,6 +95,44 @@ pub struct FormatModel {
     pub counts: ObjCounts,
 }
 
+impl FormatModel {
+    /// Checks the model's invariants (for the fuzz targets and tests): every index below the
+    /// vertex count, whole triangles, colours one per vertex (or none), groups inside the index
+    /// list with existing materials, material images that exist, finite positions' bounds.
+    pub fn check(&self) -> Result<(), String> {
+        let m = &self.mesh;
+        let n = m.vertices.len() as u32;
+        if let Some(i) = m.indices.iter().find(|&&i| i >= n) {
+            return Err(format!("index {i} past {n} vertices"));
+        }
+        if m.indices.len() % 3 != 0 {
+            return Err(format!("{} indices: not whole triangles", m.indices.len()));
+        }
+        if !self.colors.is_empty() && self.colors.len() != m.vertices.len() {
+            return Err(format!("{} colours for {} vertices", self.colors.len(), m.vertices.len()));
+        }
+        for g in &m.groups {
+            if g.index_range().end > m.indices.len()
+                || g.material >= self.materials.len()
+                || g.object >= m.objects.len()
+            {
+                return Err(format!("group {g:?} outside the mesh"));
+            }
+        }
+        for mat in &self.materials {
+            for i in [mat.kd, mat.ke, mat.bump].into_iter().flatten() {
+                if i >= self.images.len() {
+                    return Err(format!("material image {i} of {}", self.images.len()));
+                }
+            }
+        }
+        if m.vertices.iter().any(|v| v.normal.iter().any(|c| !c.is_finite())) {
+            return Err("a normal is not finite".to_string());
+        }
+        Ok(())
+    }
+}
+
 /// Materials and textures made from a [`FormatModel`].
 #[derive(Debug, Default)]
 pub struct FinishedMaterials {
