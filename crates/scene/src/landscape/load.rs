@@ -183,7 +183,7 @@ pub fn load_landscape(path: &Path, opts: &LandscapeOptions) -> Result<(Landscape
             (Some(pano), line, src)
         }
         (None, Some(l)) => (None, l, HorizonOrigin::List),
-        (None, None) => unreachable_polygonal(&file)?,
+        (None, None) => no_content(&file)?,
     };
     let layer_pano = |l: &Option<(Layer, u32)>, what: &str| {
         l.as_ref().map(|(layer, w)| resample(&format!("{file} ({what})"), *w, &|az, h| layer.color_at(az, h, true)))
@@ -192,8 +192,7 @@ pub fn load_landscape(path: &Path, opts: &LandscapeOptions) -> Result<(Landscape
     let illumination = layer_pano(&illum, "illumination");
 
     let ground_color = lin3(k.color("landscape", "ground_color")?.unwrap_or([0.0; 3]));
-    let description =
-        k.string("landscape", "description").unwrap_or_default().replace("\\n\\n", "\n").replace("\\n", " ");
+    let description = stellarium_description(&k.string("landscape", "description").unwrap_or_default());
     Ok((
         Landscape {
             id,
@@ -219,7 +218,28 @@ pub fn load_landscape(path: &Path, opts: &LandscapeOptions) -> Result<(Landscape
     ))
 }
 
-fn unreachable_polygonal<T>(file: &str) -> Result<T> {
+/// Stellarium's `loadCommon`: a literal `\\n`, white space, `\\n` is a paragraph break (there
+/// `<br />`, here a line break); any other literal `\\n` a space.
+fn stellarium_description(d: &str) -> String {
+    let mut out = String::with_capacity(d.len());
+    let mut rest = d;
+    while let Some(i) = rest.find("\\n") {
+        out.push_str(&rest[..i]);
+        let after = &rest[i + 2..];
+        let trimmed = after.trim_start();
+        if let Some(r) = trimmed.strip_prefix("\\n") {
+            out.push('\n');
+            rest = r;
+        } else {
+            out.push(' ');
+            rest = after;
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+fn no_content<T>(file: &str) -> Result<T> {
     Err(Error::at(file, None, None, "the landscape has neither textures nor a horizon list"))
 }
 
@@ -574,7 +594,6 @@ impl Ctx<'_> {
             )
         });
         let fog = fog_tex.map(|t| {
-            let fw = self.width((t.width as f64).max(w as f64 / 2.0));
             (
                 Layer {
                     mapping: Mapping::OldStyle(geometry.clone()),
@@ -582,7 +601,7 @@ impl Ctx<'_> {
                     ground: None,
                     old_style_fog: true,
                 },
-                fw.min(w.max(2)),
+                w,
             )
         });
         Ok((Some((main, w)), fog, illum))
@@ -629,4 +648,18 @@ fn parse_coords(k: &Keys, e: &Entry, key: &str) -> Result<[f64; 4]> {
         })?;
     }
     Ok(c)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn descriptions_as_stellarium_joins_them() {
+        // Garching's landscape.ini: "…in Garching\nbei Munchen, Germany." (a literal \n).
+        assert_eq!(
+            super::stellarium_description(r"A view from the ESO headquarters in Garching\nbei Munchen, Germany."),
+            "A view from the ESO headquarters in Garching bei Munchen, Germany."
+        );
+        assert_eq!(super::stellarium_description(r"one\n  \ntwo\n"), "one\ntwo ");
+        assert_eq!(super::stellarium_description("plain"), "plain");
+    }
 }
