@@ -261,28 +261,59 @@ impl Heightmap {
     /// The same answer as [`Heightmap::height`] found by testing every triangle (in parallel),
     /// without building the index: for a single query, such as the start view's height.
     pub fn height_scan(&self, x: f32, y: f32) -> f32 {
+        self.scan(x, y, std::slice::from_ref(&(0..self.indices.len() / 3)))
+    }
+
+    /// [`Heightmap::height_scan`] for a heightmap made from a mesh's `indices` (in that order):
+    /// only the triangles of the `groups` whose plan box, widened by twice the tolerance of the
+    /// scan's box test, holds (x, y) are tested. The tolerance grows with a triangle's extent,
+    /// which is at most its group's, so no triangle the full scan would take is left out: the
+    /// answer is the same, at the cost of the groups near the point.
+    pub fn height_scan_groups(&self, x: f32, y: f32, groups: &[crate::mesh::MeshGroup]) -> f32 {
+        let n = self.indices.len() / 3;
+        let ranges: Vec<std::ops::Range<usize>> = groups
+            .iter()
+            .filter(|g| {
+                let b = &g.bounds;
+                let eps = 2e-4 * (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]).max(1e-3);
+                x >= b.min[0] - eps && x <= b.max[0] + eps && y >= b.min[1] - eps && y <= b.max[1] + eps
+            })
+            .map(|g| {
+                let s = (g.first_index as usize / 3).min(n);
+                s..(s + g.triangles as usize).min(n)
+            })
+            .collect();
+        self.scan(x, y, &ranges)
+    }
+
+    /// The highest triangle over (x, y) among the triangle ranges `ranges`, by testing each.
+    fn scan(&self, x: f32, y: f32, ranges: &[std::ops::Range<usize>]) -> f32 {
         use rayon::prelude::*;
         if !x.is_finite() || !y.is_finite() {
             return self.null_height;
         }
-        let best = self
-            .indices
-            .par_chunks_exact(3)
-            .filter_map(|t| {
-                // The plan box first (six comparisons reject nearly every triangle; NaN fails
-                // them too), then the full test.
-                let pts = &self.points;
-                let (a, b, c) = (pts.get(t[0] as usize)?, pts.get(t[1] as usize)?, pts.get(t[2] as usize)?);
-                let (lo_x, hi_x) = (a[0].min(b[0]).min(c[0]), a[0].max(b[0]).max(c[0]));
-                let (lo_y, hi_y) = (a[1].min(b[1]).min(c[1]), a[1].max(b[1]).max(c[1]));
-                let eps = 1e-4 * (hi_x - lo_x).max(hi_y - lo_y).max(1e-3);
-                let inside = x >= lo_x - eps && x <= hi_x + eps && y >= lo_y - eps && y <= hi_y + eps;
-                if !inside {
-                    return None;
-                }
-                height_in(&ground_tri(pts, t)?, x, y)
+        let best = ranges
+            .iter()
+            .map(|r| {
+                self.indices[r.start * 3..r.end * 3]
+                    .par_chunks_exact(3)
+                    .filter_map(|t| {
+                        // The plan box first (six comparisons reject nearly every triangle; NaN
+                        // fails them too), then the full test.
+                        let pts = &self.points;
+                        let (a, b, c) = (pts.get(t[0] as usize)?, pts.get(t[1] as usize)?, pts.get(t[2] as usize)?);
+                        let (lo_x, hi_x) = (a[0].min(b[0]).min(c[0]), a[0].max(b[0]).max(c[0]));
+                        let (lo_y, hi_y) = (a[1].min(b[1]).min(c[1]), a[1].max(b[1]).max(c[1]));
+                        let eps = 1e-4 * (hi_x - lo_x).max(hi_y - lo_y).max(1e-3);
+                        let inside = x >= lo_x - eps && x <= hi_x + eps && y >= lo_y - eps && y <= hi_y + eps;
+                        if !inside {
+                            return None;
+                        }
+                        height_in(&ground_tri(pts, t)?, x, y)
+                    })
+                    .reduce(|| f32::NEG_INFINITY, f32::max)
             })
-            .reduce(|| f32::NEG_INFINITY, f32::max);
+            .fold(f32::NEG_INFINITY, f32::max);
         if best == f32::NEG_INFINITY {
             self.null_height
         } else {
@@ -389,5 +420,54 @@ mod tests {
         }
         assert!((h.height(30.0, 30.0) - (1.0 + 1999.0 * 0.001)).abs() < 1e-5);
         assert_eq!(h.height(104.0, 104.0), -1.0);
+    }
+
+    /// The group-culled scan against the full one, on points inside, on the edges and corners
+    /// of the groups' boxes and just outside them (within and past the tolerance).
+    #[test]
+    fn group_scan_matches_the_full_scan() {
+        use crate::mesh::MeshGroup;
+        let pos = [
+            [0.0, 0.0, 0.0],
+            [10.0, 0.0, 1.0],
+            [10.0, 10.0, 1.0],
+            [0.0, 10.0, 0.0],
+            [4.0, 4.0, 2.0],
+            [6.0, 4.0, 2.0],
+            [6.0, 6.0, 2.0],
+            [4.0, 6.0, 2.0],
+            [20.0, 20.0, 7.0],
+            [30.0, 20.0, 7.0],
+            [20.0, 30.0, 7.0],
+        ];
+        let idx = [0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7, 8, 9, 10];
+        let group = |first: u32, n: u32| MeshGroup {
+            object: 0,
+            material: 0,
+            first_index: first * 3,
+            triangles: n,
+            bounds: Aabb::of_points(
+                idx[first as usize * 3..(first + n) as usize * 3].iter().map(|&i| &pos[i as usize]),
+            ),
+        };
+        let groups = [group(0, 2), group(2, 2), group(4, 1)];
+        let h = Heightmap::new(pos.to_vec(), &idx, -5.0);
+        assert_eq!(h.height_scan_groups(5.0, 5.0, &groups), 2.0);
+        assert!((h.height_scan_groups(21.0, 21.0, &groups) - 7.0).abs() < 1e-5);
+        assert!((h.height_scan_groups(2.5, 7.0, &groups) - 0.25).abs() < 1e-6);
+        assert_eq!(h.height_scan_groups(15.0, 15.0, &groups), -5.0);
+        assert_eq!(h.height_scan_groups(f32::NAN, 1.0, &groups), -5.0);
+        let mut xs: Vec<f32> = (-4..=128).map(|i| i as f32 * 0.25).collect();
+        for e in [0.0f32, 4.0, 6.0, 10.0, 20.0, 30.0] {
+            for d in [-2e-3f32, -1e-3, -1e-4, -1e-6, 0.0, 1e-6, 1e-4, 1e-3, 2e-3] {
+                xs.push(e + d);
+            }
+        }
+        for &x in &xs {
+            for &y in &xs {
+                let (a, b) = (h.height_scan(x, y), h.height_scan_groups(x, y, &groups));
+                assert_eq!(a.to_bits(), b.to_bits(), "({x}, {y}): {a} against {b}");
+            }
+        }
     }
 }

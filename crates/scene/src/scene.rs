@@ -293,8 +293,12 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
         }
         None => (0.0, 0.0),
     };
-    // One query: a scan of the triangles, so the walking index is built only when walked on.
-    let sz = heightmap.height_scan(sx as f32, sy as f32) as f64;
+    // One query: a scan of the triangles, so the walking index is built only when walked on;
+    // on the scenery, only of the groups near the point.
+    let sz = match info.ground {
+        GroundSpec::Scenery => heightmap.height_scan_groups(sx as f32, sy as f32, &mesh.groups),
+        _ => heightmap.height_scan(sx as f32, sy as f32),
+    } as f64;
     let start = StartView {
         feet_world: [sx, sy, sz],
         eye_height: info.coord.start_eye,
