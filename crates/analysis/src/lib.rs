@@ -19,6 +19,7 @@ pub mod geometry;
 pub mod horizon;
 pub mod illuminate;
 pub mod plot;
+pub mod terrain;
 pub mod track;
 
 pub use error::AnalysisError;

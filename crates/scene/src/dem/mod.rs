@@ -77,6 +77,10 @@ pub struct Raster {
     pub dy: f64,
     samples: Samples,
     max_m: f32,
+    /// Highest sample of each block of [`Raster::BLOCK`]² cells (samples `B·i ..= B·i + B`),
+    /// row-major, `blocks_x` per row: a bound for ray marching to skip whole blocks.
+    block_max: Vec<f32>,
+    blocks_x: usize,
 }
 
 impl Raster {
@@ -115,8 +119,33 @@ impl Raster {
                 format!("unusable georeference: origin {origin:?}, pixel size {step:?}"),
             ));
         }
-        let max_m = (0..samples.len()).filter_map(|i| samples.get(i)).fold(f32::NEG_INFINITY, f32::max);
-        Ok(Raster { file, width, height, crs, x0: origin[0], dx: step[0], y0: origin[1], dy: step[1], samples, max_m })
+        let (block_max, blocks_x) = block_maxima(&samples, width, height);
+        let max_m = block_max.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        Ok(Raster {
+            file,
+            width,
+            height,
+            crs,
+            x0: origin[0],
+            dx: step[0],
+            y0: origin[1],
+            dy: step[1],
+            samples,
+            max_m,
+            block_max,
+            blocks_x,
+        })
+    }
+
+    /// Side of the blocks of [`Raster::block_max`], cells.
+    pub const BLOCK: usize = 32;
+
+    /// Highest sample (metres; −∞ when all are void) of the cells in block (`bc`, `br`), that
+    /// is of the samples in columns `BLOCK·bc ..= BLOCK·bc + BLOCK` and the same rows: every
+    /// bilinear height at a (col, row) with ⌊col⌋/BLOCK = bc, ⌊row⌋/BLOCK = br is below it.
+    #[inline]
+    pub fn block_max(&self, bc: usize, br: usize) -> f32 {
+        self.block_max.get(br * self.blocks_x + bc).copied().unwrap_or(f32::INFINITY)
     }
 
     /// Highest sample, metres (−∞ when every sample is void).
@@ -206,6 +235,30 @@ impl Raster {
             }
         }
     }
+}
+
+/// Per-block maxima of the samples (see [`Raster::block_max`]) and the blocks per row.
+fn block_maxima(samples: &Samples, width: usize, height: usize) -> (Vec<f32>, usize) {
+    use rayon::prelude::*;
+    let b = Raster::BLOCK;
+    let (bx, by) = ((width - 1).div_ceil(b), (height - 1).div_ceil(b));
+    let rows: Vec<Vec<f32>> = (0..by)
+        .into_par_iter()
+        .map(|br| {
+            let mut out = vec![f32::NEG_INFINITY; bx];
+            for r in br * b..=((br + 1) * b).min(height - 1) {
+                for (bc, m) in out.iter_mut().enumerate() {
+                    for c in bc * b..=((bc + 1) * b).min(width - 1) {
+                        if let Some(h) = samples.get(r * width + c) {
+                            *m = m.max(h);
+                        }
+                    }
+                }
+            }
+            out
+        })
+        .collect();
+    (rows.concat(), bx)
 }
 
 /// Latitude/longitude bounds, degrees (of the sample centres).
