@@ -246,3 +246,34 @@ fn khronos_sample_models() {
         }
     }
 }
+
+#[test]
+fn ply_ground_and_gltf_scenery_in_a_scene_folder() {
+    // scenery = a glTF, ground = the gzipped trimesh scan, both in a subfolder named with
+    // backslashes, lifted 2 m by obj2grid_trafo.
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let sub = d.path().join("geo");
+    std::fs::create_dir(&sub).unwrap_or_else(|e| panic!("{e}"));
+    for f in ["strip_fan.glb", "scan_trimesh.ply.gz"] {
+        std::fs::copy(dir().join(f), sub.join(f)).unwrap_or_else(|e| panic!("{e}"));
+    }
+    std::fs::write(
+        d.path().join("scenery3d.ini"),
+        "[model]\nname = formats\nscenery = geo\\strip_fan.glb\nground = geo\\scan_trimesh.ply.gz\n\
+         obj2grid_trafo = 1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,2,1\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let s = load_scene(SceneSource::Folder(SceneRoot::Dir(d.path().to_path_buf())), &LoadOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.mesh.triangle_count(), 7);
+    assert_eq!(s.heightmap.triangle_count(), 342, "the ground is the scan's 342 triangles");
+    // At a vertex of the scan's grid the height is the scan's own formula (make_models.py),
+    // lifted by the transform: z = 0.5 sin(x / 3) cos(y / 2) + 2.
+    for (x, y) in [(10.0f64, 5.0f64), (3.0, 2.0), (17.0, 8.0)] {
+        let want = 0.5 * (x / 3.0).sin() * (y / 2.0).cos() + 2.0;
+        let h = s.heightmap.height(x as f32, y as f32) as f64;
+        assert!((h - want).abs() < 1e-5, "({x}, {y}): {h} vs {want}");
+    }
+    // The glTF scenery is lifted too (its floor strip at glTF y = 0 → z = 2).
+    assert!((s.mesh.bounds.min[2] - 2.0).abs() < 1e-6, "{:?}", s.mesh.bounds);
+}
