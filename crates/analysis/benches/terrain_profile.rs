@@ -3,7 +3,8 @@
 //! with `Dem::open`), beside the time of a plain sweep that reads every sample once (the cost
 //! of touching the data), each the median of several rounds. Two landscapes: rolling hills
 //! (the horizon is near and high, so rays stop early) and a plain with a single high sample
-//! (nothing can be pruned: the worst case).
+//! (only its blocks prune: the worst case). Wall times depend on what else runs on the machine;
+//! the CPU time (all threads) divided by the thread count is the wall time on idle cores.
 //!
 //! `cargo bench -p scenery3d-analysis --bench terrain_profile [-- --rounds 5 --height 2]`
 
@@ -15,6 +16,17 @@ use std::time::Instant;
 fn arg<T: std::str::FromStr>(name: &str, default: T) -> T {
     let args: Vec<String> = std::env::args().collect();
     args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).and_then(|v| v.parse().ok()).unwrap_or(default)
+}
+
+/// CPU time of this process so far (user + system, all threads), seconds, from
+/// /proc/self/stat (Linux; 0 elsewhere). On a shared machine the wall time depends on the
+/// load; CPU time / threads is what the wall time would be on idle cores.
+fn cpu_seconds() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // Fields after the command's closing parenthesis: state is field 3, utime 14, stime 15.
+    let rest = stat.rsplit_once(')').map(|x| x.1).unwrap_or("");
+    let f: Vec<f64> = rest.split_whitespace().map(|x| x.parse().unwrap_or(0.0)).collect();
+    (f.get(11).copied().unwrap_or(0.0) + f.get(12).copied().unwrap_or(0.0)) / 100.0
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -80,6 +92,7 @@ fn run(name: &str, height: fn(f64, f64) -> f64, rounds: usize, eye: f64) {
     // The plain sweep: every sample read once (all cores), as bilinear lookups at pixel centres.
     let mut sweep = Vec::new();
     let mut check = 0.0;
+    let cpu0 = cpu_seconds();
     for _ in 0..rounds {
         let t = Instant::now();
         check = dem
@@ -96,8 +109,9 @@ fn run(name: &str, height: fn(f64, f64) -> f64, rounds: usize, eye: f64) {
             .sum::<f64>();
         sweep.push(t.elapsed().as_secs_f64());
     }
+    let cpu = (cpu_seconds() - cpu0) / rounds as f64;
     println!(
-        "plain sweep over all samples: {:.3} s (mean height {:.1} m)",
+        "plain sweep over all samples: {:.3} s median, CPU {cpu:.3} s a sweep (mean height {:.1} m)",
         median(sweep),
         check / dem.sample_count() as f64
     );
@@ -105,15 +119,18 @@ fn run(name: &str, height: fn(f64, f64) -> f64, rounds: usize, eye: f64) {
         let opts = TerrainOptions::default();
         let mut times = Vec::new();
         let mut line = None;
+        let cpu0 = cpu_seconds();
         for _ in 0..rounds {
             let t = Instant::now();
             line = Some(terrain_horizon_above_ground(&dem, lat, lon, eye, &opts).unwrap_or_else(|e| panic!("{e}")));
             times.push(t.elapsed().as_secs_f64());
         }
+        let cpu = (cpu_seconds() - cpu0) / rounds as f64;
         let line = line.unwrap_or_else(|| panic!("no rounds"));
         let far = line.distance_m.iter().flatten().fold(0.0f64, |m, &d| m.max(d));
         println!(
-            "profile from {label}, eye {eye} m: {:.3} s median of {rounds} ({} azimuths, highest {:.2}°, farthest point {:.1} km)",
+            "profile from {label}, eye {eye} m: {:.3} s median of {rounds}, CPU {cpu:.3} s a profile \
+             ({} azimuths, highest {:.2}°, farthest point {:.1} km)",
             median(times),
             line.len(),
             line.max_altitude(),

@@ -168,3 +168,58 @@ fn hgt_bad_inputs_name_file_and_fault() {
     let e = open_err(&[good, dir.path().join("S12W077.hgt")]);
     assert!(e.contains("S12W077.hgt"), "{e}");
 }
+
+#[test]
+fn tiles_across_the_antimeridian() {
+    // h = i + 2j with j the 3" column counted eastwards from 179 E, continuing past 180°.
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let mut paths = Vec::new();
+    for (name, j0) in [("N10E179.hgt", 0), ("N10W180.hgt", 1200)] {
+        let mut bytes = Vec::new();
+        for r in 0..1201 {
+            for c in 0..1201 {
+                bytes.extend_from_slice(&(((1200 - r) + 2 * (j0 + c)) as i16).to_be_bytes());
+            }
+        }
+        let p = dir.path().join(name);
+        std::fs::write(&p, bytes).unwrap_or_else(|e| panic!("{e}"));
+        paths.push(p);
+    }
+    let dem = Dem::open(&paths).unwrap_or_else(|e| panic!("{e}"));
+    for (lat, lon) in
+        [(10.5, 179.9999), (10.5, -179.9999), (10.25, 180.0), (10.25, -180.0), (10.7, 539.5), (10.7, -181.0)]
+    {
+        let east = (lon - 179.0f64).rem_euclid(360.0);
+        let want = 1200.0 * (lat - 10.0) + 2400.0 * east;
+        let got = dem.elevation_at(lat, lon).unwrap_or(f64::NAN);
+        assert!((got - want).abs() < 2e-3, "{lat} {lon}: {got} vs {want}");
+    }
+    assert_eq!(dem.elevation_at(10.5, 178.99), None);
+    assert_eq!(dem.elevation_at(10.5, -178.99), None);
+}
+
+#[test]
+fn hostile_geotiff_sizes_are_refused_before_allocating() {
+    // A valid TIFF header claiming 100000 × 100000 float samples in a few hundred bytes.
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let src = std::fs::read(data("swiss_lv95.tif")).unwrap_or_else(|e| panic!("{e}"));
+    // Patch ImageWidth (256) and ImageLength (257) in the first IFD (little-endian, tifffile).
+    assert_eq!(&src[..2], b"II");
+    let ifd = u32::from_le_bytes([src[4], src[5], src[6], src[7]]) as usize;
+    let n = u16::from_le_bytes([src[ifd], src[ifd + 1]]) as usize;
+    let mut out = src.clone();
+    for k in 0..n {
+        let e = ifd + 2 + 12 * k;
+        let tag = u16::from_le_bytes([src[e], src[e + 1]]);
+        if tag == 256 || tag == 257 {
+            // Type LONG, count 1, value 100000.
+            out[e + 2..e + 4].copy_from_slice(&4u16.to_le_bytes());
+            out[e + 8..e + 12].copy_from_slice(&100_000u32.to_le_bytes());
+        }
+    }
+    let p = dir.path().join("huge.tif");
+    std::fs::write(&p, out).unwrap_or_else(|e| panic!("{e}"));
+    let e = open_err(&[p]);
+    // Refused either by the tiff crate (the strips do not match the size) or by the size guard.
+    assert!(e.contains("huge.tif") && (e.contains("100000 × 100000") || e.contains("not a readable TIFF")), "{e}");
+}

@@ -17,6 +17,9 @@ use tiff::tags::Tag;
 /// The largest decoded raster accepted, bytes (a 1° × 1° 1″ tile as `f64` is 104 MB).
 pub const MAX_DECODED_BYTES: usize = 2 << 30;
 
+/// The largest ratio of decoded size to file size accepted (see [`read_geotiff`]).
+pub const MAX_RATIO: u64 = 4096;
+
 /// GeoKeys this reader uses (OGC 19-008r4, §7.1.4 and annex C).
 mod key {
     pub const MODEL_TYPE: u16 = 1024;
@@ -42,6 +45,17 @@ pub fn read_geotiff(path: &Path) -> Result<Raster> {
     let spp: u16 = dec.find_tag_unsigned(Tag::SamplesPerPixel).map_err(terr)?.unwrap_or(1);
     if spp != 1 {
         return Err(err(format!("{spp} samples per pixel: an elevation raster has one band")));
+    }
+    // A small file must not make us allocate gigabytes: deflate and LZW shrink a raster by at
+    // most about 1000 : 1 (constant data), so allow 4096 : 1.
+    let bits: u64 = dec.find_tag_unsigned(Tag::BitsPerSample).map_err(terr)?.unwrap_or(8);
+    let decoded = u64::from(w) * u64::from(h) * bits.div_ceil(8);
+    let file_len = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
+    if decoded > MAX_DECODED_BYTES as u64 || decoded > file_len.saturating_mul(MAX_RATIO) {
+        return Err(err(format!(
+            "{w} × {h} samples of {bits} bits ({decoded} bytes) is more than this reader takes from a {file_len}-byte \
+             file (at most {MAX_DECODED_BYTES} bytes, {MAX_RATIO} × the file)"
+        )));
     }
     let keys = match dec.find_tag(Tag::GeoKeyDirectoryTag).map_err(terr)? {
         Some(v) => v.into_u16_vec().map_err(terr)?,
