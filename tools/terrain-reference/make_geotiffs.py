@@ -8,6 +8,8 @@ scenery3d's own UTM code. Outputs (checked in under crates/scene/tests/data/dem/
   geo_f32_area.tif   EPSG:4326, 40 x 30 float32, PixelIsArea, strips, GDAL_NODATA -9999
   utm_i16_point.tif  EPSG:32632, 48 x 40 int16, PixelIsPoint, 16 x 16 tiles, deflate
   utm_f64_trafo.tif  EPSG:32733 (south), 20 x 20 float64, ModelTransformationTag, LZW-free
+  geo_u16_point.tif  EPSG:4326, 12 x 10 uint16 (> 32767), PixelIsPoint, GDAL_NODATA 65535
+  geo_i32_predictor.tif  EPSG:4326, 12 x 10 int32, PixelIsArea, deflate + horizontal predictor
   plain.tif          a TIFF with no GeoKeys (no georeference)
   swiss_lv95.tif     projected EPSG:2056 (unsupported projection)
   rgb_4326.tif       3 samples per pixel (not an elevation raster)
@@ -108,6 +110,21 @@ to_geo = pyproj.Transformer.from_crs("EPSG:32733", "EPSG:4326", always_xy=True)
 for c, r in [(0, 0), (19, 19), (7.5, 11.2)]:
     lon, lat = to_geo.transform(e0 + (c + 0.5) * px, n0 - (r + 0.5) * px)
     rows.append(("utm_f64_trafo.tif", lat, lon, height(c, r, True)))
+
+# 3b. u16 with nodata 65535 (values above 32767, so kept as floats), PixelIsPoint, and i32
+#     deflated with the horizontal predictor, both geographic.
+w, h = 12, 10
+lon0, lat0, step = -70.0, -33.0, 1.0 / 1200.0
+data = np.array([[40000 + 10 * c + 3 * r for c in range(w)] for r in range(h)], dtype=np.uint16)
+data[9, 11] = 65535
+write("geo_u16_point.tif", data, geokeys(2, 2, [(2048, 0, 1, 4326)]),
+      scale=[step, step, 0.0], tie=[0, 0, 0, lon0, lat0, 0], nodata="65535")
+rows.append(("geo_u16_point.tif", lat0 - 4.5 * step, lon0 + 2.5 * step, 40000 + 25 + 13.5))
+rows.append(("geo_u16_point.tif", lat0 - 9 * step, lon0 + 11 * step, None))
+data = np.array([[-500 + 10 * c + 3 * r for c in range(w)] for r in range(h)], dtype=np.int32)
+write("geo_i32_predictor.tif", data, geokeys(2, 1, [(2048, 0, 1, 4326)]),
+      scale=[step, step, 0.0], tie=[0, 0, 0, lon0, lat0, 0], compression="zlib", predictor=True)
+rows.append(("geo_i32_predictor.tif", lat0 - 5.0 * step, lon0 + 3.0 * step, -500 + 25 + 13.5))
 
 # 4. Bad inputs.
 tifffile.imwrite(os.path.join(OUT, "plain.tif"), np.zeros((8, 8), dtype=np.int16), metadata=None)

@@ -36,7 +36,7 @@ fn geotiff_heights_match_the_writer() {
         }
         checked += 1;
     }
-    assert_eq!(checked, 14);
+    assert_eq!(checked, 17);
 }
 
 #[test]
