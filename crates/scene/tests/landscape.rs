@@ -488,3 +488,55 @@ fn polygonal_horizons_match_the_independent_script() {
         assert!(worst < 1e-6, "{name}: worst difference {worst}°");
     }
 }
+
+/// Mutated copies of real files (bytes flipped, lines cut, numbers huge): every load ends in a
+/// landscape or an error, never a panic, and errors name a file.
+#[test]
+fn hostile_mutations_never_panic() {
+    let d = tempfile::tempdir().expect("tempdir");
+    let ini0 = std::fs::read(data("synth_old_style").join("landscape.ini")).expect("ini");
+    let list0 = std::fs::read(data("geneva").join("horizon_Geneve.txt")).expect("list");
+    let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x
+    };
+    let specials: [&[u8]; 8] = [b"1e308", b"-0", b"nan", b"99999999999", b"\xff\xfe", b"=", b"[", b"\n"];
+    for round in 0..200 {
+        let sub = d.path().join(format!("r{round}"));
+        std::fs::create_dir_all(&sub).expect("mkdir");
+        for i in 0..4 {
+            std::fs::copy(data("synth_old_style").join(format!("side{i}.png")), sub.join(format!("side{i}.png")))
+                .expect("copy");
+        }
+        let mutate = |src: &[u8], next: &mut dyn FnMut() -> u64| {
+            let mut v = src.to_vec();
+            for _ in 0..(1 + next() % 6) {
+                let at = (next() as usize) % v.len().max(1);
+                match next() % 3 {
+                    0 => v[at] = (next() & 0xFF) as u8,
+                    1 => v.truncate(at),
+                    _ => {
+                        let s = specials[(next() % specials.len() as u64) as usize];
+                        v.splice(at..at, s.iter().copied());
+                    }
+                }
+            }
+            v
+        };
+        let (ini, list) = if round % 2 == 0 {
+            (mutate(&ini0, &mut next), list0.clone())
+        } else {
+            let poly = b"[landscape]\nname = P\ntype = polygonal\npolygonal_horizon_list = h.txt\n".to_vec();
+            (poly, mutate(&list0, &mut next))
+        };
+        std::fs::write(sub.join("landscape.ini"), ini).expect("write");
+        std::fs::write(sub.join("h.txt"), list).expect("write");
+        let opts = LandscapeOptions { horizon_samples: 360, ..opts() };
+        if let Err(e) = load_landscape(&sub, &opts) {
+            assert!(e.to_string().contains(&sub.display().to_string()), "{e}");
+        }
+    }
+}
