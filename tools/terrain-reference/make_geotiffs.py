@@ -156,5 +156,7 @@ tile = np.full((1201, 1201), 7, dtype=">i2")
 tile[600, 600] = 1000
 tile[0, 0] = -32768
 with zipfile.ZipFile(os.path.join(OUT, "N00E010.hgt.zip"), "w", compression=zipfile.ZIP_DEFLATED) as z:
-    z.writestr("N00E010.hgt", tile.tobytes())
+    info = zipfile.ZipInfo("N00E010.hgt", date_time=(2020, 1, 1, 0, 0, 0))  # reproducible
+    info.compress_type = zipfile.ZIP_DEFLATED
+    z.writestr(info, tile.tobytes())
 print("wrote", OUT)
