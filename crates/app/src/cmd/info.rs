@@ -161,6 +161,13 @@ pub fn to_text(s: &Scene) -> String {
         thousands(s.counts.faces),
         thousands(s.counts.lines)
     );
+    if !s.vertex_colors.is_empty() {
+        let _ = writeln!(
+            o,
+            "Colours     per vertex (glTF COLOR_0 / PLY red, green, blue), {} vertices",
+            thousands(s.vertex_colors.len())
+        );
+    }
     let _ = writeln!(o, "Textures    {} loaded, {} missing", s.textures.len(), s.missing_textures.len());
     let b = &s.mesh.bounds;
     if !b.is_empty() {
