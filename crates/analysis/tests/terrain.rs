@@ -151,3 +151,39 @@ fn ground_and_settings() {
     assert!(terrain_horizon(&dem, 90.0, 0.0, 0.0, &opts).is_err());
     assert!(terrain_horizon(&dem, LAT0, LON0, f64::INFINITY, &opts).is_err());
 }
+
+#[test]
+fn utm_raster_gives_the_same_cone() {
+    // The cone on a 30-m UTM zone 32 grid (heights from the formula at each pixel centre's
+    // latitude/longitude, not rounded): the rays toward it must see what the exact script saw
+    // over the 3″ tiles, to the grids' interpolation error (the 3″ grid cuts the apex, which
+    // lies between its nodes, by up to ~10 m: 0.03° at 15 km).
+    use scene::dem::utm::{forward, inverse, UtmZone};
+    use scene::dem::{Crs, Raster, Samples};
+    let zone = UtmZone { zone: 32, north: true };
+    let (e0, n0) = forward(zone, LAT0, LON0);
+    let (w, h, px) = (1001usize, 1201usize, 30.0);
+    let (x0, y0) = (e0 - 10_000.0, n0 + 26_000.0);
+    let mut samples = Vec::with_capacity(w * h);
+    for r in 0..h {
+        for c in 0..w {
+            let (lat, lon) = inverse(zone, x0 + c as f64 * px, y0 - r as f64 * px);
+            samples.push(formula("cone", lat, lon) as f32);
+        }
+    }
+    let raster = Raster::new("cone-utm".into(), w, h, Crs::Utm(zone), [x0, y0], [px, -px], Samples::F32(samples))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let dem = Dem::from_rasters(vec![raster]).unwrap_or_else(|e| panic!("{e}"));
+    assert!((ground_elevation(&dem, LAT0, LON0).unwrap_or(f64::NAN) - 200.0).abs() < 1e-3);
+    let opts = TerrainOptions { radius_m: 25_000.0, ..TerrainOptions::default() };
+    let line = terrain_horizon(&dem, LAT0, LON0, eye("cone"), &opts).unwrap_or_else(|e| panic!("{e}"));
+    let mut n = 0;
+    for (_, az, alt, dist) in reference().iter().filter(|r| r.0 == "cone" && r.2 > 1.0) {
+        let k = (az / 0.05).round() as usize % 7200;
+        let (got, d) = (line.altitude_deg[k], line.distance_m[k].unwrap_or(f64::NAN));
+        assert!((got - alt).abs() < 0.03, "az {az}: {got:.5}° vs exact {alt:.5}°");
+        assert!((d - dist).abs() < 300.0, "az {az}: {d:.0} m vs exact {dist:.0} m");
+        n += 1;
+    }
+    assert!(n >= 5, "{n}");
+}
