@@ -12,7 +12,8 @@
 //!
 //! Then the whole process as a user meets it, timed from outside (start to exit, peak RSS from
 //! `wait4`), in alternating rounds: `scenery3d info FILE --json` (the release binary next to
-//! this bench, or `SCENERY3D_BIN`; `cargo build --release` first), tobj (this bench's child),
+//! this bench, or `SCENERY3D_BIN`; `cargo build --release` first; `SCENERY3D_BASE_BIN` adds
+//! another build, such as an earlier commit's, to the same rounds), tobj (this bench's child),
 //! and rapidobj's parse + triangulate (benches/rapidobj_load.cpp, built with g++ when
 //! `RAPIDOBJ_INCLUDE` names the folder holding `rapidobj/rapidobj.hpp`). The `scene` child also
 //! reports what building the walking heightmap costs (deferred to the first walk since issue 14).
@@ -225,6 +226,12 @@ fn whole_process_comparison(exe: &Path, path: &Path, dir: &Path, rounds: usize, 
             progs.push(("scenery3d info --json", c));
         }
         None => println!("scenery3d info: no release binary (cargo build --release, or set SCENERY3D_BIN); left out"),
+    }
+    // Another build (an earlier commit) in the same rounds, for a before/after comparison.
+    if let Some(base) = std::env::var_os("SCENERY3D_BASE_BIN").map(PathBuf::from).filter(|p| p.is_file()) {
+        let mut c = Command::new(base);
+        c.arg("info").arg(path).arg("--json");
+        progs.push(("SCENERY3D_BASE_BIN info --json", c));
     }
     let mut c = Command::new(exe);
     c.args(["--child", "tobj"]).arg(path);

@@ -385,8 +385,10 @@ fn parallel_and_sequential_deduplication_agree() {
         }
     }
     let extra = format!("{s}o extra\nf 1/1 2/2 3/3\n");
-    for chunk_bytes in [0, 1, 61, 4096] {
-        let opts = ObjOptions { chunk_bytes, ..Default::default() };
+    // Yxz mirrors: the corners are reversed before numbering.
+    let mirror = ModelTransform::new(ObjOrder::Yxz, DMat4::IDENTITY, 0.0);
+    for (chunk_bytes, transform) in [(0, ModelTransform::identity()), (1, mirror), (61, mirror), (4096, mirror)] {
+        let opts = ObjOptions { chunk_bytes, transform, ..Default::default() };
         let (a, wa) = load_with(&s, &opts);
         let (b, wb) = load_with(&extra, &opts);
         let (a, b) = (a.expect("loads"), b.expect("loads"));
