@@ -20,6 +20,9 @@ pub struct Geometry {
     positions: Vec<[f32; 3]>,
     indices: Vec<u32>,
     bounds: Aabb,
+    /// A horizon beyond the model (a terrain's or a landscape's, seen from the point asked
+    /// about) that blocks every direction below it.
+    distant: Option<scene::horizon_line::HorizonLine>,
 }
 
 /// What [`Geometry::check_target`] found about a point.
@@ -47,7 +50,17 @@ impl Geometry {
             positions: scene.mesh.vertices.iter().map(|v| v.position).collect(),
             indices: scene.mesh.indices.clone(),
             bounds: scene.mesh.bounds,
+            distant: None,
         }
+    }
+
+    /// This geometry with `horizon` (apparent altitudes per true azimuth, degrees) beyond it:
+    /// a direction below that horizon is blocked (the Sun behind a ridge 20 km away), whatever
+    /// the model does. The horizon is seen from one point (the target), so it is meant for
+    /// rays from there.
+    pub fn with_distant_horizon(mut self, horizon: scene::horizon_line::HorizonLine) -> Geometry {
+        self.distant = Some(horizon);
+        self
     }
 
     /// Geometry from a bare triangle list (world frame, metres; `indices` are triples into
@@ -61,7 +74,7 @@ impl Geometry {
         };
         mesh.bounds = Aabb::of_points(mesh.indices.iter().filter_map(|&i| positions.get(i as usize)));
         let occluder = SceneOccluder::new(&mesh, &[], &[], 0.0);
-        Geometry { occluder, positions, bounds: mesh.bounds, indices: std::mem::take(&mut mesh.indices) }
+        Geometry { occluder, positions, bounds: mesh.bounds, indices: std::mem::take(&mut mesh.indices), distant: None }
     }
 
     /// The shadow casters (for rays of your own).
@@ -75,9 +88,16 @@ impl Geometry {
     }
 
     /// Whether the ray from `origin` along the unit `dir` (world frame) is blocked by a caster
-    /// beyond the surface offset.
+    /// beyond the surface offset, or lies below the distant horizon
+    /// ([`Geometry::with_distant_horizon`]).
     #[inline]
     pub fn blocked(&self, origin: Vec3, dir: Vec3) -> bool {
+        if let Some(h) = &self.distant {
+            let az = (dir.x as f64).atan2(dir.y as f64).to_degrees();
+            if ((dir.z as f64).clamp(-1.0, 1.0)).asin().to_degrees() < h.altitude_at(az) {
+                return true;
+            }
+        }
         self.occluder.blocked(origin, dir, 0.0, f32::INFINITY)
     }
 

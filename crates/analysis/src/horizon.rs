@@ -55,6 +55,11 @@ pub struct HorizonProfile {
     pub altitude_deg: Vec<Option<f64>>,
     /// Distance to the geometry that makes the horizon, metres.
     pub distance_m: Vec<Option<f64>>,
+    /// The lowest horizon a body rises over, degrees: 0 (the astronomical horizon) for a
+    /// model's own profile, −90 for a profile that covers every azimuth (a terrain's, from a
+    /// mountain top it lies below 0°).
+    #[serde(skip)]
+    pub floor_deg: f64,
 }
 
 impl HorizonProfile {
@@ -73,9 +78,29 @@ impl HorizonProfile {
         v(i) + (v(j) - v(i)) * f
     }
 
-    /// The horizon over which a body rises, degrees: max(profile, 0°).
+    /// The horizon over which a body rises, degrees: max(profile, [`HorizonProfile::floor_deg`]).
     pub fn effective_altitude_at(&self, az_deg: f64) -> f64 {
-        self.altitude_at(az_deg).max(0.0)
+        self.altitude_at(az_deg).max(self.floor_deg)
+    }
+
+    /// The profile of a complete horizon line (every azimuth known), from `eye_world`.
+    pub fn of_line(line: &scene::horizon_line::HorizonLine, eye_world: [f64; 3]) -> HorizonProfile {
+        HorizonProfile {
+            eye_world,
+            step_deg: line.step_deg(),
+            azimuth_deg: (0..line.len()).map(|k| line.azimuth_deg(k)).collect(),
+            altitude_deg: line.altitude_deg.iter().map(|&a| Some(a)).collect(),
+            distance_m: line.distance_m.clone(),
+            floor_deg: -90.0,
+        }
+    }
+
+    /// The profile as a horizon line: −90° where there is no geometry.
+    pub fn to_line(&self) -> scene::horizon_line::HorizonLine {
+        scene::horizon_line::HorizonLine {
+            altitude_deg: self.altitude_deg.iter().map(|a| a.unwrap_or(-90.0)).collect(),
+            distance_m: self.distance_m.clone(),
+        }
     }
 
     /// The highest altitude of the profile, degrees (−90 with no geometry).
@@ -134,6 +159,7 @@ pub fn horizon_profile(geometry: &Geometry, eye: DVec3, step_deg: f64) -> Result
         azimuth_deg: (0..n).map(|k| k as f64 * step_deg).collect(),
         altitude_deg: per_az.iter().map(|p| p.0).collect(),
         distance_m: per_az.iter().map(|p| p.1).collect(),
+        floor_deg: 0.0,
     })
 }
 

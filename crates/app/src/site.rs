@@ -14,7 +14,7 @@ use render::offscreen::FrameLight;
 use render::sky::landscape::{LandscapeLayer, Panorama};
 use scene::dem::Dem;
 use scene::horizon_line::{CombinedHorizon, HorizonLine, HorizonSource};
-use scene::landscape::{load_landscape, Landscape, LandscapeKind, LandscapeOptions};
+use scene::landscape::{Landscape, LandscapeKind, LandscapeOptions};
 use scene::Scene;
 use std::path::PathBuf;
 
@@ -55,10 +55,26 @@ pub struct Site {
 }
 
 impl Site {
+    /// No landscape and no terrain: the flat ground beyond the model only.
+    pub fn none() -> Site {
+        Site { landscape: None, dem: None, terrain: Default::default(), bare: false }
+    }
+
     /// Loads what the arguments and the scene name. A landscape that is not found is a
     /// warning naming every place looked at (the scene still opens); one that is found but
     /// cannot be read, and a DEM that cannot be read, are errors.
     pub fn load(a: &SiteArgs, scene: Option<&Scene>) -> Result<Site> {
+        let dir = scene.and_then(scene_folder);
+        Site::load_for(a, scene.map(|s| &s.info), dir)
+    }
+
+    /// [`Site::load`] from what a scene's scenery3d.ini says (`info`) and its folder `dir`
+    /// (`None` for a built-in scene), without its model.
+    pub fn load_for(
+        a: &SiteArgs,
+        info: Option<&scene::scene_info::SceneInfo>,
+        scene_dir: Option<PathBuf>,
+    ) -> Result<Site> {
         let k = a.refraction_coefficient;
         if !(k.is_finite() && k > -1.0 && k < 1.0) {
             anyhow::bail!("--refraction-coefficient {k}: expected a number between -1 and 1 (0.13 is usual)");
@@ -71,37 +87,31 @@ impl Site {
         if a.no_landscape {
             return Ok(Site { landscape: None, dem: None, terrain, bare: true });
         }
-        let scene_dir = scene.and_then(scene_folder);
-        let wanted = a
-            .landscape
-            .clone()
-            .or_else(|| scene.map(|s| s.info.landscape.trim().to_string()).filter(|l| !l.is_empty()));
+        let wanted =
+            a.landscape.clone().or_else(|| info.map(|i| i.landscape.trim().to_string()).filter(|l| !l.is_empty()));
         let landscape = match wanted {
+            // Stellarium's `zero` (a flat horizon at 0°) is what the ground beyond the model
+            // already is: not finding its folder loses nothing.
             Some(arg) => {
                 let search = scene::landscape::resolve::SearchPath::from_env();
-                let found = scene::landscape::resolve::resolve(&arg, scene_dir.as_deref(), &search);
-                match found.found {
-                    Some((dir, _)) => {
-                        let (l, warnings) = load_landscape(&dir, &LandscapeOptions::default())?;
-                        for w in warnings.to_strings() {
-                            eprintln!("warning: {w}");
-                        }
-                        Some(l)
-                    }
-                    None => {
-                        eprintln!("warning: {}", found.not_found_message(&arg));
-                        None
+                let opts = LandscapeOptions::default();
+                let (l, warnings) =
+                    scene::landscape::resolve::find_and_load(&arg, scene_dir.as_deref(), &search, &opts)?;
+                if l.is_some() || !arg.eq_ignore_ascii_case("zero") {
+                    for w in warnings.to_strings() {
+                        eprintln!("warning: {w}");
                     }
                 }
+                l
             }
             None => None,
         };
         let dem_files: Vec<PathBuf> = if !a.dem.is_empty() {
             a.dem.clone()
         } else {
-            match (scene, &scene_dir) {
-                (Some(s), Some(dir)) => {
-                    s.info.location.as_ref().map(|l| l.dem.iter().map(|f| dir.join(f)).collect()).unwrap_or_default()
+            match (info, &scene_dir) {
+                (Some(i), Some(dir)) => {
+                    i.location.as_ref().map(|l| l.dem.iter().map(|f| dir.join(f)).collect()).unwrap_or_default()
                 }
                 _ => Vec::new(),
             }
@@ -176,6 +186,12 @@ impl Site {
     /// The horizon that hides the light (the landscape's and the terrain's; the model hides it
     /// by its own shadows), or `None` where there is none beyond the flat ground.
     pub fn light_horizon(&self, terrain: Option<&HorizonLine>) -> Option<HorizonLine> {
+        self.combined(terrain)
+    }
+
+    /// The landscape's and the terrain's horizons combined (the highest at each azimuth), or
+    /// `None` without either.
+    pub fn combined(&self, terrain: Option<&HorizonLine>) -> Option<HorizonLine> {
         let parts = self.horizons(terrain);
         if parts.is_empty() {
             return None;
@@ -192,8 +208,13 @@ pub const MINIMAL_BRIGHTNESS_DISPLAY: f32 = 0.9;
 
 /// The folder of a scene loaded from disk (a built-in scene has none).
 fn scene_folder(scene: &Scene) -> Option<PathBuf> {
-    let p = PathBuf::from(&scene.path);
-    if scene.path.starts_with("builtin:") {
+    folder_of(&scene.path)
+}
+
+/// The folder of a scene path as [`Scene::path`] or a scene argument names it.
+pub fn folder_of(path: &str) -> Option<PathBuf> {
+    let p = PathBuf::from(path);
+    if path.starts_with("builtin:") {
         return None;
     }
     if p.is_dir() {
@@ -268,7 +289,19 @@ pub fn eye_height_over_ground(scene: &Scene, eye: DVec3) -> f32 {
 /// plane to the horizon, in the mean colour of the model's upward-facing surfaces, so the world
 /// does not end at the model's edge.
 pub fn ground_layer(scene: &Scene, eye: DVec3) -> LandscapeLayer {
-    LandscapeLayer::flat_ground(eye_height_over_ground(scene, eye), scene::albedo::ground_albedo(scene))
+    let mut l = LandscapeLayer::flat_ground(eye_height_over_ground(scene, eye), scene::albedo::ground_albedo(scene));
+    l.haze_distance_m = haze_distance_m(scene.info.coord.origin[2] + eye.z);
+    l
+}
+
+/// The e-folding distance of the aerial perspective at `elevation_m` above sea level, metres:
+/// 1/β with β the green (550 nm) extinction coefficient of the sky's own atmosphere there
+/// ([`astro::atmosphere::medium::Medium::earth`] with its default aerosols: about 10 km at sea
+/// level), so distant ground fades into the airlight the sky is drawn with.
+pub fn haze_distance_m(elevation_m: f64) -> f32 {
+    let m = astro::atmosphere::medium::Medium::earth(astro::atmosphere::medium::DEFAULT_AOD_550);
+    let beta = m.extinction(elevation_m.clamp(0.0, 10_000.0))[1];
+    (1.0 / beta.max(1e-9)).min(1e9) as f32
 }
 
 #[cfg(test)]

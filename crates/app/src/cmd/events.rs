@@ -5,7 +5,7 @@ use super::place::{instant_at, observer, ModelArgs, PlaceArgs};
 use anyhow::{bail, Result};
 use astro::ephem::Body;
 use astro::events::{
-    lunar_standstills, rise_set, rise_set_transit, seasons, transits, twilights, EventKind, EventOptions,
+    lunar_standstills, rise_set, rise_set_over, rise_set_transit, seasons, transits, twilights, EventKind, EventOptions,
 };
 use astro::time::format_utc;
 use serde_json::json;
@@ -31,6 +31,12 @@ pub struct EventsArgs {
     pub kinds: Vec<Kind>,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub site: crate::site::SiteArgs,
+    /// With a --dem: the eye's height above its ground, metres, when --height (above sea level)
+    /// is not given.
+    #[arg(long, default_value_t = analysis::terrain::DEFAULT_EYE_HEIGHT_M)]
+    pub eye_height: f64,
     /// Print JSON (the format of CONVENTIONS.md) instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -76,6 +82,7 @@ pub fn run(a: EventsArgs) -> Result<()> {
     let opts = EventOptions { atmosphere: a.model.atmosphere(), delta_t: a.model.delta_t() };
     let wants = |k: Kind| a.kinds.contains(&Kind::All) || a.kinds.contains(&k);
     let mut ev = Vec::new();
+    let real = real_horizon(&a, &obs)?;
     let horizon = wants(Kind::Rise) || wants(Kind::Set);
     for &b in &bodies {
         // One track of the body serves both searches when both are wanted.
@@ -90,6 +97,15 @@ pub fn run(a: EventsArgs) -> Result<()> {
             EventKind::Set => wants(Kind::Set),
             _ => true,
         }));
+        if let (Some(line), true) = (&real, horizon) {
+            let h = |az: f64| line.altitude_at(az.to_degrees()).to_radians();
+            let lo = line.altitude_deg.iter().fold(f64::INFINITY, |m, &x| m.min(x)).to_radians();
+            let range = (lo, line.max_altitude().to_radians());
+            ev.extend(rise_set_over(b, &obs, from, to, &opts, &h, range).into_iter().filter(|e| match e.kind {
+                EventKind::HorizonRise => wants(Kind::Rise),
+                _ => wants(Kind::Set),
+            }));
+        }
     }
     if wants(Kind::Twilight) {
         ev.extend(twilights(&obs, from, to, &opts));
@@ -132,4 +148,38 @@ pub fn run(a: EventsArgs) -> Result<()> {
     }
     println!("ΔT {:.1} s ± {:.1} s (1σ) at the middle of the span", dt.seconds, dt.sigma_s);
     Ok(())
+}
+
+/// The real horizon of the place: a landscape's and a terrain's (the scene's `[model]
+/// landscape` and `[location] dem`, or --landscape and --dem), seen from the observer; `None`
+/// without either.
+fn real_horizon(
+    a: &EventsArgs,
+    obs: &astro::topocentric::Observer,
+) -> Result<Option<scene::horizon_line::HorizonLine>> {
+    let (info, dir) = match &a.place.scene {
+        Some(s) => {
+            let (info, _) = scene::load_info(scene::discover::resolve_scene_arg(Some(s))?, &Default::default())?;
+            let dir = crate::site::folder_of(&info.ini_file);
+            (Some(info), dir)
+        }
+        None => (None, None),
+    };
+    let site = crate::site::Site::load_for(&a.site, info.as_ref(), dir)?;
+    let (lat, lon) = (obs.lat.to_degrees(), obs.lon.to_degrees());
+    let terrain = match &site.dem {
+        Some(dem) => {
+            if !(a.eye_height.is_finite() && (0.0..=100_000.0).contains(&a.eye_height)) {
+                bail!("--eye-height {}: expected metres above the ground, 0 … 100 000", a.eye_height);
+            }
+            let elev = match (a.place.height, dem.elevation_at(lat, lon)) {
+                (Some(h), _) => h,
+                (None, Some(g)) => g + a.eye_height,
+                (None, None) => obs.height_m,
+            };
+            site.terrain_horizon(lat, lon, elev, 0.0)?
+        }
+        None => None,
+    };
+    Ok(site.combined(terrain.as_ref()))
 }

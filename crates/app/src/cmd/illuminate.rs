@@ -57,6 +57,8 @@ pub struct IlluminateArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub load: crate::cmd::load_args::LoadArgs,
+    #[command(flatten)]
+    pub site: crate::site::SiteArgs,
 }
 
 /// Longest span analysed at once, days (100 years).
@@ -108,7 +110,21 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
         delta_t: a.model.delta_t(),
         ..Default::default()
     };
-    let geometry = analysis::Geometry::from_scene(&sc, from);
+    let mut geometry = analysis::Geometry::from_scene(&sc, from);
+    // The landscape's and the terrain's horizon, seen from the target, hide the light too.
+    let site = crate::site::Site::load(&a.site, Some(&sc))?;
+    if site.dem.is_some() || site.landscape.is_some() {
+        let terrain = match &site.dem {
+            Some(_) => {
+                let (lat, lon, elev) = crate::site::geographic(&sc, world)?;
+                site.terrain_horizon(lat, lon, elev, 0.0)?
+            }
+            None => None,
+        };
+        if let Some(h) = site.combined(terrain.as_ref()) {
+            geometry = geometry.with_distant_horizon(h);
+        }
+    }
     let bar = (to - from > 30.0).then(|| crate::progress::Progress::new("illuminate", 100));
     let progress = |done: u64, total: u64| {
         if let Some(b) = &bar {

@@ -71,6 +71,8 @@ pub struct ViewArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub load: crate::cmd::load_args::LoadArgs,
+    #[command(flatten)]
+    pub site: crate::site::SiteArgs,
 }
 
 /// Opens the viewer and runs until the window closes.
@@ -84,6 +86,7 @@ pub fn run(a: ViewArgs) -> Result<()> {
         eprintln!("warning: {warn}");
     }
     let obs = scene_observer(&sc)?;
+    let site = crate::site::Site::load(&a.site, Some(&sc))?;
     let jd_ut = match &a.at {
         Some(s) => instant_at(s, &obs, &model)?,
         None => crate::start::start_moment(
@@ -102,7 +105,17 @@ pub fn run(a: ViewArgs) -> Result<()> {
         event_loop.owned_display_handle(),
     )));
     let title = format!("scenery3d: {}", sc.info.name);
-    let init = Init { scene: sc, load, obs, jd_ut, model, adapter: a.adapter.clone(), started };
+    let init = Init {
+        scene: sc,
+        load,
+        obs,
+        jd_ut,
+        model,
+        adapter: a.adapter.clone(),
+        started,
+        site,
+        site_args: a.site.clone(),
+    };
     let mut app = App {
         pending: Some((init, instance)),
         viewer: None,
@@ -300,6 +313,10 @@ impl ApplicationHandler for App {
                         }
                         Key::Character(c) if c.eq_ignore_ascii_case("t") && !ctrl => {
                             v.settings.torch ^= true;
+                            None
+                        }
+                        Key::Character(c) if c.eq_ignore_ascii_case("g") && !ctrl => {
+                            v.settings.landscape ^= true;
                             None
                         }
                         k => key_action(k, ctrl),

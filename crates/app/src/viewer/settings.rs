@@ -63,6 +63,9 @@ pub struct Settings {
     pub dynamic_resolution: bool,
     /// The keys panel (F1) has been opened once: the start hint "F1: keys" is no longer shown.
     pub keys_seen: bool,
+    /// Draw the landscape, the terrain and the ground beyond the model (G), and let them hide
+    /// the light.
+    pub landscape: bool,
 }
 
 impl Default for Settings {
@@ -89,6 +92,7 @@ impl Default for Settings {
             navigation: Navigation::default().name().into(),
             dynamic_resolution: true,
             keys_seen: false,
+            landscape: true,
         }
     }
 }

@@ -2,6 +2,7 @@
 //! one frame (walk, tick, sky, panels, scene pass, egui pass, present) and the screenshot.
 
 mod shot;
+mod site;
 mod sky;
 mod status;
 mod upscale;
@@ -120,6 +121,10 @@ pub struct Viewer {
     last_frame: Instant,
     frame_ms: f64,
     started: Instant,
+    /// The landscape and terrain around the scene.
+    site: site::SiteView,
+    /// `--landscape`, `--dem` and their options (a scene loaded from F8 takes its own site).
+    site_args: crate::site::SiteArgs,
     /// Frames presented.
     pub frames: u64,
     /// When the first frame was presented.
@@ -144,6 +149,10 @@ pub struct Init {
     pub adapter: Option<String>,
     /// When the command started.
     pub started: Instant,
+    /// The site around the scene, loaded.
+    pub site: crate::site::Site,
+    /// The options it was loaded with.
+    pub site_args: crate::site::SiteArgs,
 }
 
 impl Viewer {
@@ -239,6 +248,8 @@ impl Viewer {
             frame_ms: 0.0,
             started: init.started,
             frames: 0,
+            site: site::SiteView::new(init.site),
+            site_args: init.site_args,
             first_frame: None,
             egui_repaint: true,
             model: init.model,
@@ -262,6 +273,7 @@ impl Viewer {
         if want != self.renderer_samples {
             self.renderer = Renderer::with_format(&self.gpu, &self.gs, want, self.surface.config.format);
             self.sky_uploaded = false;
+            self.site.forget_upload();
             self.renderer_samples = want;
             self.shot_renderer = None;
             self.cube.clear();
@@ -308,6 +320,13 @@ impl Viewer {
         self.renderer = Renderer::with_format(&self.gpu, &self.gs, self.renderer_samples, self.surface.config.format);
         self.sky_uploaded = false;
         self.cube.clear();
+        match crate::site::Site::load(&self.site_args, Some(&sc)) {
+            Ok(site) => self.site = site::SiteView::new(site),
+            Err(e) => {
+                self.ui.say(format!("the scene's landscape or terrain: {e:#}"));
+                self.site = site::SiteView::new(crate::site::Site::none());
+            }
+        }
         self.shot_renderer = None;
         let ground = |x: f64, y: f64| sc.heightmap.height(x as f32, y as f32) as f64;
         let [fx, fy, fz] = sc.start.feet_world;
@@ -647,6 +666,7 @@ impl Viewer {
             self.renderer.set_sky(&self.gpu, sky_frame);
             self.sky_uploaded = true;
         }
+        self.follow_site();
         let projection = self.projection();
         let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
         let lowres = reduced

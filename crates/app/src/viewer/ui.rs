@@ -274,6 +274,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("- / =   [ / ]", "one day back / on, one week back / on"),
     (", / .", "previous / next event of the kind last jumped to (first: sunrise)"),
     ("T", "torch on / off"),
+    ("G", "landscape, terrain and the ground beyond the model on / off"),
     ("I", "pick mode: a click picks the point for \"When is this lit?\""),
     ("Ctrl+click", "pick the point under the pointer (any mode)"),
     ("F1", "this help"),
@@ -620,6 +621,7 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
     ui.checkbox(&mut s.normal_maps, "normal mapping");
     ui.checkbox(&mut s.parallax, "parallax mapping");
     ui.checkbox(&mut s.torch, "torch (T)");
+    ui.checkbox(&mut s.landscape, "landscape, terrain and ground to the horizon (G)");
     ui.add_enabled_ui(s.torch, |ui| {
         ui.add(egui::Slider::new(&mut s.torch_brightness, 0.0..=2.0).text("strength"));
         ui.add(egui::Slider::new(&mut s.torch_range, 0.5..=50.0).logarithmic(true).text("range, m"));

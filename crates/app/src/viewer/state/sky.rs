@@ -57,7 +57,7 @@ impl Viewer {
             frame_settings(&self.sky, cam, self.surface.size(), &self.look(), self.settings.shadow_settings(&self.sc));
         match &self.lit_sky {
             Some((_, _, lit)) => FrameSettings {
-                light: lit.settings.light,
+                light: self.light_over_site(lit.settings.light),
                 background: lit.settings.background,
                 sky: lit.settings.sky,
                 tone_map: lit.settings.tone_map,
