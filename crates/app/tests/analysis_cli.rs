@@ -90,9 +90,9 @@ fn goseck_horizon_frames_the_solstice_sunrise_in_the_gate() {
     let az = dec["rise"]["azimuth_deg"].as_f64().unwrap_or(f64::NAN);
     assert!((az - 129.42).abs() < 0.1, "rise at {az}°");
     let alt = |a: f64| {
-        let azs = v["profile"]["azimuth_deg"].as_array().unwrap_or_else(|| panic!());
-        let i = azs.iter().position(|x| (x.as_f64().unwrap_or(0.0) - a).abs() < 0.05).unwrap_or(0);
-        v["profile"]["altitude_deg"][i].as_f64().unwrap_or(-90.0)
+        let rows = v["profile"].as_array().unwrap_or_else(|| panic!());
+        let r = rows.iter().find(|r| (r["azimuth_deg"].as_f64().unwrap_or(0.0) - a).abs() < 0.05);
+        r.and_then(|r| r["altitude_deg"].as_f64()).unwrap_or(-90.0)
     };
     assert!(alt(129.4) < 0.5 && alt(135.0) > 1.0, "gate {}°, palisade {}°", alt(129.4), alt(135.0));
 }
