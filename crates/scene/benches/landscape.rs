@@ -28,7 +28,22 @@ fn time(name: &str, dir: &std::path::Path) {
         w = l.panorama.map_or(0, |p| p.width);
     }
     times.sort_by(|a, b| a.total_cmp(b));
-    println!("{name}: panorama {w} wide; load {:.0} ms (median of 3)", times[1] * 1e3);
+    // The decoding alone, for the share of the resampling and the horizon scan.
+    let png = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .flatten()
+        .map(|e| e.path())
+        .find(|p| p.extension().is_some_and(|x| x == "png"))
+        .unwrap_or_else(|| panic!("no png"));
+    let t = Instant::now();
+    let dec = scene::texture::decode_all(&[scene::source::Located::Disk(png)], opts.texture_limits);
+    let decode = t.elapsed().as_secs_f64();
+    assert!(dec[0].is_ok());
+    println!(
+        "{name}: panorama {w} wide; load {:.0} ms (median of 3), of which decoding the PNG {:.0} ms",
+        times[1] * 1e3,
+        decode * 1e3
+    );
 }
 
 fn main() {

@@ -138,18 +138,29 @@ pub struct Layer {
 /// A colour sample, premultiplied, channels 0…1.
 type Px = [f32; 4];
 
+#[inline(always)]
 fn fetch(t: &TextureImage, x: i64, y: i64, wrap_x: bool) -> Px {
     let w = t.width as i64;
     let h = t.height as i64;
-    let x = if wrap_x { x.rem_euclid(w) } else { x.clamp(0, w - 1) };
+    let x = if (0..w).contains(&x) {
+        x
+    } else if wrap_x {
+        x.rem_euclid(w)
+    } else {
+        x.clamp(0, w - 1)
+    };
     let y = y.clamp(0, h - 1);
     let i = ((y * w + x) * 4) as usize;
-    let a = t.rgba[i + 3] as f32 / 255.0;
-    [t.rgba[i] as f32 / 255.0 * a, t.rgba[i + 1] as f32 / 255.0 * a, t.rgba[i + 2] as f32 / 255.0 * a, a]
+    let p: [u8; 4] = t.rgba.get(i..i + 4).and_then(|p| p.try_into().ok()).unwrap_or([0; 4]);
+    const K: f32 = 1.0 / 255.0;
+    let a = p[3] as f32 * K;
+    let s = a * K;
+    [p[0] as f32 * s, p[1] as f32 * s, p[2] as f32 * s, a]
 }
 
 /// Samples `t` at (u, t) texture coordinates: bilinear (premultiplied) or nearest (as
 /// Stellarium's `QImage::pixel` in `getOpacity`).
+#[inline]
 fn sample(tex: &TextureImage, u: f64, tc: f64, wrap_x: bool, bilinear: bool) -> Px {
     let fx = u * tex.width as f64;
     let fy = (1.0 - tc) * tex.height as f64;
