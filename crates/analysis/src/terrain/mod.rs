@@ -32,7 +32,12 @@
 //! leaves every raster for good, or as soon as even the DEM's highest sample could no longer
 //! rise above the altitude found (exact pruning). A feature narrower than the azimuth step
 //! can fall between two rays (Δα·d: 131 m at 150 km for 0.05°); a sharp crest between two
-//! samples is underestimated by at most its slope × half a step before the refinement.
+//! samples is underestimated by at most its slope × half a step before the refinement. A ray
+//! also stops after 20 km without data once it has seen terrain (it has left the DEM).
+//!
+//! **Measured accuracy** (tests/terrain.rs against tools/terrain-reference/exact_horizon.py,
+//! 3″ tiles, 60 km): worst altitude error 0.0015° with the default step of 1 pixel, 0.0004°
+//! with 0.25 pixel; the plane's dip agrees with the closed form acos(R'/(R'+h₀)) to < 0.002°.
 
 pub mod geodesy;
 
