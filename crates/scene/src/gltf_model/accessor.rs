@@ -97,9 +97,9 @@ fn component(bytes: &[u8], t: DataType, normalized: bool) -> f64 {
 }
 
 /// Reads `count` elements of `dims` components of type `t` from `bytes` at `offset` with
-/// `stride` (0 = packed), checking the whole range first.
+/// `stride` (0 = packed), checking the whole range first; each component goes through `conv`.
 #[allow(clippy::too_many_arguments)]
-fn read_strided(
+fn read_strided<T>(
     bytes: &[u8],
     offset: usize,
     stride: usize,
@@ -107,7 +107,8 @@ fn read_strided(
     dims: usize,
     t: DataType,
     normalized: bool,
-    out: &mut Vec<f64>,
+    conv: fn(f64) -> T,
+    out: &mut Vec<T>,
 ) -> AccessorResult<()> {
     let elem = comp_size(t) * dims;
     let stride = if stride == 0 { elem } else { stride };
@@ -132,15 +133,24 @@ fn read_strided(
     for i in 0..count {
         let at = offset + i * stride;
         for c in 0..dims {
-            out.push(component(&bytes[at + c * cs..], t, normalized));
+            out.push(conv(component(&bytes[at + c * cs..], t, normalized)));
         }
     }
     Ok(())
 }
 
-/// All components of the accessor, element after element, as `f64` (normalised integers mapped
+/// All components of the accessor, element after element, as `f32` (normalised integers mapped
 /// to [0, 1] or [−1, 1]); `dims` is the number per element.
-pub(crate) fn read(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> AccessorResult<(Vec<f64>, usize)> {
+pub(crate) fn read(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> AccessorResult<(Vec<f32>, usize)> {
+    read_typed(acc, buffers, |x| x as f32)
+}
+
+/// [`read`] with each component converted from its exact `f64` value by `conv`.
+fn read_typed<T: Copy + Default>(
+    acc: &gltf::Accessor,
+    buffers: &[Vec<u8>],
+    conv: fn(f64) -> T,
+) -> AccessorResult<(Vec<T>, usize)> {
     let dims = dims_of(acc.dimensions())?;
     let t = acc.data_type();
     let count = acc.count();
@@ -148,7 +158,7 @@ pub(crate) fn read(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> AccessorResult<
     match acc.view() {
         Some(view) => {
             let (bytes, stride) = view_bytes(&view, buffers)?;
-            read_strided(bytes, acc.offset(), stride, count, dims, t, acc.normalized(), &mut out)?;
+            read_strided(bytes, acc.offset(), stride, count, dims, t, acc.normalized(), conv, &mut out)?;
         }
         None => {
             // Zeros under a sparse accessor: bounded by what the sparse data can claim.
@@ -159,7 +169,7 @@ pub(crate) fn read(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> AccessorResult<
             if count.saturating_mul(dims) > sparse_bytes.saturating_mul(64).max(1 << 20) {
                 return Err(format!("sparse accessor claims {count} elements, far more than its data backs"));
             }
-            out = vec![0.0; count * dims];
+            out = vec![T::default(); count * dims];
         }
     }
     if let Some(s) = acc.sparse() {
@@ -171,12 +181,12 @@ pub(crate) fn read(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> AccessorResult<
             gltf::accessor::sparse::IndexType::U16 => DataType::U16,
             gltf::accessor::sparse::IndexType::U32 => DataType::U32,
         };
-        let mut idx = Vec::new();
-        read_strided(ib, it.offset(), istride, n, 1, itype, false, &mut idx)?;
+        let mut idx: Vec<u32> = Vec::new();
+        read_strided(ib, it.offset(), istride, n, 1, itype, false, |x| x as u32, &mut idx)?;
         let vals = s.values();
         let (vb, _) = view_bytes(&vals.view(), buffers)?;
         let mut v = Vec::new();
-        read_strided(vb, vals.offset(), 0, n, dims, t, acc.normalized(), &mut v)?;
+        read_strided(vb, vals.offset(), 0, n, dims, t, acc.normalized(), conv, &mut v)?;
         for (k, &i) in idx.iter().enumerate() {
             let i = i as usize;
             if i >= count {
@@ -195,7 +205,7 @@ pub(crate) fn read_vec<const N: usize>(acc: &gltf::Accessor, buffers: &[Vec<u8>]
     if dims < N {
         return Err(format!("has {dims} components per element, {N} are needed"));
     }
-    Ok(v.chunks_exact(dims).map(|c| std::array::from_fn(|i| c[i] as f32)).collect())
+    Ok(v.chunks_exact(dims).map(|c| std::array::from_fn(|i| c[i])).collect())
 }
 
 /// An index accessor (unsigned byte, short or int scalars, §3.7.2.1).
@@ -205,6 +215,5 @@ pub(crate) fn read_indices(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> Accesso
     {
         return Err("indices must be unsigned byte, short or int scalars".to_string());
     }
-    let (v, _) = read(acc, buffers)?;
-    Ok(v.into_iter().map(|x| x as u32).collect())
+    Ok(read_typed(acc, buffers, |x| x as u32)?.0)
 }

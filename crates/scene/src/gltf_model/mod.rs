@@ -435,7 +435,7 @@ impl Ctx<'_> {
                 .chunks_exact(dims)
                 .map(|c| {
                     let a = if dims == 4 { (c[3].clamp(0.0, 1.0) * 255.0 + 0.5) as u8 } else { 255 };
-                    [linear_to_srgb8(c[0] as f32), linear_to_srgb8(c[1] as f32), linear_to_srgb8(c[2] as f32), a]
+                    [linear_to_srgb8(c[0]), linear_to_srgb8(c[1]), linear_to_srgb8(c[2]), a]
                 })
                 .collect();
         }
@@ -462,6 +462,7 @@ impl Ctx<'_> {
         if prim.mode() == Mode::Triangles && indices.len() % 3 != 0 {
             self.warn_once("rest", "a TRIANGLES primitive's index count is not a multiple of 3; the rest is ignored");
         }
+        drop(indices);
         if flip {
             for t in &mut triangles {
                 t.swap(1, 2);

@@ -56,13 +56,17 @@ impl MeshBuilder {
         self.mesh.indices.len() / 3
     }
 
-    /// Appends a part. `generate` ignores the part's normals and computes them.
-    pub fn add(&mut self, mut part: Part, missing: MissingNormals, generate: bool) {
+    /// Appends a part. Normals the part lacks are made as `missing` says; `generate` ignores
+    /// the part's normals and computes smooth ones over its shared vertices (scenery3d.ini's
+    /// `scenery_generate_normals`: for a large glTF scan without normals, a third of the
+    /// vertices flat normals would take).
+    pub fn add(&mut self, mut part: Part, mut missing: MissingNormals, generate: bool) {
         if part.triangles.is_empty() {
             return;
         }
         if generate {
             part.normals.clear();
+            missing = MissingNormals::Smooth;
         }
         if part.normals.is_empty() && missing == MissingNormals::Flat {
             part = unshare(part);

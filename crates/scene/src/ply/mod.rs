@@ -140,8 +140,14 @@ pub fn load_ply(
     let mut normals: Vec<[f32; 3]> = Vec::new();
     let mut colors: Vec<[u8; 4]> = Vec::new();
     let mut uvs: Vec<[f32; 2]> = Vec::new();
-    let mut faces: Vec<Vec<u32>> = Vec::new();
-    let mut corner_uvs: Vec<Vec<[f32; 2]>> = Vec::new();
+    // Faces flat: the corners of face f are face_idx[face_start[f]..face_start[f + 1]] (4 bytes
+    // a corner and a face instead of a Vec per face); MeshLab's corner texture coordinates
+    // parallel to face_idx.
+    let mut face_idx: Vec<u32> = Vec::new();
+    let mut face_start: Vec<u32> = vec![0];
+    let mut corner_uvs: Vec<[f32; 2]> = Vec::new();
+    let mut corner_uvs_ok = true;
+    let mut tc_seen = false;
     let (mut has_n, mut has_c, mut has_uv) = (false, false, false);
     let mut vertex_seen = false;
     let mut face_seen = false;
@@ -186,10 +192,12 @@ pub fn load_ply(
         }
         if is_face {
             face_seen = true;
+            tc_seen = tc_prop.is_some();
             if idx_prop.is_none() {
                 return Err(Error::at(file, Some(el.line), None, "the face element has no vertex_indices list"));
             }
-            faces.reserve(el.count as usize);
+            face_start.reserve(el.count as usize);
+            face_idx.reserve(3 * el.count as usize);
         }
         let mut vals: Vec<f64> = vec![0.0; el.properties.len()];
         let mut list_vals: Vec<Vec<f64>> = vec![Vec::new(); el.properties.len()];
@@ -240,26 +248,33 @@ pub fn load_ply(
             } else if is_face {
                 let Some(ip) = idx_prop else { continue };
                 let ix = &list_vals[ip];
-                let mut face = Vec::with_capacity(ix.len());
+                if face_idx.len() + ix.len() > u32::MAX as usize {
+                    return Err(r.err("more than 2^32 face corners".to_string()));
+                }
                 for &v in ix {
                     if v.is_nan() || v < 0.0 || v >= positions.len() as f64 || v.fract() != 0.0 {
                         return Err(r.err(format!(
                             "face {} names vertex {v}, but the file has {} vertices",
-                            faces.len(),
+                            face_start.len() - 1,
                             positions.len()
                         )));
                     }
-                    face.push(v as u32);
+                    face_idx.push(v as u32);
                 }
-                faces.push(face);
+                face_start.push(face_idx.len() as u32);
                 if let Some(tp) = tc_prop {
                     let l = &list_vals[tp];
-                    corner_uvs.push(l.chunks_exact(2).map(|c| [c[0] as f32, c[1] as f32]).collect());
+                    corner_uvs_ok &= l.len() == 2 * ix.len();
+                    if corner_uvs_ok {
+                        corner_uvs.extend(l.chunks_exact(2).map(|c| [c[0] as f32, c[1] as f32]));
+                    }
                 }
             }
         }
     }
-    if faces.iter().all(|f| f.len() < 3) {
+    let face = |f: usize| &face_idx[face_start[f] as usize..face_start[f + 1] as usize];
+    let n_faces = face_start.len() - 1;
+    if (0..n_faces).all(|f| face(f).len() < 3) {
         return Err(Error::at(
             file,
             None,
@@ -273,13 +288,18 @@ pub fn load_ply(
     }
     let counts =
         ObjCounts { positions: positions.len(), texcoords: uvs.len(), normals: normals.len(), faces: 0, lines: 0 };
-    let has_corner_uvs = !corner_uvs.is_empty() && corner_uvs.iter().zip(&faces).all(|(u, f)| u.len() == f.len());
+    let has_corner_uvs = tc_seen && corner_uvs_ok && corner_uvs.len() == face_idx.len();
     let mut part = Part { object: 0, material: 0, ..Default::default() };
-    let mut tris: Vec<[u32; 3]> = Vec::with_capacity(faces.len());
+    let mut tris: Vec<[u32; 3]> = Vec::with_capacity(n_faces);
     let mut local: Vec<[u32; 3]> = Vec::new();
     let mut corners: Vec<[f32; 3]> = Vec::new();
-    for (fi, f) in faces.iter().enumerate() {
+    for fi in 0..n_faces {
+        let f = face(fi);
         if f.len() < 3 {
+            continue;
+        }
+        if f.len() == 3 && !has_corner_uvs {
+            tris.push(if t.flips_winding { [f[0], f[2], f[1]] } else { [f[0], f[1], f[2]] });
             continue;
         }
         let mut order: Vec<usize> = (0..f.len()).collect();
@@ -304,7 +324,7 @@ pub fn load_ply(
                     if let Some(c) = colors.get(v) {
                         part.colors.push(*c);
                     }
-                    part.uvs.push(corner_uvs[fi][k]);
+                    part.uvs.push(corner_uvs[face_start[fi] as usize + k]);
                 }
                 tris.push([b, b + 1, b + 2]);
             }
@@ -321,6 +341,8 @@ pub fn load_ply(
         part.normals.clear();
     }
     part.triangles = tris;
+    // The faces as read are not needed any more: the mesh is built without them.
+    drop((face_idx, face_start, corner_uvs));
     let counts = ObjCounts { faces: part.triangles.len(), ..counts };
 
     // The material: white under vertex colours or a texture, Stellarium's 0.8 grey otherwise.
