@@ -85,7 +85,7 @@ fn geneva_horizon_matches_the_list() {
     assert!((l.ground_color[0] - lin(0.15)).abs() < 1e-6 && (l.ground_color[2] - lin(0.45)).abs() < 1e-6);
     assert!(l.horizon_line_color.is_some_and(|c| (c[0] - lin(0.25)).abs() < 1e-6));
     assert_eq!(l.minimal_brightness, Some(0.15));
-    let loc = l.location.expect("location");
+    let loc = l.location.clone().expect("location");
     assert_eq!((loc.latitude_deg, loc.longitude_deg, loc.altitude_m), (Some(46.2), Some(6.15), Some(375.0)));
     assert_eq!(
         (loc.light_pollution, loc.pressure, loc.temperature_c),
@@ -94,6 +94,17 @@ fn geneva_horizon_matches_the_list() {
     // Geneva spells it "atmospheric_exinction_coefficient": Stellarium ignores it, so do we.
     assert_eq!(loc.extinction_coefficient, None);
     assert!(l.panorama.is_none());
+    // The fill: ground_color (sRGB .15,.45,.45 → 38,115,115) below the line, 720 × 360, ½° a
+    // row: row y spans 90 − y/2 … 90 − (y+1)/2 degrees. Column 275 is centred on 137.75°,
+    // between 130° and 145° at 4.5° (the great circle a little higher): row 171 (4.5…4.0°) is
+    // covered, row 170 (5.0…4.5°) by (h − 4.5)/0.5, row 169 not at all.
+    let fill = l.panorama_or_fill(720);
+    assert_eq!((fill.width, fill.height), (720, 360));
+    let at = |x: u32, y: u32| fill.rgba[((y * 720 + x) * 4) as usize..((y * 720 + x) * 4 + 4) as usize].to_vec();
+    let h = great_circle_alt(130.0, 4.5, 145.0, 4.5, 137.75);
+    assert_eq!(at(275, 171), vec![38, 115, 115, 255]);
+    assert_eq!(at(275, 170)[3], ((h - 4.5) / 0.5 * 255.0).round() as u8);
+    assert_eq!(at(275, 169)[3], 0);
 }
 
 #[test]

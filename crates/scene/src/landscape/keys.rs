@@ -194,3 +194,9 @@ pub(crate) fn typo_warnings(ini: &Ini, warnings: &mut crate::diag::Warnings) {
         }
     }
 }
+
+/// Linear to the sRGB-encoded value (IEC 61966-2-1), both 0…1 (clamped).
+pub fn linear_to_srgb(v: f32) -> f32 {
+    let v = v.clamp(0.0, 1.0) as f64;
+    (if v <= 0.0031308 { v * 12.92 } else { 1.055 * v.powf(1.0 / 2.4) - 0.055 }) as f32
+}

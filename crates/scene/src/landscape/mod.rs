@@ -165,3 +165,23 @@ pub enum HorizonOrigin {
     /// The panorama's opacity (alpha ≥ ½ as Stellarium's `getOpacity` samples it).
     Opacity,
 }
+
+impl Landscape {
+    /// The panorama to draw: the photo's ([`Landscape::panorama`]) or, for a polygonal
+    /// landscape, its horizon filled with `ground_color` ([`panorama::rasterize_horizon`],
+    /// `width` wide, sRGB).
+    pub fn panorama_or_fill(&self, width: u32) -> std::borrow::Cow<'_, TextureImage> {
+        match &self.panorama {
+            Some(p) => std::borrow::Cow::Borrowed(p),
+            None => {
+                let rgb = self.ground_color.map(|c| (keys::linear_to_srgb(c) * 255.0).round() as u8);
+                std::borrow::Cow::Owned(panorama::rasterize_horizon(
+                    &format!("{} (ground fill)", self.ini_file),
+                    &self.horizon,
+                    rgb,
+                    width,
+                ))
+            }
+        }
+    }
+}

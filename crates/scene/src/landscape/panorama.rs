@@ -330,3 +330,32 @@ pub fn horizon_from_opacity(n: usize, step_deg: f64, alpha_at: &(dyn Fn(f64, f64
         })
         .collect()
 }
+
+/// A horizon line drawn as a panorama of the same grid as [`resample`]'s (`width × width/2`,
+/// column `x` at azimuth `(x + ½)/W · 360°`): `rgb` (8-bit sRGB) below the line, sky above,
+/// alpha the fraction of each pixel's altitude span below the line (antialiased vertically).
+/// What a polygonal landscape's fill looks like before Stellarium's brightness is applied.
+pub fn rasterize_horizon(
+    name: &str,
+    line: &crate::horizon_line::HorizonLine,
+    rgb: [u8; 3],
+    width: u32,
+) -> TextureImage {
+    let w = width.max(2) & !1;
+    let h = w / 2;
+    let tops: Vec<f64> = (0..w).map(|x| line.altitude_at((x as f64 + 0.5) / w as f64 * 360.0)).collect();
+    let mut rgba = vec![0u8; w as usize * h as usize * 4];
+    rgba.par_chunks_mut(w as usize * 4).enumerate().for_each(|(y, row)| {
+        let a_top = 90.0 - y as f64 / h as f64 * 180.0;
+        let a_bot = 90.0 - (y + 1) as f64 / h as f64 * 180.0;
+        for (px, &top) in row.chunks_exact_mut(4).zip(&tops) {
+            let cover = ((top - a_bot) / (a_top - a_bot)).clamp(0.0, 1.0);
+            if cover > 0.0 {
+                px[..3].copy_from_slice(&rgb);
+                px[3] = (cover * 255.0).round() as u8;
+            }
+        }
+    });
+    let has_alpha = rgba.chunks_exact(4).any(|p| p[3] < 255);
+    TextureImage { path: name.to_string(), width: w, height: h, rgba, has_alpha, source_size: [w, h], downscaled: None }
+}
