@@ -277,3 +277,31 @@ fn ply_ground_and_gltf_scenery_in_a_scene_folder() {
     // The glTF scenery is lifted too (its floor strip at glTF y = 0 → z = 2).
     assert!((s.mesh.bounds.min[2] - 2.0).abs() < 1e-6, "{:?}", s.mesh.bounds);
 }
+
+#[test]
+fn mirroring_transforms_keep_front_faces_front() {
+    // obj_order = YXZ swaps x and y (a mirror): windings must turn with it, so that every
+    // triangle's winding still agrees with its (transformed) normal.
+    for name in ["colored_ascii.ply", "textured.gltf", "quantized.glb"] {
+        let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+        std::fs::copy(dir().join(name), d.path().join(name)).unwrap_or_else(|e| panic!("{e}"));
+        for f in ["textured.bin", "checker.png"] {
+            std::fs::copy(dir().join(f), d.path().join(f)).unwrap_or_else(|e| panic!("{e}"));
+        }
+        std::fs::write(d.path().join("scenery3d.ini"), format!("[model]\nscenery = {name}\nobj_order = YXZ\n"))
+            .unwrap_or_else(|e| panic!("{e}"));
+        let s = load_scene(SceneSource::Folder(SceneRoot::Dir(d.path().to_path_buf())), &LoadOptions::default())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(s.mesh.triangle_count() > 0);
+        for t in s.mesh.indices.chunks(3) {
+            let [a, b, c] = [0, 1, 2].map(|j| s.mesh.vertices[t[j] as usize].position);
+            // The sum of the corners' normals (a corner shared with a face at right angles, as
+            // in colored_ascii.ply, has the other face's normal).
+            let n: [f32; 3] = std::array::from_fn(|k| t.iter().map(|&i| s.mesh.vertices[i as usize].normal[k]).sum());
+            let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+            let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+            let x = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+            assert!(x[0] * n[0] + x[1] * n[1] + x[2] * n[2] > 0.0, "{name}: triangle {t:?} wound against {n:?}");
+        }
+    }
+}
