@@ -231,36 +231,6 @@ pub fn parse_i64(token: &[u8]) -> Option<i64> {
     Some(if neg { -v } else { v })
 }
 
-/// Powers of ten that fit a `u64` exactly, for joining runs of digits.
-pub(crate) const POW10_U64: [u64; 9] = [1, 10, 100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000, 100_000_000];
-
-/// The run of decimal digits (at most eight) that starts at `d[i]`, read eight bytes at a time
-/// (SWAR, "SIMD within a register": Lemire's `parse_eight_digits_unrolled` of fast_float,
-/// <https://github.com/fastfloat/fast_float>, `float_common.h`): its value and its length.
-/// `None` when fewer than eight bytes are left (the caller reads those one by one). A length of
-/// eight means the run may go on past the eight bytes.
-#[inline(always)]
-pub(crate) fn eight_digits(d: &[u8], i: usize) -> Option<(u64, usize)> {
-    let bytes: [u8; 8] = d.get(i..i.checked_add(8)?)?.try_into().ok()?;
-    let x = u64::from_le_bytes(bytes);
-    // A byte below '0' sets its high bit in `a`, one above '9' in `b` (a borrow or carry only
-    // reaches later bytes, past the first non-digit, so that one is found right).
-    let a = x.wrapping_sub(0x3030_3030_3030_3030);
-    let b = x.wrapping_add(0x4646_4646_4646_4646);
-    let non_digit = (a | b) & 0x8080_8080_8080_8080;
-    let k = (non_digit.trailing_zeros() / 8) as usize;
-    if k == 0 {
-        return Some((0, 0));
-    }
-    // The k digits (values 0..9, the first in the lowest byte) moved to the top bytes, with
-    // zeros (leading zero digits) below; then pairs, quads and octets are joined.
-    let v = a << (8 * (8 - k));
-    let v = (v & 0x0F0F_0F0F_0F0F_0F0F).wrapping_mul(2561) >> 8;
-    let v = (v & 0x00FF_00FF_00FF_00FF).wrapping_mul(6_553_601) >> 16;
-    let v = (v & 0x0000_FFFF_0000_FFFF).wrapping_mul(42_949_672_960_001) >> 32;
-    Some((v, k))
-}
-
 /// Parses a number written in an INI or MTL value: like [`parse_f64`] but on a `&str`,
 /// with surrounding whitespace ignored.
 pub fn parse_f64_str(s: &str) -> Result<f64, NumberError> {
@@ -357,44 +327,6 @@ mod tests {
         assert_eq!(parse_f64_lenient(b"-"), Err(NumberError::Malformed));
         assert_eq!(parse_f64_lenient(b".e5"), Err(NumberError::Malformed));
         assert_eq!(parse_f64_lenient(b"x1"), Err(NumberError::Malformed));
-    }
-
-    /// Digit runs by eight bytes against reading them one by one, on every length and on
-    /// neighbours of '0' and '9' (including bytes with the high bit set).
-    #[test]
-    fn eight_digits_matches_bytewise_reading() {
-        let mut seed = 0x1234_5678_9abc_def0u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
-        let pool = b"0123456789/ .-+e\n\r\t\x2f\x3a\xb0\xb9\xff\x00";
-        for _ in 0..200_000 {
-            let len = (next() % 12) as usize;
-            let s: Vec<u8> = (0..len)
-                .map(|_| {
-                    let r = next();
-                    if r % 3 == 0 {
-                        pool[(r >> 8) as usize % pool.len()]
-                    } else {
-                        b'0' + (r >> 8) as u8 % 10
-                    }
-                })
-                .collect();
-            let k = s.iter().take(8).take_while(|b| b.is_ascii_digit()).count();
-            let v = s[..k].iter().fold(0u64, |v, b| v * 10 + (b - b'0') as u64);
-            match eight_digits(&s, 0) {
-                None => assert!(s.len() < 8, "{s:?}"),
-                Some(got) => assert_eq!(got, (v, k), "{:?}", String::from_utf8_lossy(&s)),
-            }
-        }
-        assert_eq!(eight_digits(b"12345678", 0), Some((12_345_678, 8)));
-        assert_eq!(eight_digits(b"99999999", 0), Some((99_999_999, 8)));
-        assert_eq!(eight_digits(b"0000000/", 0), Some((0, 7)));
-        assert_eq!(eight_digits(b"x1234567", 1), None);
-        assert_eq!(eight_digits(b"1:345678", 0), Some((1, 1)));
     }
 
     #[test]

@@ -8,7 +8,7 @@
 use super::MAX_FACE_CORNERS;
 use crate::coords::ModelTransform;
 use crate::diag::quote_bytes;
-use crate::number::{eight_digits, parse_f64_lenient, parse_i64, Lenient, NumberError, POW10_U64};
+use crate::number::{parse_f64_lenient, parse_i64, Lenient, NumberError};
 
 /// An index as stored between parsing and merging: either a 0-based global index (high bit
 /// clear) or a chunk-local one (high bit set, biased by [`LOCAL_BIAS`]) that came from a
@@ -280,12 +280,19 @@ fn fast_float(d: &[u8], k: &mut usize) -> Option<f64> {
     let mut m: u64 = 0;
     let mut nd = 0u32;
     let mut e: i32 = 0;
-    nd += digits(d, &mut i, &mut m);
+    while i < d.len() && d[i].is_ascii_digit() {
+        m = m.wrapping_mul(10).wrapping_add((d[i] - b'0') as u64);
+        nd += 1;
+        i += 1;
+    }
     if i < d.len() && d[i] == b'.' {
         i += 1;
-        let frac = digits(d, &mut i, &mut m);
-        nd += frac;
-        e -= frac as i32;
+        while i < d.len() && d[i].is_ascii_digit() {
+            m = m.wrapping_mul(10).wrapping_add((d[i] - b'0') as u64);
+            nd += 1;
+            e -= 1;
+            i += 1;
+        }
     }
     if nd == 0 || nd > 19 {
         return None;
@@ -314,27 +321,6 @@ fn fast_float(d: &[u8], k: &mut usize) -> Option<f64> {
     let v = if e >= 0 { m as f64 * POW10[e as usize] } else { m as f64 / POW10[(-e) as usize] };
     *k = i;
     Some(if neg { -v } else { v })
-}
-
-/// Appends the run of digits at `d[*i]` to `m` (wrapping, as `m = 10 m + digit` one by one
-/// would) and returns how many there were; eight bytes at a time where the data allows.
-#[inline(always)]
-fn digits(d: &[u8], i: &mut usize, m: &mut u64) -> u32 {
-    let mut n = 0u32;
-    while let Some((v, k)) = eight_digits(d, *i) {
-        *m = m.wrapping_mul(POW10_U64[k]).wrapping_add(v);
-        *i += k;
-        n += k as u32;
-        if k < 8 {
-            return n;
-        }
-    }
-    while *i < d.len() && d[*i].is_ascii_digit() {
-        *m = m.wrapping_mul(10).wrapping_add((d[*i] - b'0') as u64);
-        *i += 1;
-        n += 1;
-    }
-    n
 }
 
 /// `v x y z`, `vt u [v [w]]` and `vn x y z` lines.
@@ -384,26 +370,17 @@ fn fast_index(d: &[u8], k: &mut usize) -> Option<i64> {
         i += 1;
     }
     let s = i;
-    let mut m: u64 = 0;
-    // A run of more than 10 digits is left to the general path (it stops reading at 11).
-    let n = match eight_digits(d, i) {
-        Some((v, k)) if k < 8 => {
-            m = v;
-            i += k;
-            k
+    let mut v: i64 = 0;
+    while i < d.len() && d[i].is_ascii_digit() {
+        v = v * 10 + (d[i] - b'0') as i64;
+        i += 1;
+        if i - s > 10 {
+            return None;
         }
-        _ => {
-            while i < d.len() && d[i].is_ascii_digit() && i - s <= 10 {
-                m = m * 10 + (d[i] - b'0') as u64;
-                i += 1;
-            }
-            i - s
-        }
-    };
-    if n == 0 || n > 10 {
+    }
+    if i == s {
         return None;
     }
-    let v = m as i64;
     *k = i;
     Some(if neg { -v } else { v })
 }
