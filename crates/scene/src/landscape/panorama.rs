@@ -9,6 +9,12 @@
 //! appears at `A + angle_rotatez`. Texture coordinates below are `u` (0 = left edge, 1 = right)
 //! and `t` (0 = bottom row, 1 = top row, as OpenGL reads Stellarium's images).
 //!
+//! The draw calls were checked against the geometry of `StelPainter` (`src/core/StelPainter.cpp`):
+//! `sSphere` (spherical; s = 0, ¼, ½, ¾ at east, south, west, north with `flipTexture`),
+//! `sSphereMap` (fisheye; the texture radius clamped at ½ outside `texturefov`), `sCylinder`
+//! (old_style fog; s = 0 at east, increasing through south) and `computeFanDisk` (the ground:
+//! texture `½ + x/2r, ½ + y/2r`).
+//!
 //! - spherical: `u = ((A − 90° − rot) / 360°) mod 1` (the left edge at east, 90° + rot),
 //!   `t = (h − maptex_bottom) / (maptex_top − maptex_bottom)`, linear in altitude; above the top
 //!   nothing (sky), below the bottom the `bottom_cap_color` if given, else a hole.
