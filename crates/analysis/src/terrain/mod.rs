@@ -26,7 +26,8 @@
 //! near the observer every cell is visited (no near cell is missed), far away the spacing
 //! along the ray matches the spacing between rays (far cells are not oversampled). Heights
 //! are bilinear ([`scene::dem::Raster::bilinear`]). Around the highest sample the interval
-//! between its neighbours is resampled 32 times finer. Blocks of 32 × 32 cells whose highest
+//! between its neighbours is resampled 32 times finer. A coarse pass (every 8th step) first
+//! finds a real terrain point as a lower bound; then blocks of 32 × 32 cells whose highest
 //! sample cannot rise above the altitude found so far are skipped whole (exact: no point of the
 //! block could change the result). A ray stops at `radius_m`, where it
 //! leaves every raster for good, or as soon as even the DEM's highest sample could no longer
@@ -165,6 +166,9 @@ pub fn terrain_horizon(
     let rows: Vec<(f64, Option<f64>)> = (0..n).into_par_iter().map(|k| ctx.trace(k as f64 * ctx.daz)).collect();
     Ok(HorizonLine { altitude_deg: rows.iter().map(|r| r.0).collect(), distance_m: rows.iter().map(|r| r.1).collect() })
 }
+
+/// The coarse pass of [`Ray::trace`] takes every this many steps.
+const COARSE: f64 = 8.0;
 
 /// Spacing of the exact section points along a ray (tangent-plane metres).
 const NODE_SPACING_M: f64 = 2_500.0;
@@ -311,6 +315,31 @@ impl Ray<'_> {
         // Beyond this distance the bound for the DEM's highest point only falls.
         let d_peak = (2.0 * rp * (self.h0 - self.h_max).max(0.0)).sqrt() * 1.05;
         let (mut best_t, mut best) = (f64::NEG_INFINITY, None::<(f64, f64, f64)>);
+        // A coarse pass (every COARSE-th step) first: its best is a real terrain point, so
+        // the fine pass can skip every block that cannot rise above it from the start.
+        let mut d = self.s_min;
+        while d <= self.radius {
+            let step = self.s_min.max(d * self.daz);
+            if let Some((ri, c, rr)) = self.locate(&nodes, &mut cache, d) {
+                // Read the sample only when its block's highest point could beat the best.
+                let b = scene::dem::Raster::BLOCK;
+                let r = &self.dem.rasters()[ri];
+                let h_blk = f64::from(r.block_max(c as usize / b, rr as usize / b));
+                if h_blk > f64::NEG_INFINITY && self.tan_alt(rp, d, h_blk) > best_t {
+                    if let Some(h) = r.bilinear(c, rr) {
+                        let (num, den) = self.tan_alt_parts(rp, d, f64::from(h));
+                        if num > best_t * den {
+                            best_t = num / den;
+                            best = Some((d, d - step, d + step));
+                        }
+                    }
+                }
+            }
+            if d > d_peak && self.h_max.is_finite() && self.tan_alt(rp, d, self.h_max) < best_t {
+                break;
+            }
+            d += COARSE * step;
+        }
         let (mut prev_d, mut d, mut i, mut misses) = (0.0, self.s_min, 0u32, 0u32);
         let mut block = (usize::MAX, 0, 0);
         let rasters = self.dem.rasters();
