@@ -8,6 +8,28 @@
 
 use gltf::accessor::{DataType, Dimensions};
 
+/// A buffer's bytes: a slice of the GLB file (its BIN chunk), decoded from a data URI, or an
+/// external file (mapped or read).
+pub(crate) enum Buf<'a> {
+    /// Borrowed from the model file.
+    Slice(&'a [u8]),
+    /// Owned bytes.
+    Owned(Vec<u8>),
+    /// A file read through the resolver.
+    File(crate::source::Bytes),
+}
+
+impl std::ops::Deref for Buf<'_> {
+    type Target = [u8];
+    fn deref(&self) -> &[u8] {
+        match self {
+            Buf::Slice(s) => s,
+            Buf::Owned(v) => v,
+            Buf::File(b) => b,
+        }
+    }
+}
+
 /// What went wrong reading an accessor (the caller adds the file name).
 pub(crate) type AccessorResult<T> = std::result::Result<T, String>;
 
@@ -33,7 +55,7 @@ fn dims_of(d: Dimensions) -> AccessorResult<usize> {
 
 /// The bytes of buffer view `view` and its stride (0 = tightly packed), checked against the
 /// buffer's data.
-fn view_bytes<'b>(view: &gltf::buffer::View, buffers: &'b [Vec<u8>]) -> AccessorResult<(&'b [u8], usize)> {
+fn view_bytes<'b>(view: &gltf::buffer::View, buffers: &'b [Buf]) -> AccessorResult<(&'b [u8], usize)> {
     let b = view.buffer().index();
     let data = buffers.get(b).ok_or_else(|| format!("buffer {b} is missing"))?;
     let start = view.offset();
@@ -141,14 +163,14 @@ fn read_strided<T>(
 
 /// All components of the accessor, element after element, as `f32` (normalised integers mapped
 /// to [0, 1] or [−1, 1]); `dims` is the number per element.
-pub(crate) fn read(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> AccessorResult<(Vec<f32>, usize)> {
+pub(crate) fn read(acc: &gltf::Accessor, buffers: &[Buf]) -> AccessorResult<(Vec<f32>, usize)> {
     read_typed(acc, buffers, |x| x as f32)
 }
 
 /// [`read`] with each component converted from its exact `f64` value by `conv`.
 fn read_typed<T: Copy + Default>(
     acc: &gltf::Accessor,
-    buffers: &[Vec<u8>],
+    buffers: &[Buf],
     conv: fn(f64) -> T,
 ) -> AccessorResult<(Vec<T>, usize)> {
     let dims = dims_of(acc.dimensions())?;
@@ -200,7 +222,7 @@ fn read_typed<T: Copy + Default>(
 
 /// A vertex attribute as `f32` vectors of `N` components (an accessor with more components
 /// gives the first `N`, one with fewer is an error).
-pub(crate) fn read_vec<const N: usize>(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> AccessorResult<Vec<[f32; N]>> {
+pub(crate) fn read_vec<const N: usize>(acc: &gltf::Accessor, buffers: &[Buf]) -> AccessorResult<Vec<[f32; N]>> {
     let (v, dims) = read(acc, buffers)?;
     if dims < N {
         return Err(format!("has {dims} components per element, {N} are needed"));
@@ -209,7 +231,7 @@ pub(crate) fn read_vec<const N: usize>(acc: &gltf::Accessor, buffers: &[Vec<u8>]
 }
 
 /// An index accessor (unsigned byte, short or int scalars, §3.7.2.1).
-pub(crate) fn read_indices(acc: &gltf::Accessor, buffers: &[Vec<u8>]) -> AccessorResult<Vec<u32>> {
+pub(crate) fn read_indices(acc: &gltf::Accessor, buffers: &[Buf]) -> AccessorResult<Vec<u32>> {
     if !matches!(acc.data_type(), DataType::U8 | DataType::U16 | DataType::U32)
         || acc.dimensions() != Dimensions::Scalar
     {

@@ -145,13 +145,47 @@ pub fn load_gltf(
     })
 }
 
-struct Doc {
+struct Doc<'a> {
     document: gltf::Document,
-    blob: Option<Vec<u8>>,
+    /// The GLB's BIN chunk, borrowed from the file.
+    blob: Option<&'a [u8]>,
+}
+
+/// The JSON and BIN chunks of a GLB file (glTF 2.0 §4.4: a 12-byte header `glTF`, version 2,
+/// total length; chunks of (length, type, data), JSON first), with every length checked.
+fn split_glb<'a>(file: &str, bytes: &'a [u8]) -> Result<(&'a [u8], Option<&'a [u8]>)> {
+    let err = |msg: String| Error::at(file, None, None, msg);
+    let word = |at: usize| bytes.get(at..at + 4).map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]]) as usize);
+    let (Some(version), Some(total)) = (word(4), word(8)) else {
+        return Err(err(format!("truncated GLB: {} bytes, fewer than its 12-byte header", bytes.len())));
+    };
+    if version != 2 {
+        return Err(err(format!("GLB version {version}; only glTF 2.0 (version 2) is read")));
+    }
+    if total > bytes.len() {
+        return Err(err(format!("truncated GLB: its header says {total} bytes, the file has {}", bytes.len())));
+    }
+    let mut chunks: Vec<(u32, &[u8])> = Vec::new();
+    let mut at = 12usize;
+    while at + 8 <= total {
+        let (Some(len), Some(kind)) = (word(at), word(at + 4)) else { break };
+        let start = at + 8;
+        let end = start.checked_add(len).filter(|&e| e <= total).ok_or_else(|| {
+            err(format!("truncated GLB: a chunk of {len} bytes at byte {at} runs past the file's {total} bytes"))
+        })?;
+        chunks.push((kind as u32, &bytes[start..end]));
+        at = end.next_multiple_of(4);
+    }
+    let json = match chunks.first() {
+        Some((0x4E4F_534A, j)) => *j,
+        _ => return Err(err("not a valid GLB file: its first chunk is not JSON".to_string())),
+    };
+    let bin = chunks.get(1).filter(|(k, _)| *k == 0x004E_4942).map(|(_, b)| *b);
+    Ok((json, bin))
 }
 
 /// Parses and validates the document: GLB container or JSON, required extensions, indices.
-fn parse_document(file: &str, bytes: &[u8]) -> Result<Doc> {
+fn parse_document<'a>(file: &str, bytes: &'a [u8]) -> Result<Doc<'a>> {
     let err = |line: Option<u32>, col: Option<u32>, msg: String| Error::at(file, line, col, msg);
     let first = bytes.iter().copied().find(|b| !b.is_ascii_whitespace());
     if !bytes.starts_with(b"glTF") && first != Some(b'{') {
@@ -169,7 +203,8 @@ fn parse_document(file: &str, bytes: &[u8]) -> Result<Doc> {
     if let Some(names) = required_extensions(bytes) {
         check_required(file, &names)?;
     }
-    let g = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| match e {
+    let (json_bytes, blob) = if bytes.starts_with(b"glTF") { split_glb(file, bytes)? } else { (bytes, None) };
+    let g = gltf::Gltf::from_slice_without_validation(json_bytes).map_err(|e| match e {
         gltf::Error::Deserialize(j) => {
             err(Some(j.line() as u32), Some(j.column() as u32), format!("not valid glTF JSON: {j}"))
         }
@@ -187,7 +222,7 @@ fn parse_document(file: &str, bytes: &[u8]) -> Result<Doc> {
         }
         other => err(None, None, format!("invalid glTF: {other}")),
     })?;
-    Ok(Doc { document, blob: g.blob })
+    Ok(Doc { document, blob })
 }
 
 /// `extensionsRequired` of the JSON (the GLB's JSON chunk, or the whole file), when it parses.
@@ -236,27 +271,27 @@ fn explain_extension(name: &str) -> String {
 }
 
 /// The buffers' bytes: the GLB BIN chunk, `data:` URIs, files beside the model.
-fn load_buffers(
+fn load_buffers<'a>(
     file: &str,
     document: &gltf::Document,
-    mut blob: Option<Vec<u8>>,
+    mut blob: Option<&'a [u8]>,
     resolver: &Resolver,
     base: &str,
     limits: ReadLimits,
-) -> Result<Vec<Vec<u8>>> {
+) -> Result<Vec<accessor::Buf<'a>>> {
     let err = |msg: String| Error::at(file, None, None, msg);
     let mut out = Vec::with_capacity(document.buffers().len());
     for b in document.buffers() {
         let data = match b.source() {
-            gltf::buffer::Source::Bin => blob.take().ok_or_else(|| {
+            gltf::buffer::Source::Bin => accessor::Buf::Slice(blob.take().ok_or_else(|| {
                 err(format!("buffer {} refers to the GLB BIN chunk, which the file does not have", b.index()))
-            })?,
+            })?),
             gltf::buffer::Source::Uri(u) => match uri::data_uri(u) {
-                Some(r) => r.map_err(|m| err(format!("buffer {}: {m}", b.index())))?,
+                Some(r) => accessor::Buf::Owned(r.map_err(|m| err(format!("buffer {}: {m}", b.index())))?),
                 None => {
                     let name = uri::percent_decode(u);
                     match resolver.locate(base, &name) {
-                        Lookup::Found(loc) => loc.read(limits)?.to_vec(),
+                        Lookup::Found(loc) => accessor::Buf::File(loc.read(limits)?),
                         Lookup::Missing => {
                             return Err(err(format!(
                                 "buffer {} file `{}` not found (looked for {})",
@@ -311,7 +346,7 @@ fn local_matrix(node: &gltf::Node) -> DMat4 {
 
 struct Ctx<'a> {
     file: &'a str,
-    buffers: &'a [Vec<u8>],
+    buffers: &'a [accessor::Buf<'a>],
     builder: MeshBuilder,
     materials: Vec<FormatMaterial>,
     material_of: HashMap<Option<usize>, usize>,

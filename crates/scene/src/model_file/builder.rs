@@ -69,7 +69,8 @@ impl MeshBuilder {
             missing = MissingNormals::Smooth;
         }
         if part.normals.is_empty() && missing == MissingNormals::Flat {
-            part = unshare(part);
+            self.add_flat(part);
+            return;
         }
         if part.normals.is_empty() {
             part.normals = smooth_normals(&part.positions, &part.triangles);
@@ -102,6 +103,41 @@ impl MeshBuilder {
                 self.mesh.indices.push(base + i);
             }
         }
+        self.push_group(&part, first_index, bounds);
+    }
+
+    /// Appends a part without normals with three vertices of its own for every triangle, each
+    /// carrying the face normal, written straight into the mesh.
+    fn add_flat(&mut self, part: Part) {
+        if !part.colors.is_empty() && self.colors.len() < self.mesh.vertices.len() {
+            self.colors.resize(self.mesh.vertices.len(), WHITE);
+        }
+        let coloured = !part.colors.is_empty() || !self.colors.is_empty();
+        let m = part.triangles.len() * 3;
+        self.mesh.vertices.reserve(m);
+        self.mesh.indices.reserve(m);
+        if coloured {
+            self.colors.reserve(m);
+        }
+        let first_index = self.mesh.indices.len() as u32;
+        let mut bounds = Aabb::EMPTY;
+        for t in &part.triangles {
+            let c = t.map(|i| part.positions[i as usize]);
+            let normal = unit_or_up(face_normal(c));
+            for (k, &i) in t.iter().enumerate() {
+                bounds.add(c[k]);
+                self.mesh.indices.push(self.mesh.vertices.len() as u32);
+                let uv = part.uvs.get(i as usize).copied().unwrap_or([0.0; 2]);
+                self.mesh.vertices.push(Vertex { position: c[k], normal, uv });
+                if coloured {
+                    self.colors.push(part.colors.get(i as usize).copied().unwrap_or(WHITE));
+                }
+            }
+        }
+        self.push_group(&part, first_index, bounds);
+    }
+
+    fn push_group(&mut self, part: &Part, first_index: u32, bounds: Aabb) {
         if let Some(o) = self.mesh.objects.get_mut(part.object) {
             o.bounds = o.bounds.union(&bounds);
         }
@@ -119,37 +155,6 @@ impl MeshBuilder {
     pub fn finish(self) -> (Mesh, Vec<[u8; 4]>) {
         (self.mesh, self.colors)
     }
-}
-
-/// Three vertices of its own for every triangle, so each can carry the face normal.
-fn unshare(p: Part) -> Part {
-    let m = p.triangles.len() * 3;
-    let mut out = Part {
-        object: p.object,
-        material: p.material,
-        positions: Vec::with_capacity(m),
-        normals: Vec::with_capacity(m),
-        uvs: Vec::with_capacity(if p.uvs.is_empty() { 0 } else { m }),
-        colors: Vec::with_capacity(if p.colors.is_empty() { 0 } else { m }),
-        triangles: Vec::with_capacity(p.triangles.len()),
-    };
-    for (k, t) in p.triangles.iter().enumerate() {
-        let c = t.map(|i| p.positions[i as usize]);
-        let n = face_normal(c);
-        for &i in t {
-            out.positions.push(p.positions[i as usize]);
-            out.normals.push(n);
-            if let Some(uv) = p.uvs.get(i as usize) {
-                out.uvs.push(*uv);
-            }
-            if let Some(col) = p.colors.get(i as usize) {
-                out.colors.push(*col);
-            }
-        }
-        let b = 3 * k as u32;
-        out.triangles.push([b, b + 1, b + 2]);
-    }
-    out
 }
 
 /// The cross product of a triangle's edges (twice its area, along its front normal).
