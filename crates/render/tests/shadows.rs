@@ -323,7 +323,15 @@ fn shadow_maps_agree_with_ray_casting() {
         }
         for k in [0, 3] {
             let (unfocused, focused, cascades) = (table[k], table[k + 1], table[k + 2]);
-            assert!(cascades < 0.5, "{name}: 4 cascades at 2048²: {cascades:.3} % misclassified (target < 0.5 %)");
+            // The Poisson disc compares against the receiver's plane less the plane's depth
+            // change over one texel (so open ground at a low Sun is lit, tests/open_ground.rs):
+            // the price is false light within one map texel's ground footprint of a post's foot
+            // (0.2 % more of Goseck's overview at a 12° Sun).
+            let target = if k == 0 { 0.5 } else { 0.8 };
+            assert!(
+                cascades < target,
+                "{name}: 4 cascades at 2048²: {cascades:.3} % misclassified (target < {target} %)"
+            );
             assert!(
                 focused < unfocused && cascades <= focused,
                 "{name}: each step must improve: {unfocused:.3} → {focused:.3} → {cascades:.3} %"

@@ -23,6 +23,11 @@ struct Shadow {
 // away from the pixel compare against the surface's own depth there, not the pixel's: a sloped
 // receiver does not shadow itself across a wide PCF or PCSS disc.
 var<private> receiver_slope: vec2<f32>;
+// The depth a tap may lie below the receiver's plane and still count as the receiver: the
+// plane's depth change over the texels a comparison reads (the map holds each texel's depth at
+// its centre, and the 2×2 comparison reads texels up to one texel away in x and y), so a plane
+// never shadows itself however steep it is in the map (a low Sun on open ground).
+var<private> receiver_tolerance: f32;
 
 @group(0) @binding(1) var<uniform> shadow: Shadow;
 @group(0) @binding(2) var shadow_map: texture_depth_2d_array;
@@ -137,19 +142,23 @@ fn cmp(uv: vec2<f32>, layer: i32, z: f32) -> f32 {
     return textureSampleCompareLevel(shadow_map, shadow_cmp, uv, layer, z);
 }
 
+// A comparison for a tap offset by `o` (map uv) from the receiver's point at depth `z`: against
+// the receiver's plane there, less its tolerance.
+fn cmp_tap(uv: vec2<f32>, o: vec2<f32>, layer: i32, z: f32) -> f32 {
+    return cmp(uv + o, layer, z + dot(receiver_slope, o) - receiver_tolerance);
+}
+
 // Poisson-disk PCF over a disc of radius r (in map uv) around uv.
 fn poisson_pcf(uv: vec2<f32>, layer: i32, z: f32, r: f32, taps: i32, rot: mat2x2<f32>) -> f32 {
     var sum = 0.0;
     if (taps == 16) {
         for (var k = 0; k < 16; k++) {
-            let o = rot * POISSON16[k] * r;
-            sum += cmp(uv + o, layer, z + dot(receiver_slope, o));
+            sum += cmp_tap(uv, rot * POISSON16[k] * r, layer, z);
         }
         return sum / 16.0;
     }
     for (var k = 0; k < 64; k++) {
-        let o = rot * POISSON64[k] * r;
-        sum += cmp(uv + o, layer, z + dot(receiver_slope, o));
+        sum += cmp_tap(uv, rot * POISSON64[k] * r, layer, z);
     }
     return sum / 64.0;
 }
@@ -174,7 +183,7 @@ fn pcss(uv: vec2<f32>, layer: i32, z: f32, rot: mat2x2<f32>) -> f32 {
         let o = rot * POISSON16[k] * search;
         let t = vec2<i32>(clamp((uv + o) * size, vec2<f32>(0.0), vec2<f32>(size - 1.0)));
         let d = textureLoad(shadow_depths, t, layer, 0).r;
-        if (d < z + dot(receiver_slope, o)) {
+        if (d < z + dot(receiver_slope, o) - receiver_tolerance) {
             blockers += 1.0;
             depth_sum += d;
         }
@@ -209,13 +218,10 @@ fn split_visibility(layer: i32, world: vec3<f32>, n: vec3<f32>, frag: vec2<f32>)
     // The plane n·(Δx, Δy, Δz) = 0 in the light basis gives Δz = −(n_x Δx + n_y Δy) / n_z, with
     // n_z = −n·l; uv x runs with the map's x and uv y against its y. Kept finite at grazing light.
     let extent = size * texel / shadow.depth_m[layer];
-    let nl = max(ndl, 0.2);
-    // Only PCSS, whose discs reach many texels, needs it; the fixed 1.5-texel filters measured
-    // better (against the ray caster) with the constant and slope-scaled biases alone.
-    receiver_slope = vec2<f32>(0.0);
-    if (kind == FILTER_PCSS) {
-        receiver_slope = vec2<f32>(dot(n, shadow.light_right.xyz), -dot(n, shadow.light_up.xyz)) / nl * extent;
-    }
+    // Down to a light 1° over the plane (1/sin 1° = 57 texels of depth per texel).
+    let nl = max(ndl, 0.0175);
+    receiver_slope = vec2<f32>(dot(n, shadow.light_right.xyz), -dot(n, shadow.light_up.xyz)) / nl * extent;
+    receiver_tolerance = (abs(receiver_slope.x) + abs(receiver_slope.y)) / size;
     if (kind == FILTER_HARD) {
         let t = vec2<i32>(clamp(uv * size, vec2<f32>(0.0), vec2<f32>(size - 1.0)));
         return select(0.0, 1.0, z <= textureLoad(shadow_depths, t, layer, 0).r);
