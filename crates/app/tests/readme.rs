@@ -46,7 +46,7 @@ fn shrink(args: &[&str], tmp: &Path) -> Vec<String> {
                 i += 2;
                 continue;
             }
-            ("--out" | "--plot", Some(v)) => {
+            ("--out" | "--plot" | "--export-stellarium", Some(v)) => {
                 let name = Path::new(v).file_name().map_or("out.png".into(), |n| n.to_string_lossy().into_owned());
                 out.extend([a.to_string(), tmp.join(name).display().to_string()]);
                 i += 2;
