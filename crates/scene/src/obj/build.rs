@@ -384,24 +384,22 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
     let mut indices = vec![0u32; acc as usize];
 
     let parallel = try_parallel && !m.chunks.iter().any(|c| c.normal_missing);
-    let vertices = if parallel {
-        let v = super::dedup::parallel(
+    let (keys, normal_acc) = if parallel {
+        let keys = super::dedup::parallel(
             &m.chunks,
             &shapes,
             &corner_bases,
             &first_use,
             &first,
             &mut indices,
-            &m.positions,
-            &m.texcoords,
-            &m.normals,
+            m.positions.len(),
         );
         drop(first_use);
         for c in &mut m.chunks {
             c.corners = Vec::new();
             c.face_len = Vec::new();
         }
-        v
+        (keys, Vec::new())
     } else {
         let mut cursor: Vec<usize> = first.iter().map(|&f| f as usize).collect();
         // Sequential: deduplicate corners into vertex keys and write the indices.
@@ -482,34 +480,35 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
             c.face_len = Vec::new();
         }
         drop(dedup);
-        drop(shapes);
-
-        // Parallel: vertices from their keys.
-        let (pos, tex, nrm) = (&m.positions, &m.texcoords, &m.normals);
-        let vertices: Vec<Vertex> = keys
-            .par_iter()
-            .enumerate()
-            .map(|(i, k)| {
-                let normal = if k[2] == MISSING {
-                    normalize(normal_acc.get(i).copied().unwrap_or([0.0; 3])).unwrap_or([0.0, 0.0, 1.0])
-                } else {
-                    normalize(nrm[k[2] as usize]).unwrap_or([0.0, 0.0, 1.0])
-                };
-                let uv = if k[1] == MISSING { [0.0, 0.0] } else { tex[k[1] as usize] };
-                Vertex { position: pos[k[0] as usize], normal, uv }
-            })
-            .collect();
-        if use_file_normals && keys.iter().any(|k| k[2] == MISSING) && keys.iter().any(|k| k[2] != MISSING) {
-            warnings.push(Diagnostic::warning(
-                file,
-                None,
-                None,
-                "some faces have no normals; normals were generated for them",
-            ));
-        }
-        drop(keys);
-        vertices
+        (keys, normal_acc)
     };
+    drop(shapes);
+
+    // Parallel: vertices from their keys.
+    let (pos, tex, nrm) = (&m.positions, &m.texcoords, &m.normals);
+    let vertices: Vec<Vertex> = keys
+        .par_iter()
+        .enumerate()
+        .map(|(i, k)| {
+            let normal = if k[2] == MISSING {
+                normalize(normal_acc.get(i).copied().unwrap_or([0.0; 3])).unwrap_or([0.0, 0.0, 1.0])
+            } else {
+                normalize(nrm[k[2] as usize]).unwrap_or([0.0, 0.0, 1.0])
+            };
+            let uv = if k[1] == MISSING { [0.0, 0.0] } else { tex[k[1] as usize] };
+            Vertex { position: pos[k[0] as usize], normal, uv }
+        })
+        .collect();
+    if use_file_normals && keys.iter().any(|k| k[2] == MISSING) && keys.iter().any(|k| k[2] != MISSING) {
+        warnings.push(Diagnostic::warning(
+            file,
+            None,
+            None,
+            "some faces have no normals; normals were generated for them",
+        ));
+    }
+    drop(keys);
+    drop(normal_acc);
 
     let bounds: Vec<Aabb> = order.iter().map(|&g| group_bounds[g]).collect();
     let mut mesh_objects: Vec<MeshObject> =
@@ -553,7 +552,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
 }
 
 #[inline]
-pub(crate) fn normalize(n: [f32; 3]) -> Option<[f32; 3]> {
+fn normalize(n: [f32; 3]) -> Option<[f32; 3]> {
     let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
     if l > 1e-30 && l.is_finite() {
         Some([n[0] / l, n[1] / l, n[2] / l])

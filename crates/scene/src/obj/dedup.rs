@@ -15,16 +15,16 @@
 //! 3. sequentially, the overflow corners, in file order, are looked up in a hash map, which
 //!    decides which of them start a vertex;
 //! 4. a prefix sum over the chunks' new vertices gives each chunk its first vertex id; in
-//!    parallel, each chunk numbers its owners and new overflow vertices in order and writes them;
+//!    parallel, each chunk numbers its owners and new overflow vertices in order and writes
+//!    their keys (the vertices are gathered from the keys after the corners are freed, as in the
+//!    sequential pass, so the peak memory is the same);
 //! 5. in parallel, each chunk writes its triangles' indices into its ranges of each group.
 
-use super::build::{normalize, Segment, Shapes, TRI_FAN, TRI_QUAD_ALT};
+use super::build::{Segment, Shapes, TRI_FAN, TRI_QUAD_ALT};
 use super::merge::SKIPPED;
 use super::parse::{Chunk, MISSING};
-use crate::mesh::Vertex;
 use rayon::prelude::*;
 use std::collections::HashMap;
-use std::mem::MaybeUninit;
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// Set in an overflow corner's entry number when the corner starts a new vertex.
@@ -66,8 +66,8 @@ struct Classified {
 }
 
 /// Steps 2 to 5. `corner_base[i]` is the global number of chunk i's first corner; `first` is
-/// filled by step 1; `group_first[g]` is where group g's indices start in `indices`. Returns
-/// the vertices.
+/// filled by step 1 (one entry per position, `positions` of them); `group_first[g]` is where
+/// group g's indices start in `indices`. Returns the vertices' (v, vt, vn) keys, in order.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn parallel(
     chunks: &[Chunk],
@@ -76,10 +76,8 @@ pub(crate) fn parallel(
     first: &[AtomicU32],
     group_first: &[u64],
     indices: &mut [u32],
-    positions: &[[f32; 3]],
-    texcoords: &[[f32; 2]],
-    normals: &[[f32; 3]],
-) -> Vec<Vertex> {
+    positions: usize,
+) -> Vec<[u32; 3]> {
     // The corner with global number g.
     let corner_at = |g: u32| -> [u32; 3] {
         let ci = corner_base.partition_point(|&b| b <= g).saturating_sub(1);
@@ -128,32 +126,27 @@ pub(crate) fn parallel(
         new_per_chunk.push((cl.owners + fresh, fresh));
     }
     drop(map);
-    // Step 4: vertex ids. Each chunk writes its own range of `vertices` and of `entry_ids`.
+    // Step 4: vertex ids. Each chunk writes its own range of `keys` and of `entry_ids`.
     let total: usize = new_per_chunk.iter().map(|n| n.0 as usize).sum();
-    let mut vertices: Vec<Vertex> = Vec::with_capacity(total);
+    let mut keys: Vec<[u32; 3]> = vec![[0; 3]; total];
     let entry_total: usize = new_per_chunk.iter().map(|n| n.1 as usize).sum();
     let mut entry_ids: Vec<u32> = vec![0; entry_total];
-    let id_of_pos: Vec<AtomicU32> = (0..positions.len()).into_par_iter().map(|_| AtomicU32::new(0)).collect();
+    let id_of_pos: Vec<AtomicU32> = (0..positions).into_par_iter().map(|_| AtomicU32::new(0)).collect();
     {
-        let mut vrest: &mut [MaybeUninit<Vertex>] = &mut vertices.spare_capacity_mut()[..total];
+        let mut krest: &mut [[u32; 3]] = &mut keys;
         let mut erest: &mut [u32] = &mut entry_ids;
         let mut jobs = Vec::with_capacity(chunks.len());
         let (mut id_base, mut entry_base) = (0u32, 0u32);
         for (ci, &(n, fresh)) in new_per_chunk.iter().enumerate() {
-            let (v, vt) = std::mem::take(&mut vrest).split_at_mut(n as usize);
+            let (k, kt) = std::mem::take(&mut krest).split_at_mut(n as usize);
             let (e, et) = std::mem::take(&mut erest).split_at_mut(fresh as usize);
-            vrest = vt;
+            krest = kt;
             erest = et;
-            jobs.push((ci, v, e, id_base, entry_base));
+            jobs.push((ci, k, e, id_base, entry_base));
             id_base += n;
             entry_base += fresh;
         }
-        let vertex = |k: &[u32; 3]| Vertex {
-            position: positions.get(k[0] as usize).copied().unwrap_or_default(),
-            normal: normals.get(k[2] as usize).and_then(|n| normalize(*n)).unwrap_or([0.0, 0.0, 1.0]),
-            uv: texcoords.get(k[1] as usize).copied().unwrap_or([0.0, 0.0]),
-        };
-        jobs.into_par_iter().for_each(|(ci, vout, eout, id_base, entry_base)| {
+        jobs.into_par_iter().for_each(|(ci, kout, eout, id_base, entry_base)| {
             let c = &chunks[ci];
             let (over, ent) = (&classified[ci].overflow, &entries[ci]);
             let base = corner_base[ci];
@@ -163,32 +156,24 @@ pub(crate) fn parallel(
                 if p < over.len() && over[p] as usize == i {
                     let e = ent[p];
                     p += 1;
-                    if e & NEW != 0 && written < vout.len() {
+                    if e & NEW != 0 && written < kout.len() {
                         if let Some(slot) = eout.get_mut(((e & !NEW) - entry_base) as usize) {
                             *slot = id_base + written as u32;
                         }
-                        vout[written].write(vertex(k));
+                        kout[written] = *k;
                         written += 1;
                     }
                     return;
                 }
                 let Some(a) = first.get(k[0] as usize) else { return };
-                if a.load(Relaxed) == base + i as u32 && written < vout.len() {
+                if a.load(Relaxed) == base + i as u32 && written < kout.len() {
                     id_of_pos[k[0] as usize].store(id_base + written as u32, Relaxed);
-                    vout[written].write(vertex(k));
+                    kout[written] = *k;
                     written += 1;
                 }
             });
-            // Every slot is written (the counts come from the same walk); should one not be,
-            // it holds a default vertex rather than uninitialised memory.
-            for slot in &mut vout[written..] {
-                slot.write(Vertex::default());
-            }
         });
     }
-    // SAFETY: the first `total` elements were each initialised above (every chunk's range was
-    // written up to its end, the rest filled with defaults).
-    unsafe { vertices.set_len(total) };
     // Step 5: indices. Each (chunk, segment) has its own range of `indices`: per group, the
     // chunks' segments follow each other in file order.
     let mut cursor: Vec<u64> = group_first.to_vec();
@@ -223,7 +208,7 @@ pub(crate) fn parallel(
     chunks.par_iter().zip(shapes.par_iter()).zip(classified.par_iter().zip(&entries).zip(outs)).for_each(
         |((c, sh), ((cl, ent), mut outs))| write_indices(c, sh, &cl.overflow, ent, entry_ids, &id_of_pos, &mut outs),
     );
-    vertices
+    keys
 }
 
 /// Step 5 for one chunk: the vertex id of every kept corner, and its triangles into `outs`
