@@ -214,6 +214,24 @@ fn parse_document<'a>(file: &str, bytes: &'a [u8]) -> Result<Doc<'a>> {
     let mut json = g.document.into_json();
     check_required(file, &json.extensions_required)?;
     json.extensions_required.clear();
+    // gltf-json 1.4's validation indexes the accessors by a primitive's POSITION before it
+    // checks the index (mesh.rs, primitive_validate_hook): an index past the list would panic
+    // there, so every attribute's accessor index is checked first.
+    for (mi, m) in json.meshes.iter().enumerate() {
+        for (pi, p) in m.primitives.iter().enumerate() {
+            if let Some(bad) = p.attributes.values().find(|a| a.value() >= json.accessors.len()) {
+                return Err(err(
+                    None,
+                    None,
+                    format!(
+                        "invalid glTF: mesh {mi} primitive {pi} names accessor {}, but the file has {}",
+                        bad.value(),
+                        json.accessors.len()
+                    ),
+                ));
+            }
+        }
+    }
     let document = gltf::Document::from_json(json).map_err(|e| match e {
         gltf::Error::Validation(list) => {
             let shown: Vec<String> = list.iter().take(5).map(|(p, e)| format!("{p}: {e}")).collect();
