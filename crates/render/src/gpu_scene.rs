@@ -41,6 +41,36 @@ pub struct GpuMaterial {
 /// The uniform block and the flags (blended, invisible, casts) of `m` at `jd_ut`
 /// (vis_fadeIn/vis_fadeOut); which materials cast is the ray caster's rule
 /// ([`scene::light_visibility::casting`]).
+/// Per material: sample its textures clamped to the edge rather than repeated — when its MTL
+/// says `-clamp on` for the diffuse map, or when every texture coordinate of its triangles lies
+/// within [0, 1] (to 10⁻³), where repeating can only blend an edge with the opposite one.
+fn clamped_materials(scene: &Scene) -> Vec<bool> {
+    let mesh = &scene.mesh;
+    let mut inside = vec![true; scene.materials.len()];
+    let mut used = vec![false; scene.materials.len()];
+    for g in &mesh.groups {
+        let Some(ok) = inside.get_mut(g.material) else { continue };
+        used[g.material] = true;
+        if !*ok {
+            continue;
+        }
+        let within = |u: f32| (-1e-3..=1.0 + 1e-3).contains(&u);
+        *ok = mesh.indices[g.index_range()]
+            .iter()
+            .filter_map(|&i| mesh.vertices.get(i as usize))
+            .all(|v| within(v.uv[0]) && within(v.uv[1]));
+    }
+    scene
+        .materials
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            let said = m.refs.map_kd.as_ref().and_then(|r| r.options.clamp);
+            said.unwrap_or(used[k] && inside[k])
+        })
+        .collect()
+}
+
 fn material_state(m: &Material, textures: &[TextureImage], jd_ut: f64) -> (MaterialUniform, bool, bool, bool) {
     let fade = m.fade_at(jd_ut);
     let blended = m.traits.has_transparency || fade < 1.0;
@@ -259,6 +289,19 @@ impl GpuScene {
             anisotropy_clamp: anisotropy(gpu),
             ..Default::default()
         });
+        // Edge texels of a texture whose coordinates stay inside [0, 1] are not blended with
+        // the opposite edge (an alpha-tested leaf would show a sliver of its other side there).
+        let clamp_sampler = d.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("clamp"),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
+            anisotropy_clamp: anisotropy(gpu),
+            ..Default::default()
+        });
+        let clamped = clamped_materials(scene);
         let mut downscaled = Vec::new();
         // Each texture is uploaded once per use (sRGB for colour maps, linear for normal maps).
         let mut views: std::collections::HashMap<(usize, bool), wgpu::TextureView> = std::collections::HashMap::new();
@@ -274,7 +317,9 @@ impl GpuScene {
         let materials = scene
             .materials
             .iter()
-            .map(|m: &Material| {
+            .enumerate()
+            .map(|(mi, m): (usize, &Material)| {
+                let sampler = if clamped.get(mi).copied().unwrap_or(false) { &clamp_sampler } else { &sampler };
                 let (u, blended, invisible, casts) = material_state(m, &scene.textures, jd_ut);
                 let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                     label: Some(&m.name),
@@ -291,7 +336,7 @@ impl GpuScene {
                         wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&kd) },
                         wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&bump) },
                         wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(&ke) },
-                        wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::Sampler(&sampler) },
+                        wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::Sampler(sampler) },
                         wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::TextureView(&height) },
                     ],
                 });
