@@ -11,7 +11,8 @@ use serde_json::json;
 /// Arguments of `info`.
 #[derive(Debug, clap::Args)]
 pub struct InfoArgs {
-    /// Scene folder, scenery3d.ini, .obj/.obj.gz file or scene id (default: the built-in scene).
+    /// Scene folder, scenery3d.ini, model file (.obj, .obj.gz, .gltf, .glb, .ply, .ply.gz) or scene id
+    /// (default: the built-in scene).
     pub scene: Option<String>,
     /// Print JSON (the format of CONVENTIONS.md) instead of a table.
     #[arg(long)]
