@@ -35,47 +35,72 @@ pub struct GpuMaterial {
     pub casts: bool,
     /// Alpha-tested (cuts holes into its shadow too).
     pub alpha_tested: bool,
+    /// The tiling variation of its diffuse texture (0 = none).
+    variation: f32,
     uniform: wgpu::Buffer,
 }
 
 /// The uniform block and the flags (blended, invisible, casts) of `m` at `jd_ut`
 /// (vis_fadeIn/vis_fadeOut); which materials cast is the ray caster's rule
 /// ([`scene::light_visibility::casting`]).
-/// Per material: sample its textures clamped to the edge rather than repeated — when its MTL
-/// says `-clamp on` for the diffuse map, or when every texture coordinate of its triangles lies
-/// within [0, 1] (to 10⁻³), where repeating can only blend an edge with the opposite one.
-fn clamped_materials(scene: &Scene) -> Vec<bool> {
+/// How a material's textures are addressed.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct Addressing {
+    /// Clamp to the edge rather than repeat: its MTL says `-clamp on` for the diffuse map, or
+    /// every texture coordinate of its triangles lies within [0, 1] (to 10⁻³), where repeating
+    /// can only blend an edge with the opposite one.
+    clamp: bool,
+    /// Its coordinates span more than [`TILED_SPAN`] repeats: a ground texture tiled into the
+    /// distance, whose repeat the main pass breaks up.
+    tiled: bool,
+}
+
+/// Repeats of a texture across a material beyond which its tiling is broken up.
+const TILED_SPAN: f32 = 4.0;
+
+/// How much of the untiled texture [`Addressing::tiled`] materials show (0 … 1).
+const TILE_VARIATION: f32 = 1.0;
+
+fn addressing(scene: &Scene) -> Vec<Addressing> {
     let mesh = &scene.mesh;
-    let mut inside = vec![true; scene.materials.len()];
-    let mut used = vec![false; scene.materials.len()];
+    let n = scene.materials.len();
+    let (mut lo, mut hi) = (vec![[f32::INFINITY; 2]; n], vec![[f32::NEG_INFINITY; 2]; n]);
     for g in &mesh.groups {
-        let Some(ok) = inside.get_mut(g.material) else { continue };
-        used[g.material] = true;
-        if !*ok {
-            continue;
+        let (Some(l), Some(h)) = (lo.get_mut(g.material), hi.get_mut(g.material)) else { continue };
+        for v in mesh.indices[g.index_range()].iter().filter_map(|&i| mesh.vertices.get(i as usize)) {
+            for k in 0..2 {
+                l[k] = l[k].min(v.uv[k]);
+                h[k] = h[k].max(v.uv[k]);
+            }
         }
-        let within = |u: f32| (-1e-3..=1.0 + 1e-3).contains(&u);
-        *ok = mesh.indices[g.index_range()]
-            .iter()
-            .filter_map(|&i| mesh.vertices.get(i as usize))
-            .all(|v| within(v.uv[0]) && within(v.uv[1]));
     }
     scene
         .materials
         .iter()
         .enumerate()
         .map(|(k, m)| {
+            let used = lo[k][0].is_finite();
+            let inside = used && (0..2).all(|c| lo[k][c] >= -1e-3 && hi[k][c] <= 1.0 + 1e-3);
             let said = m.refs.map_kd.as_ref().and_then(|r| r.options.clamp);
-            said.unwrap_or(used[k] && inside[k])
+            let clamp = said.unwrap_or(inside);
+            let span = (0..2).map(|c| hi[k][c] - lo[k][c]).fold(0.0f32, f32::max);
+            Addressing { clamp, tiled: used && !clamp && m.map_kd.is_some() && span.is_finite() && span > TILED_SPAN }
         })
         .collect()
 }
 
-fn material_state(m: &Material, textures: &[TextureImage], jd_ut: f64) -> (MaterialUniform, bool, bool, bool) {
+/// The uniform and the flags of material `m` at `jd_ut`; `variation` is its tiling variation
+/// (0 = none), carried in `ka.w`.
+fn material_state(
+    m: &Material,
+    textures: &[TextureImage],
+    jd_ut: f64,
+    variation: f32,
+) -> (MaterialUniform, bool, bool, bool) {
     let fade = m.fade_at(jd_ut);
     let blended = m.traits.has_transparency || fade < 1.0;
     let u = MaterialUniform {
-        ka: [m.ka[0], m.ka[1], m.ka[2], 1.0],
+        ka: [m.ka[0], m.ka[1], m.ka[2], variation],
         kd: [m.kd[0], m.kd[1], m.kd[2], m.d * fade],
         ks: [m.ks[0], m.ks[1], m.ks[2], m.ns],
         ke: [m.ke[0], m.ke[1], m.ke[2], 1.0],
@@ -301,7 +326,7 @@ impl GpuScene {
             anisotropy_clamp: anisotropy(gpu),
             ..Default::default()
         });
-        let clamped = clamped_materials(scene);
+        let addressed = addressing(scene);
         let mut downscaled = Vec::new();
         // Each texture is uploaded once per use (sRGB for colour maps, linear for normal maps).
         let mut views: std::collections::HashMap<(usize, bool), wgpu::TextureView> = std::collections::HashMap::new();
@@ -319,8 +344,10 @@ impl GpuScene {
             .iter()
             .enumerate()
             .map(|(mi, m): (usize, &Material)| {
-                let sampler = if clamped.get(mi).copied().unwrap_or(false) { &clamp_sampler } else { &sampler };
-                let (u, blended, invisible, casts) = material_state(m, &scene.textures, jd_ut);
+                let a = addressed.get(mi).copied().unwrap_or_default();
+                let sampler = if a.clamp { &clamp_sampler } else { &sampler };
+                let variation = if a.tiled { TILE_VARIATION } else { 0.0 };
+                let (u, blended, invisible, casts) = material_state(m, &scene.textures, jd_ut, variation);
                 let ubuf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                     label: Some(&m.name),
                     contents: bytemuck::bytes_of(&u),
@@ -347,6 +374,7 @@ impl GpuScene {
                     invisible,
                     casts,
                     alpha_tested: m.alpha_test,
+                    variation,
                     uniform: ubuf,
                 }
             })
@@ -364,7 +392,7 @@ impl GpuScene {
             if !m.traits.has_time_fade {
                 continue;
             }
-            let (u, blended, invisible, casts) = material_state(m, &scene.textures, jd_ut);
+            let (u, blended, invisible, casts) = material_state(m, &scene.textures, jd_ut, gm.variation);
             gpu.queue.write_buffer(&gm.uniform, 0, bytemuck::bytes_of(&u));
             changed |= (gm.blended, gm.invisible, gm.casts) != (blended, invisible, casts);
             (gm.blended, gm.invisible, gm.casts) = (blended, invisible, casts);

@@ -2,7 +2,7 @@
 // Scenery3d interprets an MTL material.
 
 struct Material {
-    ka: vec4<f32>,
+    ka: vec4<f32>,           // w: the diffuse map's tiling variation (0 = none)
     kd: vec4<f32>,           // w: opacity d (× fade)
     ks: vec4<f32>,           // w: Blinn–Phong exponent Ns
     ke: vec4<f32>,
@@ -28,6 +28,43 @@ fn material_diffuse(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32> 
     var tex = vec4<f32>(1.0);
     if (mat.flags.x > 0.5) {
         tex = textureSampleGrad(tex_kd, samp, uv, ddx, ddy);
+        if (mat.ka.w > 0.0) {
+            tex = vec4<f32>(mix(tex.rgb, untiled(uv, ddx, ddy), mat.ka.w), tex.a);
+        }
     }
     return vec4<f32>(tex.rgb, mat.kd.w * tex.a);
+}
+
+// Breaking up a texture repeated into the distance (a lawn of one grass tile), after Quilez's
+// "texture repetition" (2017, technique 3): a smooth value noise of about a tile picks one
+// of eight offsets of the texture and blends to the next, so neighbouring regions show the tile
+// shifted by different amounts and the repeat no longer adds up to a checkerboard; every sample
+// is the texture itself, so its colours and mean stay as they were.
+fn untiled(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec3<f32> {
+    let l = value_noise(uv * 1.3) * 8.0;
+    let ia = floor(l);
+    let f = l - ia;
+    let offa = sin(vec2<f32>(3.0, 7.0) * ia);
+    let offb = sin(vec2<f32>(3.0, 7.0) * (ia + 1.0));
+    let a = textureSampleGrad(tex_kd, samp, uv + offa, ddx, ddy).rgb;
+    let b = textureSampleGrad(tex_kd, samp, uv + offb, ddx, ddy).rgb;
+    let d = a - b;
+    return mix(a, b, smoothstep(0.2, 0.8, f - 0.1 * (d.r + d.g + d.b)));
+}
+
+// A hash of a lattice point in [0, 1) (the integer-lattice sine hash; inputs stay below 10⁴
+// here, where its precision holds).
+fn lattice_hash(p: vec2<f32>) -> f32 {
+    let q = p - 1024.0 * floor(p / 1024.0);
+    return fract(sin(dot(q, vec2<f32>(127.1, 311.7))) * 43758.5453);
+}
+
+// Value noise: the lattice hashes interpolated with the smoothstep, in [0, 1].
+fn value_noise(p: vec2<f32>) -> f32 {
+    let i = floor(p);
+    let f = p - i;
+    let u = f * f * (3.0 - 2.0 * f);
+    let a = mix(lattice_hash(i), lattice_hash(i + vec2<f32>(1.0, 0.0)), u.x);
+    let b = mix(lattice_hash(i + vec2<f32>(0.0, 1.0)), lattice_hash(i + vec2<f32>(1.0, 1.0)), u.x);
+    return mix(a, b, u.y);
 }
