@@ -14,7 +14,7 @@ use std::process::ExitCode;
 /// Walk through 3D models of architecture and landscape under the astronomically correct sky.
 ///
 /// Scenes are Stellarium Scenery3d folders (scenery3d.ini + OBJ/MTL); a SCENE argument is a
-/// scene folder, its scenery3d.ini, a bare .obj/.obj.gz file, or a scene id found on the search
+/// scene folder, its scenery3d.ini, a bare model file (.obj, .obj.gz, .gltf, .glb, .ply, .ply.gz), or a scene id found on the search
 /// path (SCENERY3D_PATH, $XDG_DATA_HOME/scenery3d/scenes, ~/.stellarium/scenery3d, then the
 /// built-in scenes). Without SCENE the built-in Goseck circle is used.
 #[derive(Debug, Parser)]
