@@ -165,7 +165,18 @@ const KNOWN: &[(&str, &[&str])] = &[
     ("general", &["transparency_threshold", "scenery_generate_normals", "ground_generate_normals"]),
     (
         "location",
-        &["name", "planetName", "latitude", "longitude", "altitude", "country", "state", "timezone", "landscapeKey", "dem"],
+        &[
+            "name",
+            "planetName",
+            "latitude",
+            "longitude",
+            "altitude",
+            "country",
+            "state",
+            "timezone",
+            "landscapeKey",
+            "dem",
+        ],
     ),
     (
         "coord",
