@@ -82,8 +82,9 @@ pub fn frame_settings(
     }
 }
 
-/// How a frame's sky and light are made (`--sky`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// How a frame's sky and light are made (`--sky`, a `clap::ValueEnum` under the names of
+/// [`SkyMode::ALL`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum SkyMode {
     /// The physically based sky of [`render::sky`]: the atmosphere, Sun, Moon, planets and
     /// stars, with the scene lit in the same physical units, exposed and tone-mapped.
@@ -141,7 +142,13 @@ pub fn lit_frame(
         SkyMode::Atmosphere => {
             let c = compose_with(sky, refraction, true, exposure);
             LitFrame {
-                settings: FrameSettings { light: c.light, sky: true, tone_map: true, ..base },
+                settings: FrameSettings {
+                    light: c.light,
+                    sky: true,
+                    tone_map: true,
+                    night_vision: c.night_vision as f32,
+                    ..base
+                },
                 description: format!(
                     "sky atmosphere (light {}, horizontal illuminance {:.4e} lx, exposure {:.4e} per cd/m² = EV100 {:.2}{}, {} stars and planets)",
                     c.source.name(),

@@ -98,6 +98,9 @@ pub struct FrameSettings {
     /// the frame ([`crate::sky`]'s ACES curve). Off for Stellarium's light model, whose values
     /// are already in [0, 1].
     pub tone_map: bool,
+    /// How far the eye has adapted to the dark, 0 (cones: daylight) … 1 (rods only: a moonless
+    /// night), for the Purkinje shift of tone-mapped frames ([`crate::sky::compose::night_vision`]).
+    pub night_vision: f32,
 }
 
 impl FrameSettings {
@@ -119,6 +122,7 @@ impl FrameSettings {
             parallax_scale: PARALLAX_SCALE,
             sky: false,
             tone_map: false,
+            night_vision: 0.0,
         }
     }
 }
@@ -473,7 +477,7 @@ impl Renderer {
                 s.torch.filter(|t| t.range > 0.0).map_or(0.0, |t| t.brightness.max(0.0)),
                 s.torch.filter(|t| t.range > 0.0).map_or(0.0, |t| 1.0 / (t.range * t.range)),
                 s.tone_map as u8 as f32,
-                0.0,
+                s.night_vision.clamp(0.0, 1.0),
             ],
         };
         let sky_bg = if s.sky {
@@ -484,7 +488,14 @@ impl Renderer {
             };
             let px = 2.0 * (s.camera.fov_deg.clamp(0.1, 179.0).to_radians() / 2.0).tan() / s.width as f64;
             let light = (s.light.direction, s.light.directional, s.light.ambient);
-            self.sky.bind_group(gpu, &SkyView { rot_vp, size: (tw, th), pixel_solid_angle: (px * px) as f32, light })
+            let view = SkyView {
+                rot_vp,
+                size: (tw, th),
+                pixel_solid_angle: (px * px) as f32,
+                light,
+                night_vision: s.night_vision.clamp(0.0, 1.0),
+            };
+            self.sky.bind_group(gpu, &view)
         } else {
             None
         };

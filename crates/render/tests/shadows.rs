@@ -37,6 +37,7 @@ fn render(sc: &Scene, camera: Camera, size: (u32, u32), light: FrameLight, shado
         parallax_scale: render::offscreen::PARALLAX_SCALE,
         sky: false,
         tone_map: false,
+        night_vision: 0.0,
     };
     r.render(&gpu, &gs, sc, &s).unwrap_or_else(|e| panic!("{e}"))
 }

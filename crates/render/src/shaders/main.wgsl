@@ -167,7 +167,7 @@ fn fs_main(i: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f3
         c = c * split_tint(i.world);
     }
     if (frame.torch.z > 0.5) {
-        c = dither(tone_map(c), i.clip.xy);
+        c = dither(tone_map(night_vision(c, frame.torch.w)), i.clip.xy);
     }
     let out_alpha = select(1.0, s.albedo.a, mat.flags2.z > 0.5);
     return vec4<f32>(c, out_alpha);

@@ -35,7 +35,7 @@ struct Landscape {
     line: vec4<f32>,       // rgb: line colour; w: eye height above the ground, m
     light_dir: vec4<f32>,  // xyz: toward the light; w: haze e-folding distance, m
     light: vec4<f32>,      // rgb: directional light; w: distance where unknown, m (0: no haze)
-    ambient: vec4<f32>,    // rgb: ambient light
+    ambient: vec4<f32>,    // rgb: ambient light; w: night vision 0 … 1 (tonemap.wgsl)
 };
 
 @group(0) @binding(4) var<uniform> land: Landscape;
@@ -170,7 +170,7 @@ fn fs_sky(i: BgOut) -> @location(0) vec4<f32> {
     }
     let l = landscape(dir, sqrt(cam.viewport.z));
     c = mix(c, l.rgb, l.a);
-    return vec4<f32>(dither(tone_map(c), i.clip.xy), 1.0);
+    return vec4<f32>(dither(tone_map(night_vision(c, land.ambient.w)), i.clip.xy), 1.0);
 }
 
 // Stars and planets: a quad of POINT_RADIUS pixels around each, a Gaussian of σ = SIGMA pixels
@@ -217,5 +217,5 @@ fn vs_point(@builtin(vertex_index) vi: u32, p: PointIn) -> PointOut {
 fn fs_point(i: PointOut) -> @location(0) vec4<f32> {
     let r2 = dot(i.offset, i.offset);
     let w = exp(-r2 / (2.0 * SIGMA * SIGMA)) / (2.0 * PI * SIGMA * SIGMA);
-    return vec4<f32>(tone_map(i.flux * w / cam.viewport.z), 1.0);
+    return vec4<f32>(tone_map(night_vision(i.flux * w / cam.viewport.z, land.ambient.w)), 1.0);
 }

@@ -25,6 +25,25 @@ fn tone_map(c: vec3<f32>) -> vec3<f32> {
     return clamp(mix(hue_kept, per_channel, t * t), vec3<f32>(0.0), vec3<f32>(1.0));
 }
 
+// Night vision: as the eye adapts to the dark the rods take over from the cones, colours fade
+// and the scene looks bluish (the Purkinje shift). `s` is the adaptation, 0 (photopic) … 1
+// (scotopic). The rods' luminance is Larson, Rushmeier & Piatko's (1997) approximation of the
+// scotopic response from CIE XYZ, V = Y (1.33 (1 + (Y + Z)/X) − 1.68), normalised to 1 for
+// white (2.573); it is shown in the blue of chromaticity (0.25, 0.25) that Jensen et al. (2000,
+// "A physically-based night sky model") give night scenes, taken half way from white.
+fn night_vision(c: vec3<f32>, s: f32) -> vec3<f32> {
+    if (s <= 0.0) {
+        return c;
+    }
+    let x = max(c, vec3<f32>(0.0));
+    let X = dot(x, vec3<f32>(0.4124, 0.3576, 0.1805));
+    let Y = dot(x, vec3<f32>(0.2126, 0.7152, 0.0722));
+    let Z = dot(x, vec3<f32>(0.0193, 0.1192, 0.9505));
+    let v = select(0.0, Y * (1.33 * (1.0 + (Y + Z) / X) - 1.68) / 2.573, X > 1e-9);
+    let blue = vec3<f32>(0.853, 0.995, 1.483);
+    return mix(x, blue * max(v, 0.0), clamp(s, 0.0, 1.0));
+}
+
 // sRGB transfer functions (IEC 61966-2-1), linear ↔ encoded, per channel.
 fn srgb_encode(c: vec3<f32>) -> vec3<f32> {
     let lo = c * 12.92;

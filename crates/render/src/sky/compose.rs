@@ -32,6 +32,18 @@ pub struct Composed {
     pub exposure: f64,
     /// Illuminance of a horizontal surface, lux (direct + sky + night sky).
     pub horizontal_lux: f64,
+    /// The eye's adaptation to the dark, 0 … 1 ([`night_vision`] of `horizontal_lux`).
+    pub night_vision: f64,
+}
+
+/// The eye's adaptation to the dark, 0 (cones only) … 1 (rods only), for a scene whose
+/// horizontal illuminance is `lux`: the adapting luminance is taken as a fifth of a white
+/// diffuser's, L = 0.2 · E/π cd/m², and the mesopic range as 0.001 … 3 cd/m² (CIE 191:2010),
+/// linear in log L between them. Sunset (400 lx) gives 0, a full Moon (0.25 lx) 0.65, a
+/// moonless night 1.
+pub fn night_vision(lux: f64) -> f64 {
+    let l = (0.2 * lux.max(0.0) / PI).max(1e-9);
+    ((3f64.log10() - l.log10()) / (3f64.log10() - 0.001f64.log10())).clamp(0.0, 1.0)
 }
 
 /// Linear limb-darkening coefficients of the Sun at 680, 550 and 440 nm, I(μ)/I(1) = 1 − u(1 −
@@ -329,6 +341,7 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
         source,
         exposure,
         horizontal_lux,
+        night_vision: night_vision(horizontal_lux),
     }
 }
 

@@ -47,7 +47,7 @@ struct LandscapeUniform {
     light_dir: [f32; 4],
     /// rgb: directional light; w: distance assumed where unknown, metres.
     light: [f32; 4],
-    /// rgb: ambient light.
+    /// rgb: ambient light; w: the eye's adaptation to the dark (night vision).
     ambient: [f32; 4],
 }
 
@@ -98,6 +98,8 @@ pub struct SkyView {
     /// The frame's light, which lights the landscape: (toward the light, world frame; its
     /// directional term; the ambient term), as the main pass has them.
     pub light: ([f32; 3], [f32; 3], [f32; 3]),
+    /// The eye's adaptation to the dark, 0 … 1 ([`crate::offscreen::FrameSettings::night_vision`]).
+    pub night_vision: f32,
 }
 
 impl SkyPass {
@@ -370,7 +372,7 @@ impl SkyPass {
                     line: v4(y.line_color.unwrap_or([0.0; 3]), y.eye_height_m.max(0.01)),
                     light_dir: v4(dir, y.haze_distance_m.max(1.0)),
                     light: v4(directional, y.default_distance_m.max(0.0)),
-                    ambient: v4(ambient, 0.0),
+                    ambient: v4(ambient, view.night_vision),
                 }
             }
             None => LandscapeUniform {
@@ -379,7 +381,7 @@ impl SkyPass {
                 line: [0.0; 4],
                 light_dir: [0.0, 0.0, 1.0, 1.0],
                 light: [0.0, 0.0, 0.0, 1.0],
-                ambient: [0.0; 4],
+                ambient: [0.0, 0.0, 0.0, view.night_vision],
             },
         };
         let land_buffer = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {

@@ -61,6 +61,7 @@ impl Viewer {
                 background: lit.settings.background,
                 sky: lit.settings.sky,
                 tone_map: lit.settings.tone_map,
+                night_vision: lit.settings.night_vision,
                 ..base
             },
             None => base,
