@@ -15,8 +15,10 @@ use glam::DVec3;
 use scene::Scene;
 use wgpu::util::DeviceExt;
 
-/// A projection of the output image.
+/// A projection of the output image. With the `clap` feature it is a `clap::ValueEnum` under
+/// the names of [`Projection::ALL`] (CONVENTIONS.md `--projection`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Projection {
     /// The plain perspective of the camera (FOV across the width).
     #[default]

@@ -263,7 +263,7 @@ pub fn run(a: HorizonArgs) -> Result<()> {
     }
     let e = seen.eye_world;
     println!("Horizon of {} from {} (eye world {:.2}, {:.2}, {:.2} m)", seen.name, seen.place, e[0], e[1], e[2]);
-    println!("{:>8} {:>10} {:>11}  {}", "az °", "alt °", "distance m", "source");
+    println!("{:>8} {:>10} {:>11}  source", "az °", "alt °", "distance m");
     let every = (10.0 / a.step).round().max(1.0) as usize;
     for (az, alt, d, s) in rows().step_by(every) {
         let f = |x: Option<f64>, p: usize| x.map(|v| format!("{v:.p$}")).unwrap_or_else(|| "open".into());

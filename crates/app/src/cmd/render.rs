@@ -50,8 +50,8 @@ pub struct RenderArgs {
     /// Projection: perspective, fisheye (equidistant, FOV up to 360°), stereographic, equirect
     /// (360° × 180°), cylindrical, or domemaster (180° square fisheye about the zenith). All but
     /// perspective are drawn through six cube faces and remapped per pixel.
-    #[arg(long, default_value = "perspective", value_parser = ["perspective", "fisheye", "stereographic", "equirect", "cylindrical", "domemaster"])]
-    pub projection: String,
+    #[arg(long, value_enum, default_value_t = Projection::Perspective)]
+    pub projection: Projection,
     /// Side of the cube faces in pixels for the non-perspective projections (default: as sharp
     /// at the centre as the output).
     #[arg(long)]
@@ -92,8 +92,8 @@ pub struct RenderArgs {
     /// The sky and the light: `atmosphere` (a physically based sky with the Sun, the Moon,
     /// the planets and the stars, the scene lit in the same units, exposed and tone-mapped) or
     /// `stellarium` (Stellarium's light model over a plain background).
-    #[arg(long, default_value = "atmosphere", value_parser = ["atmosphere", "stellarium"])]
-    pub sky: String,
+    #[arg(long, value_enum, default_value_t = SkyMode::Atmosphere)]
+    pub sky: SkyMode,
     /// With `--sky atmosphere`: a fixed exposure value at ISO 100 (15 sunny day, 8 dusk, −4 full
     /// Moon) instead of the automatic one, the same for every frame of a series.
     #[arg(long, allow_hyphen_values = true)]
@@ -123,8 +123,8 @@ pub struct ShadowArgs {
     pub shadow_size: u32,
     /// Shadow filter: hard, pcf (hardware 2×2), poisson16, poisson64, or pcss (soft shadows from
     /// the light's true angular size).
-    #[arg(long, default_value = "pcss", value_parser = ["hard", "pcf", "poisson16", "poisson64", "pcss"])]
-    pub shadow_filter: String,
+    #[arg(long, value_enum, default_value_t = ShadowFilter::Pcss)]
+    pub shadow_filter: ShadowFilter,
     /// One shadow map over the whole scene instead of maps focused on what the camera sees
     /// (the unfocused baseline of the thesis; --shadow-splits is then ignored).
     #[arg(long)]
@@ -138,18 +138,22 @@ pub struct ShadowArgs {
     pub shadow_split_weight: Option<f64>,
     /// Debug views: `splits` tints the picture by the cascade each pixel reads; `maps` also
     /// writes each shadow map as `OUT.shadowmapN.png`.
-    #[arg(long, value_parser = ["splits", "maps"])]
-    pub shadow_debug: Option<String>,
+    #[arg(long, value_enum)]
+    pub shadow_debug: Option<ShadowDebug>,
+}
+
+/// The shadow debug views of `--shadow-debug`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShadowDebug {
+    /// Tint the picture by the cascade each pixel reads.
+    Splits,
+    /// Tint by cascade and write each shadow map as `OUT.shadowmapN.png`.
+    Maps,
 }
 
 impl ShadowArgs {
     /// The renderer's settings for scene `sc`.
     pub fn settings(&self, sc: &Scene) -> Result<ShadowSettings> {
-        let filter = ShadowFilter::ALL
-            .iter()
-            .find(|(n, _)| *n == self.shadow_filter)
-            .map(|(_, f)| *f)
-            .ok_or_else(|| anyhow!("--shadow-filter `{}`: unknown", self.shadow_filter))?;
         if let Some(d) = self.shadow_distance.filter(|d| !(d.is_finite() && *d >= 0.0)) {
             bail!("--shadow-distance {d}: expected a distance of 0 m or more");
         }
@@ -160,7 +164,7 @@ impl ShadowArgs {
             enabled: !self.no_shadows,
             splits: self.shadow_splits,
             map_size: self.shadow_size,
-            filter,
+            filter: self.shadow_filter,
             focus: !self.no_shadow_focus,
             distance: self.shadow_distance.unwrap_or(sc.info.shadow_distance),
             split_weight: self.shadow_split_weight.unwrap_or_else(|| sc.shadow_split_weight()),
@@ -282,7 +286,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
         }
     }
     let shadows = a.shadows.settings(&sc)?;
-    if a.projection != "perspective" && !a.aov.is_empty() {
+    if a.projection != Projection::Perspective && !a.aov.is_empty() {
         bail!("--aov needs --projection perspective (the cube projections draw no AOVs)");
     }
     if !(a.torch_brightness.is_finite()
@@ -384,17 +388,14 @@ fn frame(
         torch: a.torch.then_some(Torch { brightness: a.torch_brightness, range: a.torch_range }),
         culling: !a.no_culling,
     };
-    let mode = SkyMode::from_name(&a.sky).unwrap_or_default();
     let exposure = Exposure { ev100: a.ev100, compensation_ev: a.exposure_compensation };
-    let lit = lit_frame(&sky, &a.model.atmosphere(), cam, (size.0, size.1), &look, view.shadows, mode, &exposure);
+    let lit = lit_frame(&sky, &a.model.atmosphere(), cam, (size.0, size.1), &look, view.shadows, a.sky, &exposure);
     renderer.set_sky(gpu, lit.sky.as_ref());
     let mut settings = FrameSettings { aovs: !a.aov.is_empty(), ..lit.settings };
     if let Some(h) = view.light_horizon {
         settings.light = crate::site::light_over(settings.light, h);
     }
-    let projection =
-        Projection::ALL.iter().find(|(n, _)| *n == a.projection).map_or(Projection::Perspective, |(_, p)| *p);
-    let f = renderer.render_projected(gpu, gs, sc, &settings, projection, a.face_size)?;
+    let f = renderer.render_projected(gpu, gs, sc, &settings, a.projection, a.face_size)?;
     let (img, stats) = (&f.image, f.stats);
     let refraction = if a.model.no_refraction {
         "off".to_string()
@@ -409,7 +410,7 @@ fn frame(
         camera: &cam,
         options: format!(
             "projection {}, {}, {}",
-            a.projection,
+            a.projection.name(),
             options_text(size, &look, &view.shadows, light_diameter(&sky), &refraction),
             lit.description
         ),
@@ -422,7 +423,7 @@ fn frame(
             write_exr(&beside(out, &format!("{name}.exr")), img.width, img.height, channels, &values)?;
         }
     }
-    if view.shadows.enabled && a.shadows.shadow_debug.as_deref() == Some("maps") {
+    if view.shadows.enabled && a.shadows.shadow_debug == Some(ShadowDebug::Maps) {
         for (k, m) in renderer.read_shadow_maps(gpu)?.iter().enumerate() {
             write_png(&beside(out, &format!("shadowmap{k}.png")), m, &text)?;
         }
@@ -444,4 +445,74 @@ struct View<'a> {
 fn beside(out: &Path, suffix: &str) -> PathBuf {
     let stem = out.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "render".into());
     out.with_file_name(format!("{stem}.{suffix}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::{CommandFactory, Parser, ValueEnum};
+
+    #[derive(Debug, Parser)]
+    struct Cli {
+        #[command(flatten)]
+        render: RenderArgs,
+    }
+
+    fn names<T: ValueEnum>() -> Vec<String> {
+        T::value_variants().iter().filter_map(|v| v.to_possible_value()).map(|p| p.get_name().to_string()).collect()
+    }
+
+    #[test]
+    fn option_enums_keep_the_command_line_names() {
+        // The names of CONVENTIONS.md (`--projection`) and of the renderer's tables.
+        let want = ["perspective", "fisheye", "stereographic", "equirect", "cylindrical", "domemaster"];
+        assert_eq!(names::<Projection>(), want);
+        assert_eq!(Projection::ALL.map(|(n, _)| n), want);
+        let want = ["hard", "pcf", "poisson16", "poisson64", "pcss"];
+        assert_eq!(names::<ShadowFilter>(), want);
+        assert_eq!(ShadowFilter::ALL.map(|(n, _)| n), want);
+        assert_eq!(names::<SkyMode>(), ["atmosphere", "stellarium"]);
+        assert_eq!(SkyMode::ALL.map(|(n, _)| n), ["atmosphere", "stellarium"]);
+        assert_eq!(names::<ShadowDebug>(), ["splits", "maps"]);
+    }
+
+    #[test]
+    fn option_enums_parse_default_and_refuse() {
+        let parse = |args: &[&str]| Cli::try_parse_from([&["render"], args].concat());
+        let d = parse(&[]).unwrap_or_else(|e| panic!("{e}")).render;
+        assert_eq!(
+            (d.projection, d.sky, d.shadows.shadow_filter),
+            (Projection::Perspective, SkyMode::Atmosphere, ShadowFilter::Pcss)
+        );
+        assert_eq!(d.shadows.shadow_debug, None);
+        let a = parse(&[
+            "--projection",
+            "domemaster",
+            "--sky",
+            "stellarium",
+            "--shadow-filter",
+            "poisson16",
+            "--shadow-debug",
+            "maps",
+        ])
+        .unwrap_or_else(|e| panic!("{e}"))
+        .render;
+        assert_eq!(a.projection, Projection::Domemaster);
+        assert_eq!(a.sky, SkyMode::Stellarium);
+        assert_eq!(a.shadows.shadow_filter, ShadowFilter::Poisson16);
+        assert_eq!(a.shadows.shadow_debug, Some(ShadowDebug::Maps));
+        let e = parse(&["--projection", "mercator"]).map(|_| ()).expect_err("an unknown projection is refused");
+        let msg = e.to_string();
+        assert!(msg.contains("mercator") && msg.contains("equirect"), "names the value and the choices: {msg}");
+        let e = parse(&["--shadow-filter", "blur"]).map(|_| ()).expect_err("an unknown filter is refused");
+        assert!(e.to_string().contains("poisson64"), "{e}");
+    }
+
+    #[test]
+    fn help_lists_the_choices() {
+        let help = Cli::command().render_long_help().to_string();
+        for n in ["domemaster", "stereographic", "poisson64", "pcss", "stellarium", "maps"] {
+            assert!(help.contains(n), "--help names `{n}`");
+        }
+    }
 }

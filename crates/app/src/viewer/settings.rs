@@ -143,7 +143,10 @@ impl Settings {
             no_shadows: !self.shadows,
             shadow_splits: self.splits,
             shadow_size: self.map_size,
-            shadow_filter: self.filter.clone(),
+            shadow_filter: ShadowFilter::ALL
+                .iter()
+                .find(|(n, _)| *n == self.filter)
+                .map_or(ShadowFilter::default(), |(_, f)| *f),
             no_shadow_focus: false,
             shadow_distance: None,
             shadow_split_weight: None,

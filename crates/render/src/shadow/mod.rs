@@ -13,8 +13,10 @@ use focus::{Crop, Hexahedron, LightBasis, ViewFrustum};
 use glam::DVec3;
 use scene::aabb::Aabb;
 
-/// How the main pass filters the shadow map (thesis §3.2.4).
+/// How the main pass filters the shadow map (thesis §3.2.4). With the `clap` feature it is a
+/// `clap::ValueEnum` under the names of [`ShadowFilter::ALL`] (`--shadow-filter`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum ShadowFilter {
     /// The nearest texel: hard, aliased edges (for measurements).
     Hard,

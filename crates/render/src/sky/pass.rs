@@ -220,7 +220,8 @@ impl SkyPass {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-        let empty = (horizon_texture(gpu, &[[-1.5708, 0.0]]), panorama_texture(gpu, 1, 1, &[0, 0, 0, 0]));
+        let empty =
+            (horizon_texture(gpu, &[[-std::f32::consts::FRAC_PI_2, 0.0]]), panorama_texture(gpu, 1, 1, &[0, 0, 0, 0]));
         SkyPass {
             layout,
             background,
