@@ -3,8 +3,13 @@
 
 mod cmd;
 mod frame;
+mod load_args;
+mod output;
+mod place;
 mod progress;
+mod shadow_args;
 mod site;
+mod size;
 mod start;
 mod viewer;
 

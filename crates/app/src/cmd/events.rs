@@ -1,7 +1,7 @@
 //! `scenery3d events`: rises, sets, transits, twilights, equinoxes, solstices and lunar
 //! standstills in a span.
 
-use super::place::{instant_at, observer, ModelArgs, PlaceArgs};
+use crate::place::{instant_at, observer, ModelArgs, PlaceArgs};
 use anyhow::{bail, Result};
 use astro::ephem::Body;
 use astro::events::{

@@ -4,8 +4,8 @@
 //! where the Sun and the Moon rise and set over it at the solstices, equinoxes and lunar
 //! standstills of a year, as a table, JSON, CSV, a panorama PNG or a Stellarium landscape.
 
-use super::output::write_png;
-use super::place::{find_viewpoint, latitude, longitude, parse_triple, scene_observer, ModelArgs};
+use crate::output::write_png;
+use crate::place::{find_viewpoint, latitude, longitude, parse_triple, scene_observer, ModelArgs};
 use crate::site::{geographic, Site, SiteArgs};
 use anyhow::{anyhow, bail, Result};
 use astro::events::EventOptions;
@@ -67,7 +67,7 @@ pub struct HorizonArgs {
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
-    pub load: crate::cmd::load_args::LoadArgs,
+    pub load: crate::load_args::LoadArgs,
 }
 
 /// Where the horizon is seen from and what makes it.

@@ -3,7 +3,7 @@
 //! model), from `analysis::illuminate`; or, with `--each-day`, the first and last light of
 //! every day.
 
-use super::place::{find_viewpoint, instant_at, parse_triple, scene_observer, ModelArgs};
+use crate::place::{find_viewpoint, instant_at, parse_triple, scene_observer, ModelArgs};
 use anyhow::{bail, Context, Result};
 use astro::ephem::Body;
 use astro::time::format_utc;
@@ -56,7 +56,7 @@ pub struct IlluminateArgs {
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
-    pub load: crate::cmd::load_args::LoadArgs,
+    pub load: crate::load_args::LoadArgs,
     #[command(flatten)]
     pub site: crate::site::SiteArgs,
 }

@@ -1,6 +1,6 @@
 //! `scenery3d info [SCENE] [--json]`.
 
-use crate::cmd::load_args::LoadArgs;
+use crate::load_args::LoadArgs;
 use anyhow::Result;
 use scene::aabb::Aabb;
 use scene::discover::resolve_scene_arg;

@@ -1,10 +1,12 @@
 //! `scenery3d render`: the scene as the camera sees it at an instant, written as PNG (sRGB)
 //! with every parameter in the file's text chunks so a figure can be reproduced.
 
-use super::output::{write_exr, write_png};
-use super::place::{find_viewpoint, instant_at, scene_observer, InstantArgs, ModelArgs};
 use crate::frame::{light_diameter, lit_frame, options_text, png_text, Look, Metadata, SkyMode};
-use anyhow::{anyhow, bail, Context, Result};
+use crate::output::{write_exr, write_png};
+use crate::place::{find_viewpoint, instant_at, scene_observer, InstantArgs, ModelArgs};
+use crate::shadow_args::{ShadowArgs, ShadowDebug};
+use crate::size::parse_size;
+use anyhow::{anyhow, bail, Result};
 use astro::sky::{sky_at, SkyOptions};
 use astro::topocentric::Observer;
 use glam::DVec3;
@@ -13,7 +15,7 @@ use render::device::Gpu;
 use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameSettings, FrameStats, Renderer, Torch};
 use render::projection::Projection;
-use render::shadow::{ShadowFilter, ShadowSettings};
+use render::shadow::ShadowSettings;
 use render::sky::compose::Exposure;
 use scene::discover::resolve_scene_arg;
 use scene::{load_scene, Scene};
@@ -27,7 +29,7 @@ pub struct RenderArgs {
     #[command(flatten)]
     pub time: InstantArgs,
     #[command(flatten)]
-    pub load: crate::cmd::load_args::LoadArgs,
+    pub load: crate::load_args::LoadArgs,
     /// Start of a series of frames (with --to and --step): numbered PNGs `OUT_0000.png`, …
     #[arg(long, allow_hyphen_values = true, requires_all = ["to", "step"], conflicts_with_all = ["at", "jd", "jd_tt"])]
     pub from: Option<String>,
@@ -109,71 +111,6 @@ pub struct RenderArgs {
     pub site: crate::site::SiteArgs,
 }
 
-/// The shadow options of `render` (and the viewer).
-#[derive(Debug, Clone, clap::Args)]
-pub struct ShadowArgs {
-    /// Switch shadows off.
-    #[arg(long)]
-    pub no_shadows: bool,
-    /// Cascades of the shadow map, 1 to 4.
-    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=4))]
-    pub shadow_splits: u32,
-    /// Side of each shadow map in texels, 256 to 8192 (capped by the device).
-    #[arg(long, default_value_t = 2048, value_parser = clap::value_parser!(u32).range(256..=8192))]
-    pub shadow_size: u32,
-    /// Shadow filter: hard, pcf (hardware 2×2), poisson16, poisson64, or pcss (soft shadows from
-    /// the light's true angular size).
-    #[arg(long, value_enum, default_value_t = ShadowFilter::Pcss)]
-    pub shadow_filter: ShadowFilter,
-    /// One shadow map over the whole scene instead of maps focused on what the camera sees
-    /// (the unfocused baseline of the thesis; --shadow-splits is then ignored).
-    #[arg(long)]
-    pub no_shadow_focus: bool,
-    /// Shadows end at this distance from the eye, metres (default: the scene's shadowDistance).
-    #[arg(long)]
-    pub shadow_distance: Option<f64>,
-    /// Split weight λ of the practical split scheme, 0 (uniform) to 1 (logarithmic) (default:
-    /// the scene's shadowSplitWeight or Stellarium's heuristic).
-    #[arg(long)]
-    pub shadow_split_weight: Option<f64>,
-    /// Debug views: `splits` tints the picture by the cascade each pixel reads; `maps` also
-    /// writes each shadow map as `OUT.shadowmapN.png`.
-    #[arg(long, value_enum)]
-    pub shadow_debug: Option<ShadowDebug>,
-}
-
-/// The shadow debug views of `--shadow-debug`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum ShadowDebug {
-    /// Tint the picture by the cascade each pixel reads.
-    Splits,
-    /// Tint by cascade and write each shadow map as `OUT.shadowmapN.png`.
-    Maps,
-}
-
-impl ShadowArgs {
-    /// The renderer's settings for scene `sc`.
-    pub fn settings(&self, sc: &Scene) -> Result<ShadowSettings> {
-        if let Some(d) = self.shadow_distance.filter(|d| !(d.is_finite() && *d >= 0.0)) {
-            bail!("--shadow-distance {d}: expected a distance of 0 m or more");
-        }
-        if let Some(w) = self.shadow_split_weight.filter(|w| !(0.0..=1.0).contains(w)) {
-            bail!("--shadow-split-weight {w}: expected a number from 0 to 1");
-        }
-        Ok(ShadowSettings {
-            enabled: !self.no_shadows,
-            splits: self.shadow_splits,
-            map_size: self.shadow_size,
-            filter: self.shadow_filter,
-            focus: !self.no_shadow_focus,
-            distance: self.shadow_distance.unwrap_or(sc.info.shadow_distance),
-            split_weight: self.shadow_split_weight.unwrap_or_else(|| sc.shadow_split_weight()),
-            show_splits: self.shadow_debug.is_some(),
-            ..ShadowSettings::default()
-        })
-    }
-}
-
 /// A duration like `30s`, `10m`, `1.5h`, `2d`, in days.
 fn parse_step(s: &str) -> Result<f64> {
     let t = s.trim();
@@ -191,16 +128,6 @@ fn parse_step(s: &str) -> Result<f64> {
         bail!("--step `{s}` must be positive");
     }
     Ok(days)
-}
-
-/// An image or window size `WxH` in pixels.
-pub fn parse_size(s: &str) -> Result<(u32, u32)> {
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| anyhow!("--size `{s}`: expected WxH, e.g. 1280x720"))?;
-    let (w, h): (u32, u32) = (w.trim().parse().context("--size width")?, h.trim().parse().context("--size height")?);
-    if w == 0 || h == 0 {
-        bail!("--size `{s}`: both sides must be at least 1 pixel");
-    }
-    Ok((w, h))
 }
 
 /// The camera from the arguments or the scene's start view (world frame, eye position).
@@ -451,6 +378,7 @@ fn beside(out: &Path, suffix: &str) -> PathBuf {
 mod tests {
     use super::*;
     use clap::{CommandFactory, Parser, ValueEnum};
+    use render::shadow::ShadowFilter;
 
     #[derive(Debug, Parser)]
     struct Cli {

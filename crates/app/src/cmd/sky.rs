@@ -1,7 +1,7 @@
 //! `scenery3d sky`: where the Sun, the Moon and the planets are, how bright, and what light
 //! they give the scene.
 
-use super::place::{observer_and_scene, InstantArgs, ModelArgs, PlaceArgs};
+use crate::place::{observer_and_scene, InstantArgs, ModelArgs, PlaceArgs};
 use anyhow::Result;
 use astro::sky::{sky_at, SkyOptions};
 use astro::time::format_utc;

@@ -364,7 +364,7 @@ mod tests {
         use render::camera::Camera;
         let src = scene::discover::resolve_scene_arg(None).unwrap_or_else(|e| panic!("{e}"));
         let sc = scene::load_scene(src, &Default::default()).unwrap_or_else(|e| panic!("{e}"));
-        let obs = crate::cmd::place::scene_observer(&sc).unwrap_or_else(|e| panic!("{e}"));
+        let obs = crate::place::scene_observer(&sc).unwrap_or_else(|e| panic!("{e}"));
         let g = Geometry::from_scene(&sc, 0.0);
         let frame = sc.info.grid_frame();
         let noon = astro::calendar::Calendar::Julian

@@ -23,7 +23,7 @@ mod ui_tests;
 pub mod user_views;
 pub mod walk;
 
-use crate::cmd::place::{instant_at, scene_observer, ModelArgs};
+use crate::place::{instant_at, scene_observer, ModelArgs};
 use anyhow::{anyhow, Context, Result};
 use astro::events::EventOptions;
 use scene::discover::resolve_scene_arg;
@@ -70,7 +70,7 @@ pub struct ViewArgs {
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
-    pub load: crate::cmd::load_args::LoadArgs,
+    pub load: crate::load_args::LoadArgs,
     #[command(flatten)]
     pub site: crate::site::SiteArgs,
 }
@@ -79,7 +79,7 @@ pub struct ViewArgs {
 pub fn run(a: ViewArgs) -> Result<()> {
     let started = Instant::now();
     let model = a.model.clone();
-    let (w, h) = crate::cmd::render::parse_size(&a.size)?;
+    let (w, h) = crate::size::parse_size(&a.size)?;
     let load = a.load.options()?;
     let sc = load_scene(resolve_scene_arg(a.scene.as_deref())?, &load)?;
     for warn in sc.warnings.to_strings() {

@@ -6,7 +6,7 @@
 //! words them) for the panel.
 
 use super::background::{Background, Poll};
-use crate::cmd::place::scene_observer;
+use crate::place::scene_observer;
 use analysis::Geometry;
 use astro::topocentric::Observer;
 use scene::discover::{list_scenes, resolve_scene_arg, search_path};

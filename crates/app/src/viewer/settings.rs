@@ -2,8 +2,8 @@
 //! (or `~/.config/scenery3d/viewer.json`), written atomically (a temporary file, then a rename).
 
 use super::keys::Navigation;
-use crate::cmd::output::atomically;
-use crate::cmd::render::ShadowArgs;
+use crate::output::atomically;
+use crate::shadow_args::ShadowArgs;
 use anyhow::{Context, Result};
 use render::offscreen::Torch;
 use render::shadow::{ShadowFilter, ShadowSettings};

@@ -233,14 +233,14 @@ fn time_malformed_entry_shows_an_error_naming_the_value() {
     };
     // What the event loop does with it (state.rs, Action::SetTime).
     let obs = astro::topocentric::Observer { lat: 0.9, lon: 0.2, height_m: 100.0 };
-    let model = crate::cmd::place::ModelArgs {
+    let model = crate::place::ModelArgs {
         calendar: "standard".into(),
         delta_t: None,
         pressure: 1010.0,
         temperature: 10.0,
         no_refraction: false,
     };
-    let e = crate::cmd::place::instant_at(&typed, &obs, &model).expect_err("month 13 is refused");
+    let e = crate::place::instant_at(&typed, &obs, &model).expect_err("month 13 is refused");
     h.state_mut().ui.time_error = Some(format!("{e:#}"));
     h.run();
     let shown = texts(&h);

@@ -7,7 +7,7 @@
 //! Positions are grid E, N, H of the feet (metres) and the eye height above them; angles in
 //! degrees (azimuth from true north through east); the date as a Julian date UT.
 
-use crate::cmd::output::atomically;
+use crate::output::atomically;
 use anyhow::{Context, Result};
 use scene::ini::Ini;
 use scene::viewpoints::{parse_viewpoints, Viewpoint};

@@ -2,8 +2,8 @@
 //! with `render`'s text chunks.
 
 use super::Viewer;
-use crate::cmd::output::write_png;
 use crate::frame::{light_diameter, options_text, png_text, Metadata};
+use crate::output::write_png;
 use anyhow::{anyhow, Context, Result};
 use render::offscreen::{FrameSettings, Renderer};
 use render::projection::Projection;

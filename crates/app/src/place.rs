@@ -1,4 +1,4 @@
-//! The place and time arguments shared by `sky` and `events`.
+//! The place and time arguments shared by the commands and the viewer.
 
 use anyhow::{anyhow, bail, Context, Result};
 use astro::calendar::Calendar;
