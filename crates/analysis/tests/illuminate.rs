@@ -99,7 +99,7 @@ fn a_wall_to_the_east_delays_sunrise_until_the_sun_clears_it() {
         // morning.
         let f = |t: f64| {
             let sky = sky_at(&o, t, &SkyOptions::default()).expect("in range");
-            let sun = sky.bodies[0];
+            let sun = *sky.body(Body::Sun);
             let s = 0.5 * sun.illumination.angular_diameter;
             (sun.altitude + s).tan() - hgt * sun.azimuth.sin() / dist
         };
@@ -142,7 +142,7 @@ fn a_west_facing_surface_is_lit_from_just_before_the_transit_on() {
         // perpendicular to the line of sight there). Bisect sky_at before the transit.
         let f = |t: f64| {
             let sky = sky_at(&o, t, &SkyOptions::default()).expect("in range");
-            let sun = sky.bodies[0];
+            let sun = *sky.body(Body::Sun);
             sun.direction_enu()[0] - (0.5 * sun.illumination.angular_diameter).sin()
         };
         let (mut lo, mut hi) = (tr - 0.01, *tr);

@@ -25,7 +25,7 @@ pub fn background(sun_alt_deg: f64) -> [f32; 3] {
 
 /// The apparent angular diameter of `body` in `sky`, radians.
 pub fn diameter_of(sky: &Sky, body: Body) -> f64 {
-    sky.bodies.iter().find(|b| b.apparent.body == body).map_or(0.0, |b| b.illumination.angular_diameter)
+    sky.body(body).illumination.angular_diameter
 }
 
 /// The angular diameter of the light source of `sky`, radians (0 for Venus, a point under 1′
@@ -70,7 +70,7 @@ pub fn frame_settings(
     look: &Look,
     shadows: ShadowSettings,
 ) -> FrameSettings {
-    let sun_alt = sky.bodies[0].altitude.to_degrees();
+    let sun_alt = sky.body(Body::Sun).altitude.to_degrees();
     FrameSettings {
         background: background(sun_alt),
         normal_maps: look.normal_maps,

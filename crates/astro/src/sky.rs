@@ -52,10 +52,19 @@ pub struct Sky {
     pub delta_t: DeltaT,
     /// The observer.
     pub observer: Observer,
-    /// Every body of [`Body::ALL`], in that order.
-    pub bodies: Vec<BodySky>,
+    /// Every body of [`Body::ALL`], in that order (read one with [`Sky::body`]).
+    pub bodies: [BodySky; Body::ALL.len()],
     /// The scene's light.
     pub light: Light,
+}
+
+impl Sky {
+    /// The topocentric place and brightness of `body` (azimuth and altitude in radians, world
+    /// frame east, north, up; CONVENTIONS.md). [`Sky::bodies`] holds every body in the order
+    /// of [`Body::ALL`], which is the order of the enum's variants, so this never fails.
+    pub fn body(&self, body: Body) -> &BodySky {
+        &self.bodies[body as usize]
+    }
 }
 
 /// Topocentric position of `body` for `observer` at the epoch `e` and UT1 `jd_ut`:
@@ -76,23 +85,19 @@ pub fn sky_at(observer: &Observer, jd_ut: f64, opts: &SkyOptions) -> Result<Sky,
     let jd_tt = jd_ut + delta_t.seconds / 86_400.0;
     let e = Epoch::at(jd_tt);
     let year = julian_epoch(jd_tt);
-    let bodies: Vec<BodySky> = Body::ALL
-        .iter()
-        .map(|&b| {
-            let (a, az, alt0, dist) = topocentric(b, &e, observer, jd_ut);
-            let alt = alt0 + opts.atmosphere.refraction_from_true(alt0);
-            BodySky {
-                apparent: a,
-                illumination: illumination(&a, year),
-                azimuth: az,
-                altitude: alt,
-                altitude_airless: alt0,
-                distance_km: dist,
-            }
-        })
-        .collect();
-    // Body::ALL begins sun, moon, mercury, venus.
-    let (sun, moon, venus) = (bodies[0], bodies[1], bodies[3]);
+    let bodies: [BodySky; Body::ALL.len()] = Body::ALL.map(|b| {
+        let (a, az, alt0, dist) = topocentric(b, &e, observer, jd_ut);
+        let alt = alt0 + opts.atmosphere.refraction_from_true(alt0);
+        BodySky {
+            apparent: a,
+            illumination: illumination(&a, year),
+            azimuth: az,
+            altitude: alt,
+            altitude_airless: alt0,
+            distance_km: dist,
+        }
+    });
+    let (sun, moon, venus) = (bodies[Body::Sun as usize], bodies[Body::Moon as usize], bodies[Body::Venus as usize]);
     let light = light(&LightInput {
         sun_enu: sun.direction_enu(),
         moon_enu: moon.direction_enu(),
@@ -130,6 +135,20 @@ mod tests {
         let nov = equation_of_time_s(2_460_617.5, DeltaTModel::Smh2016);
         let feb = equation_of_time_s(2_460_356.5, DeltaTModel::Smh2016);
         assert!((nov / 60.0 - 16.4).abs() < 0.2 && (feb / 60.0 + 14.2).abs() < 0.2, "{nov} {feb}");
+    }
+
+    #[test]
+    fn body_finds_each_body_in_the_order_of_all() {
+        let o = Observer::from_degrees(51.198, 11.865, 160.0).expect("site");
+        let s = sky_at(&o, 2_451_545.0, &SkyOptions::default()).expect("in range");
+        for (k, b) in Body::ALL.into_iter().enumerate() {
+            assert_eq!(b as usize, k, "{b:?} is variant {k} of Body::ALL");
+            assert_eq!(s.body(b).apparent.body, b);
+        }
+        // Body::ALL is CONVENTIONS.md's order: the Sun, the Moon, then the planets outward.
+        assert_eq!(s.body(Body::Sun).apparent.body.name(), "sun");
+        assert_eq!(s.body(Body::Venus).apparent.body.name(), "venus");
+        assert_eq!(s.body(Body::Neptune).apparent.body.name(), "neptune");
     }
 
     #[test]

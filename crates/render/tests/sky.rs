@@ -7,6 +7,7 @@
 //! Sun, blue twilight zenith from ozone absorption, Hulburt 1953), and the Moon's phase and
 //! bright limb. Without an adapter these tests fail.
 
+use astro::ephem::Body;
 use astro::sky::{sky_at, Sky, SkyOptions};
 use astro::topocentric::{Atmosphere, Observer};
 use glam::DVec3;
@@ -131,8 +132,8 @@ fn centroid_near(img: &Image, x: f64, y: f64, radius: f64) -> (f64, f64, f64) {
     (sx / w.max(1e-9), sy / w.max(1e-9), top)
 }
 
-fn body_dir(sky: &Sky, k: usize) -> DVec3 {
-    DVec3::from_array(sky.bodies[k].direction_enu())
+fn body_dir(sky: &Sky, body: Body) -> DVec3 {
+    DVec3::from_array(sky.body(body).direction_enu())
 }
 
 #[test]
@@ -153,10 +154,10 @@ fn noon_sky_is_blue_with_the_sun_where_it_is() {
 #[test]
 fn the_suns_disc_is_where_and_as_large_as_the_engine_says() {
     let sky = goseck_sky(2460482.965277778);
-    let sun = &sky.bodies[0];
+    let sun = sky.body(Body::Sun);
     let cam = camera(sun.azimuth.to_degrees() + 0.3, sun.altitude.to_degrees() - 0.2, 4.0);
     let (img, _) = render_sky(&sky, cam);
-    let (sx, sy) = pixel_of(&cam, body_dir(&sky, 0)).unwrap_or_else(|| panic!("the Sun is in view"));
+    let (sx, sy) = pixel_of(&cam, body_dir(&sky, Body::Sun)).unwrap_or_else(|| panic!("the Sun is in view"));
     // The saturated disc: its centroid and its area.
     let (mut n, mut cx, mut cy) = (0.0f64, 0.0f64, 0.0f64);
     for py in 0..SIZE {
@@ -212,8 +213,8 @@ fn civil_twilight_zenith_is_blue_and_the_west_brighter() {
 #[test]
 fn moonlit_night_shows_the_phase_and_the_bright_limb() {
     let sky = goseck_sky(2460329.25); // 2024-01-19 18:00 UT, Moon 67 % lit at 58°
-    let moon = &sky.bodies[1];
-    let m = body_dir(&sky, 1);
+    let moon = sky.body(Body::Moon);
+    let m = body_dir(&sky, Body::Moon);
     let (az, alt) = (moon.azimuth.to_degrees(), moon.altitude.to_degrees());
     let cam = camera(az, alt, 1.5);
     let (img, c) = render_sky(&sky, cam);
@@ -247,7 +248,7 @@ fn moonlit_night_shows_the_phase_and_the_bright_limb() {
     // The bright limb faces the Sun: the lit pixels' centroid lies toward the Sun's direction
     // on the image plane.
     let (r, u, _) = cam.basis();
-    let s = body_dir(&sky, 0);
+    let s = body_dir(&sky, Body::Sun);
     let t = s - m * s.dot(m);
     let toward = (t.dot(r), -t.dot(u));
     let angle = (cy.atan2(cx) - toward.1.atan2(toward.0)).rem_euclid(std::f64::consts::TAU);

@@ -172,7 +172,7 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
     let exposure_choice = exposure;
     let model = SkyModel::earth();
     let h = sky.observer.height_m.clamp(0.0, 10_000.0);
-    let (sun, moon, venus) = (&sky.bodies[0], &sky.bodies[1], &sky.bodies[3]);
+    let (sun, moon, venus) = (sky.body(Body::Sun), sky.body(Body::Moon), sky.body(Body::Venus));
     let lux = |b: &BodySky| illuminance_lux(b.illumination.magnitude);
     let (e_sun, e_moon) = (lux(sun), lux(moon));
 
@@ -309,7 +309,7 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
     let mut points: Vec<SkyPoint> = sky
         .bodies
         .iter()
-        .skip(2)
+        .filter(|b| !matches!(b.apparent.body, Body::Sun | Body::Moon))
         .filter_map(|b| point(b.direction_enu(), b.altitude, b.illumination.magnitude, planet_bv(b.apparent.body)))
         .collect();
     if stars {
