@@ -68,6 +68,7 @@ fn main() {
             parallax_scale: PARALLAX_SCALE,
             sky: false,
             tone_map: false,
+            night_vision: 0.0,
         };
         let _ = r.render_projected(&gpu, &gs, &sc, &s, p, None).unwrap_or_else(|e| panic!("{e}"));
         let mut t: Vec<f64> = (0..frames)

@@ -129,6 +129,7 @@ fn main() {
                 parallax_scale: render::offscreen::PARALLAX_SCALE,
                 sky: false,
                 tone_map: false,
+                night_vision: 0.0,
             };
             let _ = r.render(&gpu, &gs, sc, &settings).unwrap_or_else(|e| panic!("{e}"));
             let mut times: Vec<f64> = (0..frames)

@@ -69,7 +69,11 @@ fn main() {
         far: sc.info.cam_far_z,
     };
     println!("\n{w}×{h}, median of {frames} frames, built-in scene, start view 20° up, 90° FOV\n");
-    println!("{:<8} {:>16} {:>16} {:>8}", "sky", "background ms", "sky pass ms", "ratio");
+    println!(
+        "{:<8} {:>16} {:>16} {:>8} {:>22} {:>8}",
+        "sky", "background ms", "sky pass ms", "ratio", "+ ground layer ms", "ratio"
+    );
+    let ground = render::sky::landscape::LandscapeLayer::flat_ground(1.7, [0.17, 0.19, 0.12]);
     for (name, sky) in [("night", &night), ("day", &day)] {
         let c = compose(sky, &atm, true);
         r.set_sky(&gpu, Some(&c.sky));
@@ -94,6 +98,10 @@ fn main() {
         };
         let plain = time(&base, &mut r);
         let with = time(&FrameSettings { sky: true, ..base }, &mut r);
-        println!("{name:<8} {plain:>16.1} {with:>16.1} {:>8.2}", with / plain);
+        // The landscape layer of the sky pass: the scene's ground continued to the horizon.
+        r.set_landscape(&gpu, Some(&ground)).unwrap_or_else(|e| panic!("{e}"));
+        let layered = time(&FrameSettings { sky: true, ..base }, &mut r);
+        r.set_landscape(&gpu, None).unwrap_or_else(|e| panic!("{e}"));
+        println!("{name:<8} {plain:>16.1} {with:>16.1} {:>8.2} {layered:>22.1} {:>8.2}", with / plain, layered / plain);
     }
 }
