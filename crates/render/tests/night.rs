@@ -62,8 +62,8 @@ fn look(jd_ut: f64) -> (f64, f64, f32) {
     for y in 24..40 {
         for x in 24..40 {
             let i = ((y * 64 + x) * 4) as usize;
-            for k in 0..3 {
-                sum[k] += f.image.rgba[i + k] as f64;
+            for (k, v) in sum.iter_mut().enumerate() {
+                *v += f.image.rgba[i + k] as f64;
             }
         }
     }
