@@ -55,7 +55,11 @@ fn vs_main(v: VsIn) -> VsOut {
     o.normal = v.normal;
     o.uv = image_uv(v.uv);
     o.tangent = v.tangent;
-    o.color = vec4<f32>(srgb_to_linear(v.color.rgb), v.color.a);
+    // White (every vertex of a scene without colours) needs no decoding.
+    o.color = vec4<f32>(1.0);
+    if (any(v.color < vec4<f32>(1.0))) {
+        o.color = vec4<f32>(srgb_to_linear(v.color.rgb), v.color.a);
+    }
     return o;
 }
 

@@ -2,7 +2,7 @@
 // Scenery3d interprets an MTL material.
 
 struct Material {
-    ka: vec4<f32>,           // w: the diffuse map's tiling variation (0 = none)
+    ka: vec4<f32>,           // w: > 0: the diffuse map is sampled untiled
     kd: vec4<f32>,           // w: opacity d (× fade)
     ks: vec4<f32>,           // w: Blinn–Phong exponent Ns
     ke: vec4<f32>,
@@ -27,9 +27,10 @@ fn image_uv(uv: vec2<f32>) -> vec2<f32> {
 fn material_diffuse(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32> {
     var tex = vec4<f32>(1.0);
     if (mat.flags.x > 0.5) {
-        tex = textureSampleGrad(tex_kd, samp, uv, ddx, ddy);
         if (mat.ka.w > 0.0) {
-            tex = vec4<f32>(mix(tex.rgb, untiled(uv, ddx, ddy), mat.ka.w), tex.a);
+            tex = untiled(uv, ddx, ddy);
+        } else {
+            tex = textureSampleGrad(tex_kd, samp, uv, ddx, ddy);
         }
     }
     return vec4<f32>(tex.rgb, mat.kd.w * tex.a);
@@ -39,17 +40,23 @@ fn material_diffuse(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32> 
 // "texture repetition" (2017, technique 3): a smooth value noise of about a tile picks one
 // of eight offsets of the texture and blends to the next, so neighbouring regions show the tile
 // shifted by different amounts and the repeat no longer adds up to a checkerboard; every sample
-// is the texture itself, so its colours and mean stay as they were.
-fn untiled(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec3<f32> {
+// is the texture itself, so its colours and mean stay as they were. (Quilez blends by the
+// colours' difference too; a plain smoothstep over the middle of each step keeps it to one
+// texture sample over 60 % of the surface.)
+fn untiled(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32> {
     let l = value_noise(uv * 1.3) * 8.0;
     let ia = floor(l);
-    let f = l - ia;
-    let offa = sin(vec2<f32>(3.0, 7.0) * ia);
-    let offb = sin(vec2<f32>(3.0, 7.0) * (ia + 1.0));
-    let a = textureSampleGrad(tex_kd, samp, uv + offa, ddx, ddy).rgb;
-    let b = textureSampleGrad(tex_kd, samp, uv + offb, ddx, ddy).rgb;
-    let d = a - b;
-    return mix(a, b, smoothstep(0.2, 0.8, f - 0.1 * (d.r + d.g + d.b)));
+    let t = smoothstep(0.3, 0.7, l - ia);
+    // One sample where the noise sits on one offset, two only across the blend.
+    if (t <= 0.0) {
+        return textureSampleGrad(tex_kd, samp, uv + sin(vec2<f32>(3.0, 7.0) * ia), ddx, ddy);
+    }
+    let b = textureSampleGrad(tex_kd, samp, uv + sin(vec2<f32>(3.0, 7.0) * (ia + 1.0)), ddx, ddy);
+    if (t >= 1.0) {
+        return b;
+    }
+    let a = textureSampleGrad(tex_kd, samp, uv + sin(vec2<f32>(3.0, 7.0) * ia), ddx, ddy);
+    return mix(a, b, t);
 }
 
 // A hash of a lattice point in [0, 1) (the integer-lattice sine hash; inputs stay below 10⁴
