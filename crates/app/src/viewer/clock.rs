@@ -3,7 +3,7 @@
 //! solstice or equinox ([`astro::events`]). Pure logic: real seconds in, an instant out.
 
 use astro::ephem::Body;
-use astro::events::{rise_set_transit, seasons, EventKind, EventOptions};
+use astro::events::{rise_set_over, rise_set_transit, seasons, EventKind, EventOptions};
 use astro::time::check_range;
 use astro::topocentric::Observer;
 
@@ -144,8 +144,8 @@ impl Jump {
 
     fn matches(self, k: EventKind) -> bool {
         match self {
-            Jump::Sunrise => k == EventKind::Rise,
-            Jump::Sunset => k == EventKind::Set,
+            Jump::Sunrise => matches!(k, EventKind::Rise | EventKind::HorizonRise),
+            Jump::Sunset => matches!(k, EventKind::Set | EventKind::HorizonSet),
             Jump::Transit => k == EventKind::Transit,
             Jump::Solstice => matches!(k, EventKind::JuneSolstice | EventKind::DecemberSolstice),
             Jump::Equinox => matches!(k, EventKind::MarchEquinox | EventKind::SeptemberEquinox),
@@ -159,7 +159,16 @@ const SAME_EVENT_DAYS: f64 = 30.0 / DAY_S;
 /// The Julian date (UT) of the next (`forward`) or previous `jump` event seen by `obs` from
 /// `jd_ut`, searched up to 400 days away (the Sun may not rise for months near the poles);
 /// `None` when there is none in that time or inside the supported span.
-pub fn find_event(obs: &Observer, jd_ut: f64, jump: Jump, forward: bool, opts: &EventOptions) -> Option<f64> {
+/// `horizon`: the landscape's or terrain's horizon the Sun rises and sets over (`None`: the
+/// astronomical horizon).
+pub fn find_event(
+    obs: &Observer,
+    jd_ut: f64,
+    jump: Jump,
+    forward: bool,
+    opts: &EventOptions,
+    horizon: Option<&scene::horizon_line::HorizonLine>,
+) -> Option<f64> {
     let (window, reach) = match jump {
         Jump::Sunrise | Jump::Sunset | Jump::Transit => (2.0, 400.0),
         Jump::Solstice | Jump::Equinox => (200.0, 400.0),
@@ -176,7 +185,16 @@ pub fn find_event(obs: &Observer, jd_ut: f64, jump: Jump, forward: bool, opts: &
         }
         let events = match jump {
             Jump::Solstice | Jump::Equinox => seasons(obs, a, b, opts),
-            _ => rise_set_transit(Body::Sun, obs, a, b, opts),
+            _ => match horizon {
+                None => rise_set_transit(Body::Sun, obs, a, b, opts),
+                Some(line) => {
+                    let h = |az: f64| line.altitude_at(az.to_degrees()).to_radians();
+                    let lo = line.altitude_deg.iter().fold(f64::INFINITY, |m, &x| m.min(x)).to_radians();
+                    let mut ev = astro::events::transits(Body::Sun, obs, a, b, opts);
+                    ev.extend(rise_set_over(Body::Sun, obs, a, b, opts, &h, (lo, line.max_altitude().to_radians())));
+                    ev
+                }
+            },
         };
         let times = events.iter().filter(|e| jump.matches(e.kind)).map(|e| e.jd_ut);
         let best = if forward { times.reduce(f64::min) } else { times.reduce(f64::max) };
@@ -251,30 +269,30 @@ mod tests {
         let obs = Observer::from_degrees(51.198217, 11.864642, 160.0).unwrap_or_else(|e| panic!("{e}"));
         let opts = EventOptions::default();
         let t = jd("2026-06-21T12:00:00Z");
-        let rise = find_event(&obs, t, Jump::Sunrise, true, &opts).unwrap_or(0.0);
+        let rise = find_event(&obs, t, Jump::Sunrise, true, &opts, None).unwrap_or(0.0);
         let text = format_utc(rise, Calendar::Standard);
         assert!(text.starts_with("2026-06-22T02:5"), "next sunrise {text}");
-        let prev = find_event(&obs, t, Jump::Sunrise, false, &opts).unwrap_or(0.0);
+        let prev = find_event(&obs, t, Jump::Sunrise, false, &opts, None).unwrap_or(0.0);
         assert!((rise - prev - 1.0).abs() < 0.01, "the sunrise before is a day earlier");
         // Standing on an event, the next one is the day after, not the same.
-        let again = find_event(&obs, rise, Jump::Sunrise, true, &opts).unwrap_or(0.0);
+        let again = find_event(&obs, rise, Jump::Sunrise, true, &opts, None).unwrap_or(0.0);
         assert!((again - rise - 1.0).abs() < 0.01);
-        let set = find_event(&obs, t, Jump::Sunset, true, &opts).unwrap_or(0.0);
+        let set = find_event(&obs, t, Jump::Sunset, true, &opts, None).unwrap_or(0.0);
         assert!(
             format_utc(set, Calendar::Standard).starts_with("2026-06-21T19:"),
             "{}",
             format_utc(set, Calendar::Standard)
         );
-        let transit = find_event(&obs, t, Jump::Transit, false, &opts).unwrap_or(0.0);
+        let transit = find_event(&obs, t, Jump::Transit, false, &opts, None).unwrap_or(0.0);
         // Local noon: 12 h − 11.86°/15°·h + EoT (≈ +1.5 min) ≈ 11:14 UT.
         assert!(format_utc(transit, Calendar::Standard).starts_with("2026-06-21T11:1"));
-        let sol = find_event(&obs, t, Jump::Solstice, true, &opts).unwrap_or(0.0);
+        let sol = find_event(&obs, t, Jump::Solstice, true, &opts, None).unwrap_or(0.0);
         assert!(
             format_utc(sol, Calendar::Standard).starts_with("2026-12-21"),
             "{}",
             format_utc(sol, Calendar::Standard)
         );
-        let eq = find_event(&obs, t, Jump::Equinox, false, &opts).unwrap_or(0.0);
+        let eq = find_event(&obs, t, Jump::Equinox, false, &opts, None).unwrap_or(0.0);
         assert!(format_utc(eq, Calendar::Standard).starts_with("2026-03-20"), "{}", format_utc(eq, Calendar::Standard));
     }
 
@@ -282,10 +300,28 @@ mod tests {
     fn polar_night_reaches_the_next_sunrise_and_the_span_ends() {
         // Longyearbyen in December: the Sun next rises in February.
         let obs = Observer::from_degrees(78.22, 15.65, 0.0).unwrap_or_else(|e| panic!("{e}"));
-        let rise = find_event(&obs, jd("2025-12-01T00:00:00Z"), Jump::Sunrise, true, &EventOptions::default());
+        let rise = find_event(&obs, jd("2025-12-01T00:00:00Z"), Jump::Sunrise, true, &EventOptions::default(), None);
         let text = format_utc(rise.unwrap_or(0.0), Calendar::Standard);
         assert!(text.starts_with("2026-02"), "{text}");
         // Near the end of the supported span there is no next solstice.
-        assert_eq!(find_event(&obs, 3_547_600.0, Jump::Solstice, true, &EventOptions::default()), None);
+        assert_eq!(find_event(&obs, 3_547_600.0, Jump::Solstice, true, &EventOptions::default(), None), None);
+    }
+
+    /// With a landscape's horizon 3° high, the sunrise jump lands on the Sun's first gleam over
+    /// it: later than over the astronomical horizon (at 51° N in December the Sun climbs 3°
+    /// in about 30 minutes), and the sunset earlier.
+    #[test]
+    fn the_sunrise_jump_follows_the_real_horizon() {
+        let obs = Observer::from_degrees(51.2, 11.9, 0.0).unwrap_or_else(|e| panic!("{e}"));
+        let opts = EventOptions::default();
+        let t = jd("2026-12-20T12:00:00Z");
+        let ridge = scene::horizon_line::HorizonLine::flat(360, 3.0);
+        let flat = find_event(&obs, t, Jump::Sunrise, true, &opts, None).unwrap_or(0.0);
+        let over = find_event(&obs, t, Jump::Sunrise, true, &opts, Some(&ridge)).unwrap_or(0.0);
+        let late = (over - flat) * 1440.0;
+        assert!((20.0..45.0).contains(&late), "{late:.1} min later");
+        let set_flat = find_event(&obs, t, Jump::Sunset, true, &opts, None).unwrap_or(0.0);
+        let set_over = find_event(&obs, t, Jump::Sunset, true, &opts, Some(&ridge)).unwrap_or(0.0);
+        assert!(set_over < set_flat - 15.0 / 1440.0, "{set_over} {set_flat}");
     }
 }

@@ -476,7 +476,9 @@ impl Viewer {
             Action::Jump(j, forward) => {
                 self.last_jump = j;
                 let opts = EventOptions { atmosphere: self.model.atmosphere(), delta_t: self.model.delta_t() };
-                match find_event(&self.obs, self.clock.jd_ut, j, forward, &opts) {
+                // Over the landscape's and terrain's horizon when they are shown.
+                let horizon = self.settings.landscape.then(|| self.site.light_horizon()).flatten();
+                match find_event(&self.obs, self.clock.jd_ut, j, forward, &opts, horizon.as_ref()) {
                     Some(t) => {
                         self.clock.set(t);
                         self.clock.stop();
