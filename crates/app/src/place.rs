@@ -31,8 +31,8 @@ pub struct PlaceArgs {
 pub struct ModelArgs {
     /// Calendar of dates: `standard` (Julian before 1582-10-15, Gregorian after), `gregorian`
     /// (proleptic) or `julian`.
-    #[arg(long, default_value = "standard", value_parser = ["standard", "gregorian", "julian"])]
-    pub calendar: String,
+    #[arg(long, value_enum, default_value_t = CalendarArg::Standard)]
+    pub calendar: CalendarArg,
     /// Use this ΔT (TT − UT1) in seconds instead of the model (−10⁶ … 10⁶ s; the model
     /// gives about 150 000 s at 5000 BCE).
     #[arg(long, allow_negative_numbers = true, value_parser = delta_t)]
@@ -48,12 +48,26 @@ pub struct ModelArgs {
     pub no_refraction: bool,
 }
 
+/// `--calendar`: the calendar of civil dates, [`astro::calendar::Calendar`] by its
+/// command-line name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum CalendarArg {
+    /// Julian before 1582-10-15, Gregorian from then on.
+    #[default]
+    Standard,
+    /// The Gregorian calendar for all dates (proleptic before 1582).
+    Gregorian,
+    /// The Julian calendar for all dates.
+    Julian,
+}
+
 impl ModelArgs {
+    /// The calendar of dates.
     pub fn calendar(&self) -> Calendar {
-        match self.calendar.as_str() {
-            "gregorian" => Calendar::Gregorian,
-            "julian" => Calendar::Julian,
-            _ => Calendar::Standard,
+        match self.calendar {
+            CalendarArg::Standard => Calendar::Standard,
+            CalendarArg::Gregorian => Calendar::Gregorian,
+            CalendarArg::Julian => Calendar::Julian,
         }
     }
 
@@ -243,5 +257,28 @@ pub fn parse_triple(s: &str, flag: &str, what: &str) -> Result<[f64; 3]> {
     match v.as_slice() {
         [a, b, c] if v.iter().all(|x| x.is_finite()) => Ok([*a, *b, *c]),
         _ => anyhow::bail!("{flag} `{s}`: expected three numbers {what}"),
+    }
+}
+
+#[cfg(test)]
+mod calendar_tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Debug, Parser)]
+    struct Cli {
+        #[command(flatten)]
+        model: ModelArgs,
+    }
+
+    #[test]
+    fn calendar_names_parse_to_the_calendars() {
+        let cal = |args: &[&str]| Cli::try_parse_from([&["x"], args].concat()).map(|c| c.model.calendar());
+        assert_eq!(cal(&[]).ok(), Some(Calendar::Standard), "the default");
+        assert_eq!(cal(&["--calendar", "standard"]).ok(), Some(Calendar::Standard));
+        assert_eq!(cal(&["--calendar", "gregorian"]).ok(), Some(Calendar::Gregorian));
+        assert_eq!(cal(&["--calendar", "julian"]).ok(), Some(Calendar::Julian));
+        let e = cal(&["--calendar", "hebrew"]).map(|_| ()).expect_err("an unknown calendar is refused");
+        assert!(e.to_string().contains("hebrew") && e.to_string().contains("julian"), "{e}");
     }
 }

@@ -34,8 +34,8 @@ pub struct IlluminateArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub to: String,
     /// The light: sun, moon or venus.
-    #[arg(long, default_value = "sun", value_parser = ["sun", "moon", "venus"])]
-    pub body: String,
+    #[arg(long, value_enum, default_value_t = LightBody::Sun)]
+    pub body: LightBody,
     /// Light counts only with the body's upper limb at least this high (degrees, refracted).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub min_altitude: f64,
@@ -59,6 +59,28 @@ pub struct IlluminateArgs {
     pub load: crate::load_args::LoadArgs,
     #[command(flatten)]
     pub site: crate::site::SiteArgs,
+}
+
+/// `--body`: the bodies whose light `illuminate` follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LightBody {
+    /// The Sun.
+    Sun,
+    /// The Moon.
+    Moon,
+    /// Venus.
+    Venus,
+}
+
+impl LightBody {
+    /// The body of the ephemeris.
+    pub fn body(self) -> Body {
+        match self {
+            LightBody::Sun => Body::Sun,
+            LightBody::Moon => Body::Moon,
+            LightBody::Venus => Body::Venus,
+        }
+    }
 }
 
 /// Longest span analysed at once, days (100 years).
@@ -101,7 +123,7 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
     if !(a.step.is_finite() && a.step > 0.0 && a.step <= 3600.0) {
         bail!("--step {}: expected 0 < step ≤ 3600 seconds", a.step);
     }
-    let body = Body::parse(&a.body)?;
+    let body = a.body.body();
     let opts = analysis::IlluminateOptions {
         body,
         min_altitude_deg: a.min_altitude,
@@ -291,4 +313,20 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
         println!("times ± {:.0} s (1σ of ΔT {:.0} s ± {:.0} s)", r.time_uncertainty_s, r.delta_t_s, r.delta_t_sigma_s);
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod body_tests {
+    use super::*;
+    use clap::ValueEnum;
+
+    #[test]
+    fn light_bodies_keep_their_names_and_map_to_the_ephemeris() {
+        for v in LightBody::value_variants() {
+            let name = v.to_possible_value().map(|p| p.get_name().to_string()).unwrap_or_default();
+            assert_eq!(v.body().name(), name, "--body {name}");
+        }
+        assert_eq!(LightBody::value_variants().len(), 3, "sun, moon, venus");
+        assert!(LightBody::from_str("mars", false).is_err(), "mars gives no light of its own here");
+    }
 }

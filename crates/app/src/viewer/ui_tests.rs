@@ -234,7 +234,7 @@ fn time_malformed_entry_shows_an_error_naming_the_value() {
     // What the event loop does with it (state.rs, Action::SetTime).
     let obs = astro::topocentric::Observer { lat: 0.9, lon: 0.2, height_m: 100.0 };
     let model = crate::place::ModelArgs {
-        calendar: "standard".into(),
+        calendar: crate::place::CalendarArg::Standard,
         delta_t: None,
         pressure: 1010.0,
         temperature: 10.0,
