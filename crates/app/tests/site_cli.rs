@@ -78,7 +78,7 @@ fn the_terrain_horizon_from_the_command_line() {
     assert_eq!(code, 0, "{err}");
     let v = json(&out);
     let rows = v["profile"].as_array().unwrap_or_else(|| panic!("{v}"));
-    assert_eq!(rows.len(), 3600, "0.1° rows by default");
+    assert_eq!(rows.len(), 7200, "0.05° rows by default");
     let row = |az: f64| {
         rows.iter()
             .find(|r| (r["azimuth_deg"].as_f64().unwrap_or(-1.0) - az).abs() < 1e-6)

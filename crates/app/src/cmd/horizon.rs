@@ -41,8 +41,8 @@ pub struct HorizonArgs {
     /// Without a scene: the eye's elevation above sea level, metres (instead of --height).
     #[arg(long, allow_negative_numbers = true)]
     pub elevation: Option<f64>,
-    /// Azimuth step, degrees.
-    #[arg(long, default_value_t = 0.1)]
+    /// Azimuth step, degrees (0.05: the terrain's rays are 131 m apart at 150 km).
+    #[arg(long, default_value_t = 0.05)]
     pub step: f64,
     /// The year (astronomical numbering: −4899 = 4900 BCE) of the solstices, equinoxes and
     /// lunar standstills.
@@ -149,7 +149,7 @@ fn from_place(a: &HorizonArgs) -> Result<Seen> {
             lat,
             lon,
             elev,
-            &analysis::terrain::TerrainOptions { step_deg: a.step.min(0.05), ..site.terrain },
+            &analysis::terrain::TerrainOptions { step_deg: a.step, ..site.terrain },
         )?),
         None => None,
     };
