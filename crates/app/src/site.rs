@@ -256,6 +256,20 @@ pub fn geographic(scene: &Scene, world: DVec3) -> Result<(f64, f64, f64)> {
     Ok((lat, lon, grid.z))
 }
 
+/// Rises and sets of `body` over `horizon` between `from` and `to` (UT Julian dates):
+/// [`astro::events::rise_set_over`] with the line's altitudes and its range.
+pub fn rise_set_over_line(
+    body: astro::ephem::Body,
+    obs: &astro::topocentric::Observer,
+    (from, to): (f64, f64),
+    opts: &astro::events::EventOptions,
+    horizon: &HorizonLine,
+) -> Vec<astro::events::Event> {
+    let h = |az: f64| horizon.altitude_at(az.to_degrees()).to_radians();
+    let range = (horizon.min_altitude().to_radians(), horizon.max_altitude().to_radians());
+    astro::events::rise_set_over(body, obs, from, to, opts, &h, range)
+}
+
 /// The part of a disc of angular radius `radius` whose centre is `above` the horizon (both
 /// radians) that shows over it: the area above a chord, 1 − (acos x − x√(1 − x²))/π with
 /// x = above / radius; 0 or 1 for a point.

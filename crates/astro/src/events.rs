@@ -194,18 +194,21 @@ pub fn rise_set_transit(body: Body, obs: &Observer, from: f64, to: f64, opts: &E
     out
 }
 
+/// The apparent altitude (radians) of the upper limb of `body` at the topocentric place `p`
+/// (the centre for planets): the airless altitude plus the semidiameter asin(R/Δ), refracted at
+/// the limb's own altitude.
+fn upper_limb_altitude(body: Body, p: TrackPoint, atmosphere: &Atmosphere) -> f64 {
+    let s = if matches!(body, Body::Sun | Body::Moon) { (body.radius_km() / p.distance_km).asin() } else { 0.0 };
+    let limb_alt = p.altitude() + s;
+    limb_alt + atmosphere.refraction_from_true(limb_alt)
+}
+
 /// Rise and set of `body` between `from` and `to` (UT Julian dates).
 pub fn rise_set(body: Body, obs: &Observer, from: f64, to: f64, opts: &EventOptions) -> Vec<Event> {
     let track = track_for(body, from, to, opts);
     let c = Ctx { obs, opts };
     let site = Site::new(obs);
-    let limb = matches!(body, Body::Sun | Body::Moon);
-    // The upper limb's apparent altitude: refraction is that of the limb's own altitude.
-    let limb_alt = |p: TrackPoint| {
-        let s = if limb { (body.radius_km() / p.distance_km).asin() } else { 0.0 };
-        let limb_alt = p.altitude() + s;
-        limb_alt + opts.atmosphere.refraction_from_true(limb_alt)
-    };
+    let limb_alt = |p: TrackPoint| upper_limb_altitude(body, p, &opts.atmosphere);
     let samples: Vec<f64> = track.scan(&site, from, to, STEP).iter().map(|&p| limb_alt(p)).collect();
     crossings_sampled(&samples, |t| limb_alt(track.topocentric_at(&site, t)), from, to, STEP, TOL)
         .into_iter()
@@ -237,12 +240,7 @@ pub fn rise_set_over(
     let track = track_for(body, from, to, opts);
     let c = Ctx { obs, opts };
     let site = Site::new(obs);
-    let limb = matches!(body, Body::Sun | Body::Moon);
-    let limb_alt = |p: TrackPoint| {
-        let s = if limb { (body.radius_km() / p.distance_km).asin() } else { 0.0 };
-        let limb_alt = p.altitude() + s;
-        limb_alt + opts.atmosphere.refraction_from_true(limb_alt)
-    };
+    let limb_alt = |p: TrackPoint| upper_limb_altitude(body, p, &opts.atmosphere);
     let over = |p: TrackPoint| limb_alt(p) - horizon(p.azimuth());
     let g = |t: f64| over(track.topocentric_at(&site, t));
     let (lo, hi) = (range.0 - 0.02, range.1 + 0.02);

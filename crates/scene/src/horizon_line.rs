@@ -96,6 +96,11 @@ impl HorizonLine {
     pub fn max_altitude(&self) -> f64 {
         self.altitude_deg.iter().fold(-90.0, |m, &a| m.max(a))
     }
+
+    /// The lowest altitude of the line, degrees (90 when empty).
+    pub fn min_altitude(&self) -> f64 {
+        self.altitude_deg.iter().fold(90.0, |m, &a| m.min(a))
+    }
 }
 
 /// Several horizons combined: the highest at each azimuth, with where it comes from.

@@ -5,7 +5,7 @@ use crate::place::{instant_at, observer, ModelArgs, PlaceArgs};
 use anyhow::{bail, Result};
 use astro::ephem::Body;
 use astro::events::{
-    lunar_standstills, rise_set, rise_set_over, rise_set_transit, seasons, transits, twilights, EventKind, EventOptions,
+    lunar_standstills, rise_set, rise_set_transit, seasons, transits, twilights, EventKind, EventOptions,
 };
 use astro::time::format_utc;
 use serde_json::json;
@@ -98,10 +98,8 @@ pub fn run(a: EventsArgs) -> Result<()> {
             _ => true,
         }));
         if let (Some(line), true) = (&real, horizon) {
-            let h = |az: f64| line.altitude_at(az.to_degrees()).to_radians();
-            let lo = line.altitude_deg.iter().fold(f64::INFINITY, |m, &x| m.min(x)).to_radians();
-            let range = (lo, line.max_altitude().to_radians());
-            ev.extend(rise_set_over(b, &obs, from, to, &opts, &h, range).into_iter().filter(|e| match e.kind {
+            let over = crate::site::rise_set_over_line(b, &obs, (from, to), &opts, line);
+            ev.extend(over.into_iter().filter(|e| match e.kind {
                 EventKind::HorizonRise => wants(Kind::Rise),
                 _ => wants(Kind::Set),
             }));

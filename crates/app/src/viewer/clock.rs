@@ -3,7 +3,7 @@
 //! solstice or equinox ([`astro::events`]). Pure logic: real seconds in, an instant out.
 
 use astro::ephem::Body;
-use astro::events::{rise_set_over, rise_set_transit, seasons, EventKind, EventOptions};
+use astro::events::{rise_set_transit, seasons, EventKind, EventOptions};
 use astro::time::check_range;
 use astro::topocentric::Observer;
 
@@ -188,10 +188,8 @@ pub fn find_event(
             _ => match horizon {
                 None => rise_set_transit(Body::Sun, obs, a, b, opts),
                 Some(line) => {
-                    let h = |az: f64| line.altitude_at(az.to_degrees()).to_radians();
-                    let lo = line.altitude_deg.iter().fold(f64::INFINITY, |m, &x| m.min(x)).to_radians();
                     let mut ev = astro::events::transits(Body::Sun, obs, a, b, opts);
-                    ev.extend(rise_set_over(Body::Sun, obs, a, b, opts, &h, (lo, line.max_altitude().to_radians())));
+                    ev.extend(crate::site::rise_set_over_line(Body::Sun, obs, (a, b), opts, line));
                     ev
                 }
             },
