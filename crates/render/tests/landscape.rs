@@ -26,18 +26,8 @@ fn morning() -> Sky {
     sky_at(&obs, 2460482.875, &SkyOptions::default()).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// A 200 m grey (albedo 0.3) ground square at z = 0 around the origin.
 fn ground() -> (tempfile::TempDir, scene::Scene) {
-    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("g.mtl"), "newmtl grey\nKa 0.3 0.3 0.3\nKd 0.3 0.3 0.3\n")
-        .unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(
-        d.path().join("g.obj"),
-        "mtllib g.mtl\nv -100 -100 0\nv 100 -100 0\nv 100 100 0\nv -100 100 0\nvn 0 0 1\nusemtl grey\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n",
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
-    let s = load_model(d.path(), "g.obj");
-    (d, s)
+    common::grey_ground(100.0)
 }
 
 fn render(layer: Option<&LandscapeLayer>, cam: Camera) -> Image {

@@ -27,18 +27,8 @@ fn goseck_sky(jd_ut: f64) -> Sky {
     sky_at(&obs, jd_ut, &SkyOptions::default()).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// A 400 m grey ground square at z = 0.
 fn ground() -> (tempfile::TempDir, scene::Scene) {
-    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("g.mtl"), "newmtl grey\nKa 0.3 0.3 0.3\nKd 0.3 0.3 0.3\n")
-        .unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(
-        d.path().join("g.obj"),
-        "mtllib g.mtl\nv -200 -200 0\nv 200 -200 0\nv 200 200 0\nv -200 200 0\nvn 0 0 1\nusemtl grey\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n",
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
-    let s = load_model(d.path(), "g.obj");
-    (d, s)
+    common::grey_ground(200.0)
 }
 
 fn camera(az: f64, alt: f64, fov: f64) -> Camera {

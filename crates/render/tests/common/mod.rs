@@ -107,3 +107,22 @@ pub fn check(name: &str, img: &Image) {
         panic!("{name}: {bad} of {pixels} pixels differ by more than 24 levels, mean difference {mean:.2}; see target/golden-diff/");
     }
 }
+
+/// A grey (albedo 0.3) ground square of `half` metres either side of the origin at z = 0, in a
+/// temporary folder that lives as long as the returned guard.
+#[allow(dead_code)]
+pub fn grey_ground(half: f64) -> (tempfile::TempDir, Scene) {
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("g.mtl"), "newmtl grey\nKa 0.3 0.3 0.3\nKd 0.3 0.3 0.3\n")
+        .unwrap_or_else(|e| panic!("{e}"));
+    let h = half;
+    std::fs::write(
+        d.path().join("g.obj"),
+        format!(
+            "mtllib g.mtl\nv -{h} -{h} 0\nv {h} -{h} 0\nv {h} {h} 0\nv -{h} {h} 0\nvn 0 0 1\nusemtl grey\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n"
+        ),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let s = load_model(d.path(), "g.obj");
+    (d, s)
+}
