@@ -86,7 +86,7 @@ pub fn frame_settings(
 /// [`SkyMode::ALL`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum SkyMode {
-    /// The physically based sky of [`render::sky`]: the atmosphere, Sun, Moon, planets and
+    /// The physically based sky of `render::sky`: the atmosphere, Sun, Moon, planets and
     /// stars, with the scene lit in the same physical units, exposed and tone-mapped.
     #[default]
     Atmosphere,

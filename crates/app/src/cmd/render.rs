@@ -442,5 +442,6 @@ mod tests {
         for n in ["domemaster", "stereographic", "poisson64", "pcss", "stellarium", "maps"] {
             assert!(help.contains(n), "--help names `{n}`");
         }
+        assert!(!help.contains("[`"), "no rustdoc links leak into --help from the variants' docs");
     }
 }
