@@ -16,7 +16,7 @@ use render::sky::compose::compose;
 use render::sky::landscape::{LandscapeLayer, Panorama};
 
 mod common;
-use common::{base_settings, gpu, load_model};
+use common::{base_settings, gpu};
 
 const SIZE: u32 = 200;
 

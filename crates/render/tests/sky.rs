@@ -18,7 +18,7 @@ use render::shadow::ShadowSettings;
 use render::sky::compose::{compose, Composed};
 
 mod common;
-use common::{base_settings, check, gpu, load_model};
+use common::{base_settings, check, gpu};
 
 const SIZE: u32 = 256;
 
