@@ -460,20 +460,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
                 }
                 let out = &mut indices[cursor[g]..cursor[g] + (n - 2) * 3];
                 cursor[g] += (n - 2) * 3;
-                match sh.code[f] {
-                    TRI_FAN => {
-                        for (j, slot) in out.chunks_exact_mut(3).enumerate() {
-                            slot.copy_from_slice(&[ids[0], ids[j + 1], ids[j + 2]]);
-                        }
-                    }
-                    TRI_QUAD_ALT => out.copy_from_slice(&[ids[1], ids[2], ids[3], ids[1], ids[3], ids[0]]),
-                    _ => {
-                        for slot in out.chunks_exact_mut(3) {
-                            let t = big.next().copied().unwrap_or([0, 1, 2]);
-                            slot.copy_from_slice(&[ids[t[0] as usize], ids[t[1] as usize], ids[t[2] as usize]]);
-                        }
-                    }
-                }
+                super::dedup::write_face(out, ids, sh.code[f], &mut big);
             }
             // This chunk's corners are done: give their memory back before the next chunk.
             c.corners = Vec::new();
