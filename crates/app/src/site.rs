@@ -139,13 +139,13 @@ impl Site {
     }
 
     /// The horizons of the landscape and the terrain, with where each comes from.
-    pub fn horizons(&self, terrain: Option<&HorizonLine>) -> Vec<(HorizonSource, HorizonLine)> {
+    pub fn horizons<'a>(&'a self, terrain: Option<&'a HorizonLine>) -> Vec<(HorizonSource, &'a HorizonLine)> {
         let mut v = Vec::new();
         if let Some(l) = &self.landscape {
-            v.push((HorizonSource::Landscape, l.horizon.clone()));
+            v.push((HorizonSource::Landscape, &l.horizon));
         }
         if let Some(t) = terrain {
-            v.push((HorizonSource::Terrain, t.clone()));
+            v.push((HorizonSource::Terrain, t));
         }
         v
     }
@@ -157,15 +157,11 @@ impl Site {
             return None;
         }
         let mut layer = ground_layer(scene, eye);
-        let parts = self.horizons(terrain);
-        if !parts.is_empty() {
-            let refs: Vec<(HorizonSource, &HorizonLine)> = parts.iter().map(|(s, l)| (*s, l)).collect();
-            let n = parts.iter().map(|(_, l)| l.len()).max().unwrap_or(3600).clamp(360, 7200);
-            let c = CombinedHorizon::of(&refs, n);
+        if let Some(line) = self.combined(terrain) {
             // The flat ground's dip stays the floor: a landscape below it shows the ground.
             let floor = layer.horizon_alt_rad[0] as f64;
-            layer.horizon_alt_rad = c.line.altitude_deg.iter().map(|a| a.to_radians().max(floor) as f32).collect();
-            layer.horizon_dist_m = c.line.distance_m.iter().map(|d| d.unwrap_or(0.0) as f32).collect();
+            layer.horizon_alt_rad = line.altitude_deg.iter().map(|a| a.to_radians().max(floor) as f32).collect();
+            layer.horizon_dist_m = line.distance_m.iter().map(|d| d.unwrap_or(0.0) as f32).collect();
         }
         if let Some(l) = &self.landscape {
             if l.kind == LandscapeKind::Polygonal || l.panorama.is_none() {
@@ -183,22 +179,16 @@ impl Site {
         Some(layer)
     }
 
-    /// The horizon that hides the light (the landscape's and the terrain's; the model hides it
-    /// by its own shadows), or `None` where there is none beyond the flat ground.
-    pub fn light_horizon(&self, terrain: Option<&HorizonLine>) -> Option<HorizonLine> {
-        self.combined(terrain)
-    }
-
     /// The landscape's and the terrain's horizons combined (the highest at each azimuth), or
-    /// `None` without either.
+    /// `None` without either: what the layer draws, and what hides the light (the model hides
+    /// it by its own shadows).
     pub fn combined(&self, terrain: Option<&HorizonLine>) -> Option<HorizonLine> {
         let parts = self.horizons(terrain);
         if parts.is_empty() {
             return None;
         }
-        let refs: Vec<(HorizonSource, &HorizonLine)> = parts.iter().map(|(s, l)| (*s, l)).collect();
         let n = parts.iter().map(|(_, l)| l.len()).max().unwrap_or(3600).clamp(360, 7200);
-        Some(CombinedHorizon::of(&refs, n).line)
+        Some(CombinedHorizon::of(&parts, n).line)
     }
 }
 

@@ -114,7 +114,7 @@ fn from_scene(a: &HorizonArgs, scene_arg: &str) -> Result<Seen> {
         (Some(_), None) => bail!("{}: a terrain needs the scene's [location]", sc.info.ini_file),
         _ => None,
     };
-    parts.extend(site.horizons(terrain.as_ref()));
+    parts.extend(site.horizons(terrain.as_ref()).into_iter().map(|(s, l)| (s, l.clone())));
     Ok(Seen { name: sc.info.name.clone(), place, eye_world: eye.to_array(), observer: obs, geo, parts })
 }
 
@@ -153,7 +153,7 @@ fn from_place(a: &HorizonArgs) -> Result<Seen> {
         )?),
         None => None,
     };
-    let parts = site.horizons(terrain.as_ref());
+    let parts = site.horizons(terrain.as_ref()).into_iter().map(|(s, l)| (s, l.clone())).collect();
     let name = site.landscape.as_ref().map_or_else(|| "Terrain horizon".to_string(), |l| l.name.clone());
     Ok(Seen {
         name,

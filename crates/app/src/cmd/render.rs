@@ -245,7 +245,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
         None => None,
     };
     renderer.set_landscape(&gpu, site.layer(&sc, cam.eye, terrain.as_ref()).as_ref())?;
-    let light_horizon = site.light_horizon(terrain.as_ref());
+    let light_horizon = site.combined(terrain.as_ref());
     let series = times.len() > 1;
     let bar = series.then(|| crate::progress::Progress::new("render", times.len() as u64));
     if !series {

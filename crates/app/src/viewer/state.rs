@@ -477,8 +477,8 @@ impl Viewer {
                 self.last_jump = j;
                 let opts = EventOptions { atmosphere: self.model.atmosphere(), delta_t: self.model.delta_t() };
                 // Over the landscape's and terrain's horizon when they are shown.
-                let horizon = self.settings.landscape.then(|| self.site.light_horizon()).flatten();
-                match find_event(&self.obs, self.clock.jd_ut, j, forward, &opts, horizon.as_ref()) {
+                let horizon = self.site.light_horizon().filter(|_| self.settings.landscape);
+                match find_event(&self.obs, self.clock.jd_ut, j, forward, &opts, horizon) {
                     Some(t) => {
                         self.clock.set(t);
                         self.clock.stop();

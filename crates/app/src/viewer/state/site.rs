@@ -29,12 +29,22 @@ pub struct SiteView {
     job: Option<Background<Result<Option<HorizonLine>, String>>>,
     /// The eye of the landscape layer the renderer holds (`None`: not uploaded).
     uploaded_eye: Option<DVec3>,
+    /// The landscape's and terrain's horizon combined, kept with `terrain` (every frame's light
+    /// and the event jumps read it).
+    combined: Option<HorizonLine>,
 }
 
 impl SiteView {
     /// The site's view before any horizon is computed.
     pub fn new(site: Site) -> SiteView {
-        SiteView { site: Arc::new(site), terrain: None, terrain_eye: None, job: None, uploaded_eye: None }
+        let combined = site.combined(None);
+        SiteView { site: Arc::new(site), terrain: None, terrain_eye: None, job: None, uploaded_eye: None, combined }
+    }
+
+    /// Takes in a new terrain horizon.
+    fn set_terrain(&mut self, terrain: Option<HorizonLine>) {
+        self.combined = self.site.combined(terrain.as_ref());
+        self.terrain = terrain;
     }
 
     /// The renderer lost the layer (a new renderer): upload it again.
@@ -48,8 +58,8 @@ impl SiteView {
     }
 
     /// The horizon that hides the light now, if any.
-    pub fn light_horizon(&self) -> Option<HorizonLine> {
-        self.site.light_horizon(self.terrain.as_ref())
+    pub fn light_horizon(&self) -> Option<&HorizonLine> {
+        self.combined.as_ref()
     }
 }
 
@@ -64,7 +74,7 @@ impl Viewer {
             match j.poll() {
                 Poll::Pending => {}
                 Poll::Ready(Ok(line)) => {
-                    self.site.terrain = line;
+                    self.site.set_terrain(line);
                     self.site.job = None;
                     changed = true;
                 }
@@ -111,7 +121,7 @@ impl Viewer {
     /// `light` hidden behind the landscape's and terrain's horizon, when they are drawn.
     pub(super) fn light_over_site(&self, light: FrameLight) -> FrameLight {
         match (self.settings.landscape, self.site.light_horizon()) {
-            (true, Some(h)) => crate::site::light_over(light, &h),
+            (true, Some(h)) => crate::site::light_over(light, h),
             _ => light,
         }
     }
