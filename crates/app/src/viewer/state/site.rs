@@ -103,9 +103,11 @@ impl Viewer {
                 Err(e) => self.ui.say(format!("the terrain's horizon: {e:#}")),
             }
         }
+        // Heights from the walking index (the walker reads it every frame anyway), not the
+        // full scan of the one-off commands, and only once the eye has moved.
         let height_changed = self.site.uploaded_eye.is_none_or(|p| {
-            let h = |q: DVec3| crate::site::eye_height_over_ground(&self.sc, q) as f64;
-            (h(eye) / h(p) - 1.0).abs() > GROUND_HEIGHT_CHANGE
+            let h = |q: DVec3| (q.z - self.sc.heightmap.height(q.x as f32, q.y as f32) as f64).max(0.1);
+            p != eye && (h(eye) / h(p) - 1.0).abs() > GROUND_HEIGHT_CHANGE
         });
         if changed || height_changed {
             let layer = self.site.site.layer(&self.sc, eye, self.site.terrain.as_ref());
