@@ -52,12 +52,15 @@ pub struct Site {
     pub terrain: analysis::terrain::TerrainOptions,
     /// Nothing at all beyond the model (`--no-landscape`).
     pub bare: bool,
+    /// The scene's ground albedo ([`scene::albedo::ground_albedo`], a pass over every triangle),
+    /// worked out on the first [`Site::layer`] and kept: a site belongs to one scene.
+    albedo: std::sync::OnceLock<[f32; 3]>,
 }
 
 impl Site {
     /// No landscape and no terrain: the flat ground beyond the model only.
     pub fn none() -> Site {
-        Site { landscape: None, dem: None, terrain: Default::default(), bare: false }
+        Site { landscape: None, dem: None, terrain: Default::default(), bare: false, albedo: Default::default() }
     }
 
     /// Loads what the arguments and the scene name. A landscape that is not found is a
@@ -85,7 +88,7 @@ impl Site {
         }
         let terrain = analysis::terrain::TerrainOptions { radius_m: r * 1000.0, refraction_k: k, ..Default::default() };
         if a.no_landscape {
-            return Ok(Site { landscape: None, dem: None, terrain, bare: true });
+            return Ok(Site { landscape: None, dem: None, terrain, bare: true, albedo: Default::default() });
         }
         let wanted =
             a.landscape.clone().or_else(|| info.map(|i| i.landscape.trim().to_string()).filter(|l| !l.is_empty()));
@@ -118,7 +121,7 @@ impl Site {
         };
         let dem =
             if dem_files.is_empty() { None } else { Some(Dem::open(&dem_files).context("terrain elevation model")?) };
-        Ok(Site { landscape, dem, terrain, bare: false })
+        Ok(Site { landscape, dem, terrain, bare: false, albedo: Default::default() })
     }
 
     /// The terrain's horizon from geodetic `lat`, `lon` (degrees) with the eye at
@@ -156,7 +159,8 @@ impl Site {
         if self.bare {
             return None;
         }
-        let mut layer = ground_layer(scene, eye);
+        let albedo = *self.albedo.get_or_init(|| scene::albedo::ground_albedo(scene));
+        let mut layer = ground_layer(scene, eye, albedo);
         if let Some(line) = self.combined(terrain) {
             // The flat ground's dip stays the floor: a landscape below it shows the ground.
             let floor = layer.horizon_alt_rad[0] as f64;
@@ -290,10 +294,10 @@ pub fn eye_height_over_ground(scene: &Scene, eye: DVec3) -> f32 {
 }
 
 /// The landscape layer of a scene without a landscape or terrain: its ground continued as a
-/// plane to the horizon, in the mean colour of the model's upward-facing surfaces, so the world
-/// does not end at the model's edge.
-pub fn ground_layer(scene: &Scene, eye: DVec3) -> LandscapeLayer {
-    let mut l = LandscapeLayer::flat_ground(eye_height_over_ground(scene, eye), scene::albedo::ground_albedo(scene));
+/// plane to the horizon, in `albedo` (the mean colour of the model's upward-facing surfaces), so
+/// the world does not end at the model's edge.
+fn ground_layer(scene: &Scene, eye: DVec3, albedo: [f32; 3]) -> LandscapeLayer {
+    let mut l = LandscapeLayer::flat_ground(eye_height_over_ground(scene, eye), albedo);
     l.haze_distance_m = haze_distance_m(scene.info.coord.origin[2] + eye.z);
     l
 }
