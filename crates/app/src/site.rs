@@ -141,6 +141,16 @@ impl Site {
         Ok(Some(analysis::terrain::terrain_horizon(dem, lat, lon, eye, &self.terrain)?))
     }
 
+    /// [`Site::terrain_horizon`] seen from the world point `world` of `scene` (its place from
+    /// [`geographic`]), at least `above_ground_m` over the DEM's ground; `None` without a DEM.
+    pub fn terrain_at(&self, scene: &Scene, world: DVec3, above_ground_m: f64) -> Result<Option<HorizonLine>> {
+        if self.dem.is_none() {
+            return Ok(None);
+        }
+        let (lat, lon, elev) = geographic(scene, world)?;
+        self.terrain_horizon(lat, lon, elev, above_ground_m)
+    }
+
     /// The horizons of the landscape and the terrain, with where each comes from.
     pub fn horizons<'a>(&'a self, terrain: Option<&'a HorizonLine>) -> Vec<(HorizonSource, &'a HorizonLine)> {
         let mut v = Vec::new();

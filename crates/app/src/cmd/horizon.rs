@@ -106,14 +106,7 @@ fn from_scene(a: &HorizonArgs, scene_arg: &str) -> Result<Seen> {
     if site.dem.is_some() || site.landscape.is_some() {
         geo = geographic(&sc, eye).ok();
     }
-    let terrain = match (&site.dem, geo) {
-        (Some(_), Some((lat, lon, elev))) => {
-            let above = crate::site::eye_height_over_ground(&sc, eye) as f64;
-            site.terrain_horizon(lat, lon, elev, above)?
-        }
-        (Some(_), None) => bail!("{}: a terrain needs the scene's [location]", sc.info.ini_file),
-        _ => None,
-    };
+    let terrain = site.terrain_at(&sc, eye, crate::site::eye_height_over_ground(&sc, eye) as f64)?;
     parts.extend(site.horizons(terrain.as_ref()).into_iter().map(|(s, l)| (s, l.clone())));
     Ok(Seen { name: sc.info.name.clone(), place, eye_world: eye.to_array(), observer: obs, geo, parts })
 }

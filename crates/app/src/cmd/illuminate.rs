@@ -136,13 +136,7 @@ pub fn run(a: IlluminateArgs) -> Result<()> {
     // The landscape's and the terrain's horizon, seen from the target, hide the light too.
     let site = crate::site::Site::load(&a.site, Some(&sc))?;
     if site.dem.is_some() || site.landscape.is_some() {
-        let terrain = match &site.dem {
-            Some(_) => {
-                let (lat, lon, elev) = crate::site::geographic(&sc, world)?;
-                site.terrain_horizon(lat, lon, elev, 0.0)?
-            }
-            None => None,
-        };
+        let terrain = site.terrain_at(&sc, world, 0.0)?;
         if let Some(h) = site.combined(terrain.as_ref()) {
             geometry = geometry.with_distant_horizon(h);
         }

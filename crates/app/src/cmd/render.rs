@@ -235,15 +235,10 @@ pub fn run(a: RenderArgs) -> Result<()> {
     }
     let mut renderer = Renderer::new(&gpu, &gs, samples);
     let site = crate::site::Site::load(&a.site, Some(&sc))?;
-    let terrain = match &site.dem {
-        Some(_) => {
-            crate::progress::stage("render", "computing the terrain's horizon");
-            let (lat, lon, elev) = crate::site::geographic(&sc, cam.eye)?;
-            let above = crate::site::eye_height_over_ground(&sc, cam.eye) as f64;
-            site.terrain_horizon(lat, lon, elev, above)?
-        }
-        None => None,
-    };
+    if site.dem.is_some() {
+        crate::progress::stage("render", "computing the terrain's horizon");
+    }
+    let terrain = site.terrain_at(&sc, cam.eye, crate::site::eye_height_over_ground(&sc, cam.eye) as f64)?;
     renderer.set_landscape(&gpu, site.layer(&sc, cam.eye, terrain.as_ref()).as_ref())?;
     let light_horizon = site.combined(terrain.as_ref());
     let series = times.len() > 1;

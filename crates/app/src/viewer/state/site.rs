@@ -91,9 +91,8 @@ impl Viewer {
         if self.site.site.dem.is_some() && self.site.job.is_none() && moved(self.site.terrain_eye) {
             let (site, sc) = (self.site.site.clone(), self.sc.clone());
             let job = Background::spawn("terrain horizon", Some(self.window.clone()), move || {
-                let (lat, lon, elev) = crate::site::geographic(&sc, eye).map_err(|e| format!("{e:#}"))?;
                 let above = crate::site::eye_height_over_ground(&sc, eye) as f64;
-                site.terrain_horizon(lat, lon, elev, above).map_err(|e| format!("{e:#}"))
+                site.terrain_at(&sc, eye, above).map_err(|e| format!("{e:#}"))
             });
             match job {
                 Ok(j) => {
