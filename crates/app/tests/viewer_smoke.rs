@@ -25,37 +25,57 @@ fn need(tool: &str) {
     assert!(found, "{tool} is missing: install it (Debian: apt-get install -y xvfb xdotool); this test does not skip");
 }
 
-/// One virtual display at a time: two tests choosing a display number at once would pick the
-/// same one, and the first to finish would close the other's display.
+/// One virtual display at a time: the two tests each drive a viewer with xdotool and time its
+/// frames, which two at once on a 2-core machine would slow past their waits.
 static ONE_DISPLAY: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-/// Starts Xvfb on the first free display from :91 and waits for its socket.
-fn xvfb() -> (Killed, String) {
-    for n in 91..140 {
-        if Path::new(&format!("/tmp/.X{n}-lock")).exists() || Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
-            continue;
+/// Starts Xvfb on a display number it picks itself (`-displayfd`: the server takes the first
+/// free one, clearing locks left by servers that died, and writes its number once it is ready).
+/// Choosing the number here by looking for lock files ran out of numbers on a machine where
+/// killed servers had left their locks behind.
+fn xvfb() -> (Xvfb, String) {
+    use std::io::BufRead;
+    let mut child = Command::new("Xvfb")
+        .args(["-displayfd", "1", "-screen", "0", "1280x800x24", "-nolisten", "tcp"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("starting Xvfb");
+    let stdout = child.stdout.take().expect("Xvfb's stdout");
+    let x = Xvfb(child);
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut line = String::new();
+        let _ = std::io::BufReader::new(stdout).read_line(&mut line);
+        let _ = tx.send(line);
+    });
+    match rx.recv_timeout(Duration::from_secs(20)) {
+        Ok(line) if !line.trim().is_empty() => {
+            let display = format!(":{}", line.trim());
+            (x, display)
         }
-        let child = Command::new("Xvfb")
-            .args([&format!(":{n}"), "-screen", "0", "1280x800x24", "-nolisten", "tcp"])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("starting Xvfb");
-        let mut x = Killed(child);
-        let t = Instant::now();
-        while t.elapsed() < Duration::from_secs(20) {
-            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
-                return (x, format!(":{n}"));
-            }
-            if let Ok(Some(status)) = x.0.try_wait() {
-                panic!("Xvfb :{n} exited with {status}");
-            }
-            std::thread::sleep(Duration::from_millis(100));
-        }
-        let _ = x.0.kill();
-        panic!("Xvfb :{n} did not start in 20 s");
+        Ok(_) => panic!("Xvfb exited without naming its display"),
+        Err(_) => panic!("Xvfb did not start in 20 s"),
     }
-    panic!("no free X display number");
+}
+
+/// The X server, stopped with SIGTERM when dropped so that it removes its lock file and socket
+/// (SIGKILL leaves them behind).
+struct Xvfb(Child);
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = Command::new("kill").args(["-TERM", &self.0.id().to_string()]).status();
+        let t = Instant::now();
+        while t.elapsed() < Duration::from_secs(5) {
+            if let Ok(Some(_)) = self.0.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
 }
 
 fn xdotool(display: &str, args: &[&str]) -> String {
