@@ -1,6 +1,9 @@
 //! The pipelines of the main pass (colour, four variants: culled or two-sided × opaque or
 //! blended) and of the AOV pass (culled or two-sided), and the layout of their per-frame bind
 //! group: the frame uniform, the shadow uniform, the shadow maps and their comparison sampler.
+//! All of them come with or without the vertex-colour stream (slot 2, `Unorm8x4`) and its
+//! varying: a scene without vertex colours uploads no colour buffer and draws with the
+//! colour-less variant (the stream and varying cost 5–13 % of a frame on lavapipe).
 
 use crate::device::Gpu;
 
@@ -26,32 +29,48 @@ pub struct MainPipelines {
     pub samples: u32,
     /// Format of the colour target.
     pub format: wgpu::TextureFormat,
+    /// Built with the vertex-colour stream (slot 2) and its varying.
+    pub colours: bool,
 }
 
-/// The WGSL source of the main pass.
-fn source() -> String {
+/// Marks a line of main.wgsl that only the variant with vertex colours has.
+const COLOUR_LINE: &str = "// [colour]";
+/// Marks a line that only the variant without vertex colours has.
+const NO_COLOUR_LINE: &str = "// [no colour]";
+
+/// The WGSL source of the main pass, with or without vertex `colours`: main.wgsl's lines marked
+/// `// [colour]` (the attribute, the varying and their use) are kept only with colours, those
+/// marked `// [no colour]` only without.
+pub fn source(colours: bool) -> String {
+    let main: String = include_str!("shaders/main.wgsl")
+        .lines()
+        .filter(|l| if colours { !l.contains(NO_COLOUR_LINE) } else { !l.contains(COLOUR_LINE) })
+        .flat_map(|l| [l, "\n"])
+        .collect();
     [
         include_str!("shaders/tonemap.wgsl"),
         include_str!("shaders/material.wgsl"),
         include_str!("shaders/shadow_sample.wgsl"),
-        include_str!("shaders/main.wgsl"),
+        &main,
     ]
     .join("\n")
 }
 
 impl MainPipelines {
-    /// Builds the pipelines for `samples` (1 or 4), the scene's `material_layout` and a colour
-    /// target of `format` (an sRGB format: the shader writes linear values).
+    /// Builds the pipelines for `samples` (1 or 4), the scene's `material_layout`, a colour
+    /// target of `format` (an sRGB format: the shader writes linear values) and with or
+    /// without the vertex-colour stream (`colours`: [`crate::mesh_buffers::MeshBuffers::colours`]).
     pub fn new(
         gpu: &Gpu,
         material_layout: &wgpu::BindGroupLayout,
         samples: u32,
         format: wgpu::TextureFormat,
+        colours: bool,
     ) -> MainPipelines {
         let d = &gpu.device;
         let shader = d.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("main"),
-            source: wgpu::ShaderSource::Wgsl(source().into()),
+            source: wgpu::ShaderSource::Wgsl(source(colours).into()),
         });
         let uniform = |binding, visibility| wgpu::BindGroupLayoutEntry {
             binding,
@@ -105,7 +124,7 @@ impl MainPipelines {
         let tattrs = wgpu::vertex_attr_array![3 => Float32x4];
         // Vertex colours (scene::Scene::vertex_colors), sRGB-encoded: decoded in vs_main.
         let cattrs = wgpu::vertex_attr_array![4 => Unorm8x4];
-        let buffers = [
+        let all_buffers = [
             Some(wgpu::VertexBufferLayout {
                 array_stride: 32,
                 step_mode: wgpu::VertexStepMode::Vertex,
@@ -122,6 +141,7 @@ impl MainPipelines {
                 attributes: &cattrs,
             }),
         ];
+        let buffers = &all_buffers[..if colours { 3 } else { 2 }];
         let make = |two_sided: bool, blend: bool, aov: bool| {
             let color_targets: Vec<Option<wgpu::ColorTargetState>> = if aov {
                 AOV_FORMATS
@@ -144,7 +164,7 @@ impl MainPipelines {
                     module: &shader,
                     entry_point: Some("vs_main"),
                     compilation_options: Default::default(),
-                    buffers: &buffers,
+                    buffers,
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
@@ -173,6 +193,24 @@ impl MainPipelines {
         let color =
             [make(false, false, false), make(true, false, false), make(false, true, false), make(true, true, false)];
         let aov = [make(false, false, true), make(true, false, true)];
-        MainPipelines { frame_layout, color, aov, samples, format }
+        MainPipelines { frame_layout, color, aov, samples, format, colours }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::source;
+
+    #[test]
+    fn the_colourless_source_has_no_colour_stream_or_varying() {
+        let with = source(true);
+        let without = source(false);
+        assert!(with.contains("@location(4) color") && with.contains("vertex_colour(i.color)"));
+        assert!(!without.contains("@location(4) color"), "attribute or varying left in");
+        assert!(!without.contains("i.color") && !without.contains("v.color") && !without.contains("o.color"));
+        // Each variant assigns the albedo exactly once.
+        for s in [&with, &without] {
+            assert_eq!(s.matches("s.albedo = material_diffuse").count(), 1);
+        }
     }
 }

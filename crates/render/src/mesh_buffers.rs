@@ -82,8 +82,9 @@ pub struct MeshChunk {
     pub vertices: wgpu::Buffer,
     /// Tangents (16 bytes a vertex).
     pub tangents: wgpu::Buffer,
-    /// Vertex colours (4 bytes a vertex, sRGB-encoded RGBA8; white where the scene has none).
-    pub colors: wgpu::Buffer,
+    /// Vertex colours (4 bytes a vertex, sRGB-encoded RGBA8; white for vertices past the
+    /// scene's list); `None` when the scene has no vertex colours.
+    pub colors: Option<wgpu::Buffer>,
     /// Triangle indices.
     pub indices: wgpu::Buffer,
 }
@@ -98,9 +99,11 @@ pub struct MeshBuffers {
 
 impl MeshBuffers {
     /// Uploads `mesh` with `tangents` (one per vertex) and `colors` (one per vertex, sRGB-encoded
-    /// RGBA8, `scene::Scene::vertex_colors`; empty = white) in chunks that fit the device.
+    /// RGBA8, `scene::Scene::vertex_colors`; empty = no colour buffer, drawn with the main
+    /// pass's colour-less pipelines) in chunks that fit the device.
     pub fn upload(gpu: &Gpu, mesh: &Mesh, tangents: &[[f32; 4]], colors: &[[u8; 4]]) -> MeshBuffers {
         let max = gpu.device.limits().max_buffer_size;
+        let with_colours = !colors.is_empty();
         let plans = plan_chunks(mesh, (max / VERTEX_BYTES) as usize, (max / 4) as usize);
         let d = &gpu.device;
         let buffer = |label: &str, bytes: &[u8], usage| {
@@ -117,7 +120,9 @@ impl MeshBuffers {
                     v.extend_from_slice(&f.to_le_bytes());
                 }
                 t.extend_from_slice(bytemuck::cast_slice(tg));
-                c.extend_from_slice(colors.get(i).unwrap_or(&[255; 4]));
+                if with_colours {
+                    c.extend_from_slice(colors.get(i).unwrap_or(&[255; 4]));
+                }
             }
             debug_assert_eq!(v.len() as u64 / VERTEX_BYTES, t.len() as u64 / TANGENT_BYTES);
             (v, t, c)
@@ -135,7 +140,7 @@ impl MeshBuffers {
             chunks.push(MeshChunk {
                 vertices: buffer("vertices", &v, wgpu::BufferUsages::VERTEX),
                 tangents: buffer("tangents", &t, wgpu::BufferUsages::VERTEX),
-                colors: buffer("vertex colours", &c, wgpu::BufferUsages::VERTEX),
+                colors: with_colours.then(|| buffer("vertex colours", &c, wgpu::BufferUsages::VERTEX)),
                 indices: buffer("indices", &i, wgpu::BufferUsages::INDEX),
             });
             for (gi, r) in &p.draws {
@@ -147,9 +152,14 @@ impl MeshBuffers {
         MeshBuffers { chunks, draws }
     }
 
+    /// True when the mesh was uploaded with vertex colours (slot 2 of the main pass).
+    pub fn colours(&self) -> bool {
+        self.chunks.first().is_some_and(|c| c.colors.is_some())
+    }
+
     /// Records the draws of group `gi` into `pass`, binding a chunk's buffers when it changes
     /// (`bound` remembers the chunk bound last; `tangents` binds slot 1 (tangents) and slot 2
-    /// (vertex colours) too: the main pass's layout).
+    /// (vertex colours, where uploaded) too: the main pass's layout).
     pub fn draw_group(&self, pass: &mut wgpu::RenderPass<'_>, gi: usize, bound: &mut Option<usize>, tangents: bool) {
         for (k, r) in self.draws.get(gi).into_iter().flatten() {
             let Some(c) = self.chunks.get(*k) else { continue };
@@ -157,7 +167,9 @@ impl MeshBuffers {
                 pass.set_vertex_buffer(0, c.vertices.slice(..));
                 if tangents {
                     pass.set_vertex_buffer(1, c.tangents.slice(..));
-                    pass.set_vertex_buffer(2, c.colors.slice(..));
+                    if let Some(colors) = &c.colors {
+                        pass.set_vertex_buffer(2, colors.slice(..));
+                    }
                 }
                 pass.set_index_buffer(c.indices.slice(..), wgpu::IndexFormat::Uint32);
                 *bound = Some(*k);

@@ -72,7 +72,7 @@ impl Renderer {
             ..Default::default()
         });
         Renderer {
-            main: MainPipelines::new(gpu, &scene.material_layout, samples, format),
+            main: MainPipelines::new(gpu, &scene.material_layout, samples, format, scene.mesh.colours()),
             shadow_pass: ShadowPass::new(gpu, &scene.material_layout),
             maps: None,
             drawn_maps: None,
@@ -239,6 +239,11 @@ impl Renderer {
         external: Option<&wgpu::TextureView>,
         tile: Option<Tile>,
     ) -> Result<Frame, RenderError> {
+        if self.main.colours != gs.mesh.colours() {
+            // A scene uploaded with (or without) vertex colours after this renderer was built.
+            self.main =
+                MainPipelines::new(gpu, &gs.material_layout, self.main.samples, self.main.format, gs.mesh.colours());
+        }
         let aspect = s.width as f64 / s.height as f64;
         let full_vp = s.camera.view_proj(aspect);
         let size = tile.map_or((s.width, s.height), |t| (t.w, t.h));

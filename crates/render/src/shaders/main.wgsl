@@ -4,7 +4,9 @@
 // the output is linear too. `fs_aov` writes the arbitrary output variables of CONVENTIONS.md
 // from the same inputs.
 //
-// Prefixed at build time with tonemap.wgsl, material.wgsl and shadow_sample.wgsl.
+// Prefixed at build time with tonemap.wgsl, material.wgsl and shadow_sample.wgsl. Two variants
+// (main_pass.rs): with vertex colours, lines marked `[no colour]` are left out; without (a scene
+// with no colours: no fourth vertex stream, no varying), lines marked `[colour]`.
 
 struct Frame {
     view_proj: mat4x4<f32>,
@@ -24,7 +26,7 @@ struct VsIn {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) tangent: vec4<f32>,
-    @location(4) color: vec4<f32>,   // vertex colour, sRGB-encoded (Unorm8x4)
+    @location(4) color: vec4<f32>,   // [colour] vertex colour, sRGB-encoded (Unorm8x4)
 };
 
 struct VsOut {
@@ -33,7 +35,7 @@ struct VsOut {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) tangent: vec4<f32>,
-    @location(4) color: vec4<f32>,   // vertex colour, linear
+    @location(4) color: vec4<f32>,   // [colour] vertex colour, linear
 };
 
 // sRGB decoding (IEC 61966-2-1) of a vertex colour's rgb; alpha is linear.
@@ -56,10 +58,10 @@ fn vs_main(v: VsIn) -> VsOut {
     o.uv = image_uv(v.uv);
     o.tangent = v.tangent;
     // White (every vertex of a scene without colours) needs no decoding.
-    o.color = vec4<f32>(1.0);
-    if (any(v.color < vec4<f32>(1.0))) {
-        o.color = vec4<f32>(srgb_to_linear(v.color.rgb), v.color.a);
-    }
+    o.color = vec4<f32>(1.0);                                           // [colour]
+    if (any(v.color < vec4<f32>(1.0))) {                                // [colour]
+        o.color = vec4<f32>(srgb_to_linear(v.color.rgb), v.color.a);    // [colour]
+    }                                                                   // [colour]
     return o;
 }
 
@@ -122,7 +124,8 @@ fn surface(i: VsOut, front: bool) -> Surface {
     }
     s.uv = uv;
     // As in Stellarium, the diffuse texture modulates the ambient and the diffuse terms.
-    s.albedo = material_diffuse(uv, ddx, ddy) * vertex_colour(i.color);
+    s.albedo = material_diffuse(uv, ddx, ddy) * vertex_colour(i.color); // [colour]
+    s.albedo = material_diffuse(uv, ddx, ddy); // [no colour]
     if (mat.flags.y > 0.5 && frame.factors.z > 0.5) {
         let t = normalize(i.tangent.xyz - n * dot(n, i.tangent.xyz));
         let b = cross(n, t) * i.tangent.w;
