@@ -163,14 +163,26 @@ impl Site {
         v
     }
 
+    /// The diffuse reflectance of `scene`'s ground (the mean colour of its upward-facing
+    /// surfaces, [`scene::albedo::ground_albedo`]), worked out once per site.
+    pub fn ground_albedo(&self, scene: &Scene) -> [f32; 3] {
+        *self.albedo.get_or_init(|| scene::albedo::ground_albedo(scene))
+    }
+
+    /// `light` with the ground's bounce (a hemisphere ambient, [`FrameLight::ground_albedo`])
+    /// in `scene`'s ground colour instead of the sky model's grey; Stellarium's uniform
+    /// ambient stays as it is.
+    pub fn light_on_ground(&self, scene: &Scene, light: FrameLight) -> FrameLight {
+        FrameLight { ground_albedo: light.ground_albedo.map(|_| self.ground_albedo(scene)), ..light }
+    }
+
     /// The landscape layer the renderer draws for an eye at `eye` (world frame) of `scene`,
     /// with the terrain's horizon `terrain` from there; `None` with `--no-landscape`.
     pub fn layer(&self, scene: &Scene, eye: DVec3, terrain: Option<&HorizonLine>) -> Option<LandscapeLayer> {
         if self.bare {
             return None;
         }
-        let albedo = *self.albedo.get_or_init(|| scene::albedo::ground_albedo(scene));
-        let mut layer = ground_layer(scene, eye, albedo);
+        let mut layer = ground_layer(scene, eye, self.ground_albedo(scene));
         if let Some(line) = self.combined(terrain) {
             // The flat ground's dip stays the floor: a landscape below it shows the ground.
             let floor = layer.horizon_alt_rad[0] as f64;

@@ -109,6 +109,7 @@ fn main() {
                     direction: [0.6, 0.0, 0.8],
                     directional: [0.7; 3],
                     ambient: [0.3; 3],
+                    ground_albedo: None,
                     specular: 0.0,
                     emissive: 0.0,
                     angular_radius: 0.0,

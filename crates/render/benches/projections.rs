@@ -55,6 +55,7 @@ fn main() {
                 direction: [0.5, -0.5, 0.707],
                 directional: [0.7; 3],
                 ambient: [0.3; 3],
+                ground_albedo: None,
                 specular: 0.2,
                 emissive: 0.0,
                 angular_radius: 0.2666f32.to_radians(),

@@ -116,6 +116,7 @@ fn main() {
                     direction: dir,
                     directional: [0.7; 3],
                     ambient: [0.25; 3],
+                    ground_albedo: None,
                     specular: 0.0,
                     emissive: 0.0,
                     angular_radius: 0.2666f32.to_radians(),

@@ -16,7 +16,15 @@ use common::{base_settings, gpu, load_model};
 const SUN_RADIUS: f32 = 959.63 / 3600.0 * std::f32::consts::PI / 180.0;
 
 fn light(direction: [f32; 3], angular_radius: f32) -> FrameLight {
-    FrameLight { direction, directional: [0.7; 3], ambient: [0.2; 3], specular: 0.0, emissive: 0.0, angular_radius }
+    FrameLight {
+        direction,
+        directional: [0.7; 3],
+        ambient: [0.2; 3],
+        ground_albedo: None,
+        specular: 0.0,
+        emissive: 0.0,
+        angular_radius,
+    }
 }
 
 fn render(sc: &Scene, camera: Camera, size: (u32, u32), light: FrameLight, shadows: ShadowSettings) -> Frame {

@@ -181,6 +181,39 @@ fn sunset_glow_is_red_toward_the_sun() {
     let high = rgb(&img, hx, hy);
     assert!(glow[0] > glow[2], "glow {glow:?}");
     assert!(high[2] / high[0].max(1.0) > glow[2] / glow[0].max(1.0), "high {high:?} vs glow {glow:?}");
+    // The glow beside a low Sun is orange as in photographs of it, not white (issue 15: sRGB
+    // 248, 241, 219 before the tone map's path to white): blue under 60 % of red, green
+    // between blue and red.
+    for (daz, alt) in [(5.0, 4.0), (10.0, 2.0), (-10.0, 6.0)] {
+        let (x, y) = pixel_of(&cam, enu(306.5 + daz, alt)).unwrap_or((128.0, 128.0));
+        let c = rgb(&img, x, y);
+        assert!(c[2] < 0.6 * c[0] && c[2] < c[1] && c[1] < c[0], "glow at {daz:+}° {alt}°: {c:?}");
+    }
+}
+
+#[test]
+fn a_low_suns_disc_has_the_colour_of_its_light() {
+    // 2024-06-21 at Goseck, 19:10 and 19:24 UT: the Sun at +2.1° and about +0.6°, its light
+    // reddened by 16 and 30 air masses, which the eye sees yellow and orange-red when it looks
+    // at the disc; a disc drawn at its full radiance (10 to 20 stops over the exposure) is white
+    // at every altitude.
+    let disc = |jd: f64| {
+        let sky = goseck_sky(jd);
+        let sun = sky.body(Body::Sun);
+        let cam = camera(sun.azimuth.to_degrees(), sun.altitude.to_degrees(), 4.0);
+        let (img, _) = render_sky(&sky, cam);
+        let (sx, sy) = pixel_of(&cam, body_dir(&sky, Body::Sun)).unwrap_or_else(|| panic!("the Sun is in view"));
+        (sun.altitude.to_degrees(), rgb(&img, sx, sy))
+    };
+    let (alt, c) = disc(2460483.298611111);
+    eprintln!("disc at {alt:.2}°: {c:?}");
+    assert!(c[0] > 240.0 && c[2] < 0.7 * c[1], "the disc's centre at {alt:.1}°: {c:?}");
+    let (alt, c) = disc(2460483.308333333);
+    eprintln!("disc at {alt:.2}°: {c:?}");
+    assert!(c[0] > 240.0 && c[1] < 0.9 * c[0] && c[2] < 0.5 * c[1], "the disc's centre at {alt:.1}°: {c:?}");
+    // Noon's disc stays white.
+    let (alt, c) = disc(2460482.965277778);
+    assert!(c.iter().all(|&v| v >= 250.0), "the disc's centre at {alt:.1}°: {c:?}");
 }
 
 #[test]

@@ -12,15 +12,18 @@ fn gpu() -> Gpu {
 }
 
 /// Display values (luminance × exposure, linear RGB) tone-mapped by the pass, one per pixel.
-const INPUTS: [[f32; 3]; 8] = [
-    [1.0, 0.5, 0.0],    // orange
-    [0.5, 0.25, 0.05],  // a darker orange
-    [0.2, 0.1, 0.6],    // violet
-    [0.05, 0.3, 0.08],  // grass green
-    [0.18, 0.18, 0.18], // mid grey
-    [0.0, 0.0, 0.0],    // black
-    [40.0, 20.0, 10.0], // a blinding orange light
-    [0.9, 0.1, 0.1],    // red
+const INPUTS: [[f32; 3]; 11] = [
+    [1.0, 0.5, 0.0],       // orange
+    [0.5, 0.25, 0.05],     // a darker orange
+    [0.2, 0.1, 0.6],       // violet
+    [0.05, 0.3, 0.08],     // grass green
+    [0.18, 0.18, 0.18],    // mid grey
+    [0.0, 0.0, 0.0],       // black
+    [40.0, 20.0, 10.0],    // a blinding orange light
+    [0.9, 0.1, 0.1],       // red
+    [6.9, 3.2, 0.76],      // the sky 3° above a rising Sun (the sky model's ratios), 2.8 stops over
+    [400.0, 200.0, 100.0], // a blinding light, 8 stops over in every channel
+    [200.0, 20.0, 0.2],    // a bright red light (the Sun's disc at the horizon)
 ];
 
 /// Hue angle (degrees) of a linear RGB colour (the hexagonal hue of HSV).
@@ -81,6 +84,15 @@ fn mid_tones_keep_their_hue_and_light_goes_to_white() {
         assert!((c - 0.2669).abs() < 0.003, "grey: {:?}", out[4]);
     }
     assert_eq!(out[5], [0.0, 0.0, 0.0], "black");
-    // A blinding light desaturates toward white: every channel above 0.9.
-    assert!(out[6].iter().all(|&v| v > 0.9), "bright orange light: {:?}", out[6]);
+    // A light 5 stops over keeps some colour (lighter than its mid-tone, still orange).
+    assert!(out[6][1] > 0.6 && out[6][2] > 0.4 && out[6][2] < 0.9, "bright orange light: {:?}", out[6]);
+    // A blinding light desaturates to white: every channel above 0.97.
+    assert!(out[9].iter().all(|&v| v > 0.97), "blinding light: {:?}", out[9]);
+    // The sunrise sky next to the Sun stays orange (issue 15: it came out near white, sRGB 248,
+    // 241, 219): an HSV hue of orange (20°–45°) and a saturation above 0.7.
+    let sat = |c: [f64; 3]| 1.0 - c[0].min(c[1]).min(c[2]) / c[0].max(c[1]).max(c[2]);
+    assert!((20.0..45.0).contains(&hue(out[8])) && sat(out[8]) > 0.7, "sunrise sky: {:?}", out[8]);
+    // A bright red light goes toward yellow as on film (hue 20°–60°), not toward pink (blue
+    // stays below green).
+    assert!((20.0..60.0).contains(&hue(out[10])) && out[10][2] < out[10][1], "bright red light: {:?}", out[10]);
 }

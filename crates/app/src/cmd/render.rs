@@ -253,8 +253,14 @@ pub fn run(a: RenderArgs) -> Result<()> {
     for (k, &jd_ut) in times.iter().enumerate() {
         let out = if series { numbered(&a.out, k) } else { a.out.clone() };
         gs.set_time(&gpu, &sc, jd_ut);
-        let view =
-            View { cam, cam_desc: &cam_desc, size: (w, h, samples), shadows, light_horizon: light_horizon.as_ref() };
+        let view = View {
+            cam,
+            cam_desc: &cam_desc,
+            size: (w, h, samples),
+            shadows,
+            light_horizon: light_horizon.as_ref(),
+            site: &site,
+        };
         let stats = frame(&a, &sc, &gpu, &gs, &mut renderer, &obs, jd_ut, &view, &out)?;
         if let Some(b) = &bar {
             b.set(k as u64 + 1, times.len() as u64, &out.display().to_string());
@@ -317,6 +323,7 @@ fn frame(
     if let Some(h) = view.light_horizon {
         settings.light = crate::site::light_over(settings.light, h);
     }
+    settings.light = view.site.light_on_ground(sc, settings.light);
     let f = renderer.render_projected(gpu, gs, sc, &settings, a.projection, a.face_size)?;
     let (img, stats) = (&f.image, f.stats);
     let refraction = if a.model.no_refraction {
@@ -361,6 +368,8 @@ struct View<'a> {
     shadows: ShadowSettings,
     /// The landscape's and terrain's horizon, which hides the light behind it.
     light_horizon: Option<&'a scene::horizon_line::HorizonLine>,
+    /// The site (its ground's colour for the light the ground reflects).
+    site: &'a crate::site::Site,
 }
 
 /// `out` with its extension replaced by `suffix` (`render.png` → `render.depth.exr`).

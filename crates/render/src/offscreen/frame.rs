@@ -14,8 +14,18 @@ pub struct FrameLight {
     pub direction: [f32; 3],
     /// Colour × directional intensity (linear RGB).
     pub directional: [f32; 3],
-    /// Ambient intensity (linear RGB).
+    /// Ambient intensity (linear RGB): with `ground_albedo` unset the same for every surface
+    /// (Stellarium's model); with it set, what a surface facing straight up receives (the sky's
+    /// illuminance/π × exposure).
     pub ambient: [f32; 3],
+    /// The diffuse reflectance of the ground around the scene (linear RGB), which makes the
+    /// ambient term a hemisphere: a surface of unit normal n receives the sky's ambient × (1 +
+    /// n_z)/2 plus the light the ground reflects, ρ × (ambient + directional × max(l_z, 0)) × (1
+    /// − n_z)/2 (a uniform sky over a sunlit Lambertian plane; the view factors of Howell,
+    /// "A Catalog of Radiation Heat Transfer Configuration Factors", B-12). A wall in the shade
+    /// then gets half the sky and half the ground's light, and a surface facing down the ground's
+    /// alone. `None`: the uniform ambient of Stellarium's light model.
+    pub ground_albedo: Option<[f32; 3]>,
     /// Specular factor.
     pub specular: f32,
     /// Emission factor.
@@ -31,6 +41,7 @@ impl FrameLight {
         direction: [0.0, 0.0, 1.0],
         directional: [0.0; 3],
         ambient: [0.0; 3],
+        ground_albedo: None,
         specular: 0.0,
         emissive: 0.0,
         angular_radius: 0.0,
@@ -46,6 +57,7 @@ impl FrameLight {
             direction: l.direction_enu.map(|x| x as f32),
             directional: [c[0] * d, c[1] * d, c[2] * d],
             ambient: [a, a, a],
+            ground_albedo: None,
             specular: l.specular as f32,
             emissive: l.emissive as f32,
             angular_radius: (angular_diameter / 2.0).max(0.0) as f32,

@@ -23,6 +23,7 @@ pub(super) struct FrameUniform {
     ambient: [f32; 4],
     factors: [f32; 4],
     torch: [f32; 4],
+    bounce: [f32; 4],
 }
 
 /// Matches `Shadow` in shadow_sample.wgsl.
@@ -60,6 +61,10 @@ impl FrameUniform {
                 s.tone_map as u8 as f32,
                 s.night_vision.clamp(0.0, 1.0),
             ],
+            bounce: match s.light.ground_albedo {
+                Some(a) => [a[0].clamp(0.0, 1.0), a[1].clamp(0.0, 1.0), a[2].clamp(0.0, 1.0), 1.0],
+                None => [0.0; 4],
+            },
         }
     }
 }

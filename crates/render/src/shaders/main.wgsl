@@ -17,6 +17,7 @@ struct Frame {
     factors: vec4<f32>,      // x: specular factor, y: emissive factor, z: normal maps on (1/0),
                              // w: parallax scale (texture units per unit of height; 0 = off)
     torch: vec4<f32>,        // x: brightness (0 = off), y: 1 / range²; z: tone map (1/0)
+    bounce: vec4<f32>,       // rgb: the ground's albedo; w: hemisphere ambient on (1/0)
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -138,6 +139,18 @@ fn surface(i: VsOut, front: bool) -> Surface {
     return s;
 }
 
+// The ambient light a surface of unit normal `n` receives: Stellarium's uniform term, or (with
+// the ground's albedo set, FrameLight::ground_albedo) the sky above and the sunlit ground below
+// as a surface tilted toward them sees them: the sky × (1 + n_z)/2, the ground's reflected
+// light × (1 − n_z)/2.
+fn ambient(n: vec3<f32>) -> vec3<f32> {
+    if (frame.bounce.w < 0.5) {
+        return frame.ambient.rgb;
+    }
+    let ground = frame.bounce.rgb * (frame.ambient.rgb + frame.light.rgb * max(frame.light_dir.z, 0.0));
+    return mix(ground, frame.ambient.rgb, 0.5 + 0.5 * n.z);
+}
+
 @fragment
 fn fs_main(i: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     let s = surface(i, front);
@@ -166,7 +179,7 @@ fn fs_main(i: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f3
         torch = frame.torch.x * att * att * max(0.0, dot(n, normalize(to_eye)));
     }
     let tex = s.albedo.rgb;
-    var c = mat.ka.rgb * tex * frame.ambient.rgb
+    var c = mat.ka.rgb * tex * ambient(n)
         + mat.kd.rgb * tex * (frame.light.rgb * diffuse + vec3<f32>(torch))
         + mat.ks.rgb * frame.light.rgb * spec * frame.factors.x
         + emit * frame.factors.y;

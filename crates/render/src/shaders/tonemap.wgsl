@@ -5,9 +5,15 @@
 // Applied to each channel alone the curve compresses the larger channels more and turns hues
 // toward the primaries' mixtures: orange (1, 0.5, 0) came out yellow (232, 206, 4 in sRGB), a
 // low Sun's orange sky white. So the curve maps the largest channel and the others keep their
-// ratios to it (the hue and saturation of the light); only in the highlights, where that curve
-// value passes 0.8, does the colour move toward the per-channel result and so toward white, as
-// film and the eye see a bright light (the Sun's disc, a blown-out sky near it).
+// ratios to it (the hue and saturation of the light). Only a channel that is itself brighter
+// than the display's white (display value 1) moves toward 1, over PATH_TO_WHITE_STOPS stops
+// (quadratically in stops): a light that overexposes all three channels ends white, as film
+// and the eye see the Sun's disc, and a bright red or orange light goes through orange and
+// yellow on its way, as it does on film, instead of turning pink as a mix with white would. A
+// sunrise sky two or three stops over white stays orange; the aureole next to a low Sun, four
+// stops over in green, turns gold.
+const PATH_TO_WHITE_STOPS: f32 = 5.0;
+
 fn aces_curve(x: vec3<f32>) -> vec3<f32> {
     return (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14);
 }
@@ -20,9 +26,9 @@ fn tone_map(c: vec3<f32>) -> vec3<f32> {
     }
     let fm = aces_curve(vec3<f32>(m)).r;
     let hue_kept = x * (fm / m);
-    let per_channel = aces_curve(x);
-    let t = smoothstep(0.8, 1.0, fm);
-    return clamp(mix(hue_kept, per_channel, t * t), vec3<f32>(0.0), vec3<f32>(1.0));
+    let stops = clamp(log2(max(x, vec3<f32>(1.0))) / PATH_TO_WHITE_STOPS, vec3<f32>(0.0), vec3<f32>(1.0));
+    let toward_white = stops * stops;
+    return clamp(mix(hue_kept, vec3<f32>(fm), toward_white), vec3<f32>(0.0), vec3<f32>(1.0));
 }
 
 // Night vision: as the eye adapts to the dark the rods take over from the cones, colours fade

@@ -55,6 +55,23 @@ pub const SUN_LIMB_DARKENING: [f64; 3] = [0.48, 0.60, 0.73];
 /// 3.5; Goode et al. 2001, GRL 28, 1671, measure the Earth's albedo behind it).
 pub const EARTHSHINE_AT_NEW_MOON: f64 = 4e-4;
 
+/// Luminance of a material's emission `Ke` = 1, cd/m² (a lit window or a lamp's shade; a
+/// candle's flame is about 10⁴): the physically lit frame shows emission at this luminance ×
+/// the exposure, so a fire glows at night, shows at dusk and vanishes by day, as it does to the
+/// eye, instead of Stellarium's switch (emission on below a solar altitude of −8°, off by day)
+/// at a display value that ignored the exposure. glTF's emissive factor × strength maps to
+/// `Ke` unchanged (as real-time engines read 1 as a bright surface; the strength extension's
+/// text names cd/m², which would show it ten times dimmer).
+pub const EMISSION_CD_M2: f64 = 10.0;
+
+/// Display value of the largest channel at the centre of the Sun's disc when the scene's
+/// exposure would make it brighter (6 stops over the display's white): the eye adapts to the
+/// disc when it looks at it, so a Sun low enough to look at shows the colour of its light (red
+/// at the horizon, orange and yellow above, white once its light is; the tone map's path to
+/// white does the rest), and stays brighter than the aureole around it (at most about 4 stops
+/// over at a 2° Sun). Unbounded, the disc is 10 to 20 stops over and white at every altitude.
+pub const SUN_DISC_DISPLAY: f64 = 64.0;
+
 /// Display value of the full Moon's surface when the scene's exposure would make it brighter.
 pub const MOON_DISC_DISPLAY: f64 = 2.0;
 
@@ -217,8 +234,9 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
                 direction: to_f32(b.direction_enu()),
                 directional: scale3(d, exposure / PI),
                 ambient,
+                ground_albedo: Some(model.medium.ground_albedo.map(|a| a as f32)),
                 specular: sky.light.specular as f32,
-                emissive: sky.light.emissive as f32,
+                emissive: (EMISSION_CD_M2 * exposure) as f32,
                 angular_radius: if source == LightSource::Venus {
                     0.0
                 } else {
@@ -232,8 +250,9 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
                 direction: to_f32(sun.direction_enu()),
                 directional: [0.0; 3],
                 ambient,
+                ground_albedo: Some(model.medium.ground_albedo.map(|a| a as f32)),
                 specular: 0.0,
-                emissive: sky.light.emissive as f32,
+                emissive: (EMISSION_CD_M2 * exposure) as f32,
                 angular_radius: 0.0,
             },
         ),
@@ -265,10 +284,13 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
         2.0 * PI * (1.0 - r.cos())
     };
     let sun_omega = disc_solid_angle(sun).max(1e-12);
+    let sun_radiance = [0, 1, 2].map(|c| d_sun[c] * exposure / (sun_omega * (1.0 - SUN_LIMB_DARKENING[c] / 3.0)));
+    let sun_brightest = sun_radiance.iter().copied().fold(0.0, f64::max);
+    let sun_adapted = if sun_brightest > SUN_DISC_DISPLAY { SUN_DISC_DISPLAY / sun_brightest } else { 1.0 };
     let sun_disc = Disc {
         direction: to_f32(sun.direction_enu()),
         angular_radius: (sun.illumination.angular_diameter / 2.0) as f32,
-        radiance: [0, 1, 2].map(|c| (d_sun[c] * exposure / (sun_omega * (1.0 - SUN_LIMB_DARKENING[c] / 3.0))) as f32),
+        radiance: sun_radiance.map(|x| (x * sun_adapted) as f32),
         extra: to_f32(SUN_LIMB_DARKENING),
         sun_from_body: [0.0; 3],
     };

@@ -54,6 +54,7 @@ pub fn grey_light(direction: [f32; 3], directional: f32, ambient: f32, angular_r
         direction,
         directional: [directional; 3],
         ambient: [ambient; 3],
+        ground_albedo: None,
         specular: 0.0,
         emissive: 0.0,
         angular_radius,

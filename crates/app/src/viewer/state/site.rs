@@ -119,8 +119,10 @@ impl Viewer {
         self.renderer.show_landscape(self.settings.landscape);
     }
 
-    /// `light` hidden behind the landscape's and terrain's horizon, when they are drawn.
+    /// `light` hidden behind the landscape's and terrain's horizon, when they are drawn, with the
+    /// scene's ground colour for the light its ground reflects.
     pub(super) fn light_over_site(&self, light: FrameLight) -> FrameLight {
+        let light = self.site.site.light_on_ground(&self.sc, light);
         match (self.settings.landscape, self.site.light_horizon()) {
             (true, Some(h)) => crate::site::light_over(light, h),
             _ => light,
