@@ -91,9 +91,11 @@ fn fnv(h: &mut u64, bytes: &[u8]) {
 /// objects, bounds, counts, warnings) or the error, to compare the loader before and after a
 /// change bit for bit.
 fn dump(paths: &[String]) {
-    // As loaded by default, and with generated normals in chunks of 61 bytes (many chunks).
+    // As loaded by default, in chunks of 61 bytes (many chunks: the parallel deduplication
+    // across chunk edges), and with generated normals in such chunks (the sequential pass).
     let opts = [
         scene::obj::ObjOptions::default(),
+        scene::obj::ObjOptions { chunk_bytes: 61, ..Default::default() },
         scene::obj::ObjOptions { generate_normals: true, chunk_bytes: 61, ..Default::default() },
     ];
     for (p, o) in paths.iter().flat_map(|p| opts.iter().map(move |o| (p, o))) {
@@ -118,7 +120,7 @@ fn dump(paths: &[String]) {
             Err(e) => fnv(&mut h, e.to_string().as_bytes()),
         }
         fnv(&mut h, w.to_strings().join("\n").as_bytes());
-        println!("{h:016x} {p} (normals generated: {})", o.generate_normals);
+        println!("{h:016x} {p} (normals generated: {}, chunk bytes: {})", o.generate_normals, o.chunk_bytes);
     }
 }
 

@@ -9,14 +9,16 @@
 //! 1. (during [`super::build`]'s parallel pass over chunks) every kept corner lowers `first[v]`
 //!    to its global corner number: the *owner* of position v is its first corner in file order,
 //!    the corner that fills the dense slot in the sequential pass;
-//! 2. in parallel, each corner that is not its position's owner is compared with the owner's
-//!    (vt, vn): equal means the owner's vertex, different means the corner goes to the overflow
-//!    list (rare: positions used with several texture coordinates or normals);
+//! 2. in parallel, each chunk lists its owners (local corner numbers), and each corner that is
+//!    not its position's owner is compared with the owner's (vt, vn): equal means the owner's
+//!    vertex, different means the corner goes to the overflow list (rare: positions used with
+//!    several texture coordinates or normals);
 //! 3. sequentially, the overflow corners, in file order, are looked up in a hash map, which
 //!    decides which of them start a vertex;
 //! 4. a prefix sum over the chunks' new vertices gives each chunk its first vertex id; in
-//!    parallel, each chunk numbers its owners and new overflow vertices in order and writes
-//!    their keys (the vertices are gathered from the keys after the corners are freed, as in the
+//!    parallel, each chunk numbers its owners and new overflow vertices in corner order (a merge
+//!    of the two sorted lists, not another walk over the corners) and writes their keys (the
+//!    vertices are gathered from the keys after the corners are freed, as in the
 //!    sequential pass, so the peak memory is the same);
 //! 5. in parallel, each chunk writes its triangles' indices into its ranges of each group.
 
@@ -59,9 +61,10 @@ fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, &[u32; 3])) {
     }
 }
 
-/// Per chunk after step 2: owners (new dense vertices) and overflow corners (local numbers).
+/// Per chunk after step 2: its owners (new dense vertices) and overflow corners, as local
+/// corner numbers in corner order.
 struct Classified {
-    owners: u32,
+    owners: Vec<u32>,
     overflow: Vec<u32>,
 }
 
@@ -88,13 +91,13 @@ pub(crate) fn parallel(
         .par_iter()
         .zip(corner_base.par_iter())
         .map(|(c, &base)| {
-            let mut out = Classified { owners: 0, overflow: Vec::new() };
+            let mut out = Classified { owners: Vec::with_capacity(c.corners.len() / 3), overflow: Vec::new() };
             let end = base + c.corners.len() as u32;
             kept_corners(c, |i, k| {
                 let g = base + i as u32;
                 let o = first.get(k[0] as usize).map_or(g, |a| a.load(Relaxed));
                 if o == g {
-                    out.owners += 1;
+                    out.owners.push(i as u32);
                     return;
                 }
                 let ok = if o >= base && o < end { c.corners[(o - base) as usize] } else { corner_at(o) };
@@ -123,7 +126,7 @@ pub(crate) fn parallel(
             }
         }
         entries.push(e);
-        new_per_chunk.push((cl.owners + fresh, fresh));
+        new_per_chunk.push((cl.owners.len() as u32 + fresh, fresh));
     }
     drop(map);
     // Step 4: vertex ids. Each chunk writes its own range of `keys` and of `entry_ids`.
@@ -148,30 +151,38 @@ pub(crate) fn parallel(
         }
         jobs.into_par_iter().for_each(|(ci, kout, eout, id_base, entry_base)| {
             let c = &chunks[ci];
-            let (over, ent) = (&classified[ci].overflow, &entries[ci]);
-            let base = corner_base[ci];
+            let cl = &classified[ci];
+            let (over, ent) = (&cl.overflow, &entries[ci]);
+            // Owners and new overflow vertices in corner order (both lists are sorted); an
+            // overflow vertex does not take its position's slot in `id_of_pos`.
             let mut written = 0usize;
-            let mut p = 0usize;
-            kept_corners(c, |i, k| {
-                if p < over.len() && over[p] as usize == i {
-                    let e = ent[p];
-                    p += 1;
-                    if e & NEW != 0 && written < kout.len() {
-                        if let Some(slot) = eout.get_mut(((e & !NEW) - entry_base) as usize) {
-                            *slot = id_base + written as u32;
-                        }
-                        kout[written] = *k;
-                        written += 1;
+            let mut put = |i: u32, owner: bool| {
+                if let (Some(slot), Some(k)) = (kout.get_mut(written), c.corners.get(i as usize)) {
+                    if let Some(a) = id_of_pos.get(k[0] as usize).filter(|_| owner) {
+                        a.store(id_base + written as u32, Relaxed);
                     }
-                    return;
-                }
-                let Some(a) = first.get(k[0] as usize) else { return };
-                if a.load(Relaxed) == base + i as u32 && written < kout.len() {
-                    id_of_pos[k[0] as usize].store(id_base + written as u32, Relaxed);
-                    kout[written] = *k;
+                    *slot = *k;
                     written += 1;
+                    return Some(id_base + written as u32 - 1);
                 }
-            });
+                None
+            };
+            let owners = &cl.owners;
+            let mut a = 0usize;
+            for (&i, &e) in over.iter().zip(ent) {
+                while a < owners.len() && owners[a] < i {
+                    put(owners[a], true);
+                    a += 1;
+                }
+                if e & NEW != 0 {
+                    if let (Some(id), Some(slot)) = (put(i, false), eout.get_mut(((e & !NEW) - entry_base) as usize)) {
+                        *slot = id;
+                    }
+                }
+            }
+            for &i in &owners[a..] {
+                put(i, true);
+            }
         });
     }
     // Step 5: indices. Each (chunk, segment) has its own range of `indices`: per group, the
