@@ -2,13 +2,20 @@
 //! million triangles at 1280×720, with frustum culling on and off, the camera looking at half
 //! of the scene.
 //!
-//! `cargo bench -p scenery3d-render --bench frame_time [-- --max-mtris 16 --frames 3]`
+//! `cargo bench -p scenery3d-render --bench frame_time [-- --max-mtris 16 --frames 3 --big-mtris 30]`
 //!
 //! The scene is a terrain of 32×32 tiles (one material group each, 1024 groups) of gently
 //! undulating quads, lit by a low sun. The camera stands at the west edge looking east along
 //! the middle row, so about half the tiles are behind it or outside the view. Each figure is
 //! the median of the frames, each including the read-back of the image (so a software
 //! adapter's full cost is counted).
+//!
+//! Then one displaced terrain of `--big-mtris` million triangles (default 30; 0 skips it) in a
+//! single material group with vertex colours, as a scan arrives: one group, so only its
+//! clusters ([`render::lod`]) can be culled and simplified. It is drawn from a near view (at
+//! the west edge looking east, as above) and a far view (4 km off, the whole terrain in view),
+//! with levels of detail off and on ([`Renderer::set_lod`]) and culling on and off, reporting
+//! the frame time and the triangles drawn.
 
 use glam::DVec3;
 use render::camera::Camera;
@@ -76,12 +83,145 @@ fn terrain(target_tris: usize) -> scene::Scene {
     }
 }
 
+/// A `2 km` square terrain of about `target_tris` triangles in one group, displaced by a few
+/// octaves of sines (±40 m), with a vertex colour from its height.
+fn big_terrain(target_tris: usize) -> scene::Scene {
+    let n = ((target_tris / 2) as f64).sqrt().ceil() as usize; // quads a side
+    let size = 2000.0f32;
+    let step = size / n as f32;
+    let mut sc = terrain(0);
+    let mesh = &mut sc.mesh;
+    *mesh = Mesh::default();
+    let row = n + 1;
+    mesh.vertices.reserve(row * row);
+    sc.vertex_colors.reserve(row * row);
+    let mut b = Aabb::EMPTY;
+    for j in 0..row {
+        for i in 0..row {
+            let (x, y) = (i as f32 * step - size / 2.0, j as f32 * step - size / 2.0);
+            let z = 25.0 * (x * 0.004).sin() * (y * 0.003).cos()
+                + 10.0 * (x * 0.021 + 1.0).sin() * (y * 0.017).sin()
+                + 3.0 * (x * 0.11).cos() * (y * 0.13 + 0.5).sin()
+                + 0.5 * (x * 0.9).sin() * (y * 1.1).cos();
+            let p = [x, y, z];
+            b.add(p);
+            mesh.vertices.push(Vertex { position: p, normal: [0.0, 0.0, 1.0], uv: [0.0; 2] });
+            let t = ((z + 40.0) / 80.0).clamp(0.0, 1.0);
+            sc.vertex_colors.push([(90.0 + 120.0 * t) as u8, (140.0 - 40.0 * t) as u8, 60, 255]);
+        }
+    }
+    mesh.indices.reserve(6 * n * n);
+    let r = row as u32;
+    for j in 0..n as u32 {
+        for i in 0..n as u32 {
+            let a = j * r + i;
+            mesh.indices.extend_from_slice(&[a, a + 1, a + r + 1, a, a + r + 1, a + r]);
+        }
+    }
+    let triangles = (mesh.indices.len() / 3) as u32;
+    mesh.groups.push(MeshGroup { object: 0, material: 0, first_index: 0, triangles, bounds: b });
+    mesh.objects.push(MeshObject { name: "scan".into(), bounds: b });
+    mesh.bounds = b;
+    sc
+}
+
+/// The bench's frame: 1280×720 from `camera`, low sun, no shadows, no sky.
+fn settings(camera: Camera, culling: bool) -> FrameSettings {
+    let light = FrameLight { direction: [0.6, 0.0, 0.8], directional: [0.7; 3], ambient: [0.3; 3], ..FrameLight::DARK };
+    FrameSettings {
+        background: [0.3, 0.5, 0.85],
+        normal_maps: false,
+        culling,
+        shadows: ShadowSettings { enabled: false, ..Default::default() },
+        ..FrameSettings::new(camera, (1280, 720), light)
+    }
+}
+
+/// Median milliseconds of `frames` frames (after one untimed) and the last frame's statistics.
+fn time_frames(
+    gpu: &Gpu,
+    r: &mut Renderer,
+    gs: &GpuScene,
+    sc: &scene::Scene,
+    s: &FrameSettings,
+    frames: usize,
+) -> (f64, render::offscreen::FrameStats) {
+    let _ = r.render(gpu, gs, sc, s).unwrap_or_else(|e| panic!("{e}"));
+    let mut times = Vec::new();
+    let mut stats = Default::default();
+    for _ in 0..frames {
+        let t = Instant::now();
+        r.forget_shadow_maps();
+        let f = r.render(gpu, gs, sc, s).unwrap_or_else(|e| panic!("{e}"));
+        times.push(t.elapsed().as_secs_f64() * 1000.0);
+        stats = f.stats;
+    }
+    times.sort_by(|a, b| a.total_cmp(b));
+    (times[times.len() / 2], stats)
+}
+
+/// The single-group scan with levels of detail off and on.
+fn big_case(gpu: &Gpu, mtris: usize, frames: usize) {
+    let t = Instant::now();
+    let sc = big_terrain(mtris * 1_000_000);
+    let made = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let gs = GpuScene::upload(gpu, &sc, 2_451_545.0);
+    let upload = t.elapsed().as_secs_f64();
+    let clusters = gs.mesh.clusters.len();
+    let levels: usize = gs.mesh.clusters.iter().map(|c| c.levels.len()).max().unwrap_or(0);
+    println!(
+        "\nscan: {:.1} M triangles in one group, {} clusters of up to {} levels; generated in {:.1} s, \
+         clustered, simplified and uploaded in {:.1} s",
+        sc.mesh.triangle_count() as f64 / 1e6,
+        clusters,
+        levels,
+        made,
+        upload
+    );
+    println!("{:>6} {:>5} {:>8} {:>12} {:>16}", "view", "lod", "culling", "ms/frame", "Mtris drawn");
+    let mut r = Renderer::new(gpu, &gs, 1);
+    let near = Camera {
+        eye: DVec3::new(-950.0, 0.0, 40.0),
+        azimuth_deg: 90.0,
+        altitude_deg: -5.0,
+        fov_deg: 70.0,
+        near: 0.3,
+        far: 6000.0,
+    };
+    let far = Camera {
+        eye: DVec3::new(-4000.0, 0.0, 800.0),
+        altitude_deg: -11.0,
+        fov_deg: 40.0,
+        near: 1.0,
+        far: 10000.0,
+        ..near
+    };
+    for (name, cam) in [("near", near), ("far", far)] {
+        for lod in [false, true] {
+            r.set_lod(lod);
+            for culling in [true, false] {
+                let (ms, st) = time_frames(gpu, &mut r, &gs, &sc, &settings(cam, culling), frames);
+                println!(
+                    "{:>6} {:>5} {:>8} {:>12.1} {:>16.2}",
+                    name,
+                    if lod { "on" } else { "off" },
+                    if culling { "on" } else { "off" },
+                    ms,
+                    st.triangles as f64 / 1e6
+                );
+            }
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let get = |flag: &str, def: usize| {
         args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1)).and_then(|v| v.parse().ok()).unwrap_or(def)
     };
     let max = get("--max-mtris", 16);
+    let big = get("--big-mtris", 30);
     let frames = get("--frames", 3).max(1);
     let gpu = Gpu::open(None).unwrap_or_else(|e| panic!("{e}"));
     println!("adapter: {}", gpu.summary);
@@ -94,51 +234,16 @@ fn main() {
         let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
         let mut r = Renderer::new(&gpu, &gs, 1);
         for culling in [true, false] {
-            let settings = FrameSettings {
-                camera: Camera {
-                    eye: DVec3::new(-450.0, 0.0, 20.0),
-                    azimuth_deg: 90.0,
-                    altitude_deg: -5.0,
-                    fov_deg: 70.0,
-                    near: 0.3,
-                    far: 3000.0,
-                },
-                width: 1280,
-                height: 720,
-                light: FrameLight {
-                    direction: [0.6, 0.0, 0.8],
-                    directional: [0.7; 3],
-                    ambient: [0.3; 3],
-                    ground_albedo: None,
-                    specular: 0.0,
-                    emissive: 0.0,
-                    angular_radius: 0.0,
-                },
-                background: [0.3, 0.5, 0.85],
-                normal_maps: false,
-                culling,
-                shadows: ShadowSettings { enabled: false, ..Default::default() },
-                aovs: false,
-                torch: None,
-                parallax_scale: render::offscreen::PARALLAX_SCALE,
-                sky: false,
-                tone_map: false,
-                night_vision: 0.0,
+            let camera = Camera {
+                eye: DVec3::new(-450.0, 0.0, 20.0),
+                azimuth_deg: 90.0,
+                altitude_deg: -5.0,
+                fov_deg: 70.0,
+                near: 0.3,
+                far: 3000.0,
             };
-            let _ = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
-            let mut times = Vec::new();
-            let mut stats = Default::default();
-            for _ in 0..frames {
-                let t = Instant::now();
-                r.forget_shadow_maps();
-                let f = r.render(&gpu, &gs, &sc, &settings).unwrap_or_else(|e| panic!("{e}"));
-                let (_, s) = (f.image, f.stats);
-                times.push(t.elapsed().as_secs_f64() * 1000.0);
-                stats = s;
-            }
-            times.sort_by(|a, b| a.total_cmp(b));
-            let ms = times[times.len() / 2];
-            let st: render::offscreen::FrameStats = stats;
+            let settings = settings(camera, culling);
+            let (ms, st) = time_frames(&gpu, &mut r, &gs, &sc, &settings, frames);
             println!(
                 "{:>8} {:>10} {:>12.1} {:>12.1} {:>14} {:>10}",
                 sc.mesh.triangle_count() as f64 / 1e6,
@@ -149,5 +254,8 @@ fn main() {
                 st.groups_culled
             );
         }
+    }
+    if big > 0 {
+        big_case(&gpu, big, frames);
     }
 }

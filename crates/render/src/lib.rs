@@ -8,6 +8,7 @@ pub mod culling;
 pub mod device;
 pub mod fullscreen;
 pub mod gpu_scene;
+pub mod lod;
 pub mod main_pass;
 pub mod mesh_buffers;
 pub mod offscreen;

@@ -48,6 +48,8 @@ pub struct Renderer {
     compare_sampler: wgpu::Sampler,
     max_tile: u32,
     sky: SkyPass,
+    /// Levels of detail on ([`Renderer::set_lod`]).
+    lod: bool,
 }
 
 /// The largest image `render` makes, pixels (a 400-megapixel RGBA image is 1.6 GB).
@@ -79,6 +81,7 @@ impl Renderer {
             compare_sampler,
             max_tile: u32::MAX,
             sky: SkyPass::new(gpu, samples, format, DEPTH),
+            lod: true,
         }
     }
 
@@ -180,6 +183,13 @@ impl Renderer {
         self.max_tile = side.max(16);
     }
 
+    /// Draws each cluster of the scene at the coarsest level of detail whose error stays
+    /// under [`crate::lod::LOD_ERROR_PIXELS`] pixels (`true`, the default), or every triangle
+    /// (`false`: to measure what the levels save). The shadow pass always draws level 0.
+    pub fn set_lod(&mut self, on: bool) {
+        self.lod = on;
+    }
+
     /// Runs `f` inside error scopes: validation errors and out-of-memory become errors.
     fn checked<T>(
         &mut self,
@@ -258,7 +268,7 @@ impl Renderer {
         let bindings = Bindings { frame, sky: self.sky_bind_group(gpu, s, aspect, tile, size) };
         let targets = self.targets(gpu, external, size)?;
         let mut stats = FrameStats::default();
-        let list = DrawList::new(gs, scene, s, &vp, &mut stats);
+        let list = DrawList::new(gs, scene, s, &vp, self.lod, &mut stats);
 
         let mut enc = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         if let Some(p) = &plan {

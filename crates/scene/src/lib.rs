@@ -17,6 +17,7 @@ pub mod albedo;
 pub mod angle;
 pub mod builtin;
 pub mod bvh;
+pub mod cluster;
 pub mod coords;
 pub mod dem;
 pub mod diag;

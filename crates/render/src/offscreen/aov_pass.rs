@@ -58,12 +58,12 @@ impl Renderer {
             pass.set_bind_group(0, frame_bg, &[]);
             let mut bound = None;
             // The first opaque surface; blended groups (glass, fading objects) are left out.
-            for &gi in &list.opaque {
-                let g = &scene.mesh.groups[gi];
+            for d in &list.opaque {
+                let g = &scene.mesh.groups[d.group];
                 let m = &gs.materials[g.material];
                 pass.set_pipeline(&self.main.aov[m.two_sided as usize]);
                 pass.set_bind_group(1, &m.bind_group, &[]);
-                gs.mesh.draw_group(&mut pass, gi, &mut bound, true);
+                gs.mesh.draw_cluster(&mut pass, d.cluster, d.level, &mut bound, true);
             }
         }
         std::array::from_fn::<_, 2, _>(|k| readback::copy(gpu, &mut *enc, &textures[k], 0, (tw, th), 16))

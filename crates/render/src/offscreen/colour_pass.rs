@@ -2,7 +2,7 @@
 //! reversed-Z buffer cleared to 0) and the drawing of the opaque groups, the sky where nothing
 //! opaque was drawn, then the blended groups that show it.
 
-use super::draw_list::DrawList;
+use super::draw_list::{ClusterDraw, DrawList};
 use super::{FrameStats, Renderer};
 use crate::device::Gpu;
 use crate::main_pass::DEPTH;
@@ -91,17 +91,15 @@ impl Renderer {
         pass.set_bind_group(0, &bindings.frame, &[]);
         let mut bound = None;
         let main = &self.main;
-        let mut draw = |pass: &mut wgpu::RenderPass<'_>, bound: &mut Option<usize>, gi: usize, blend: bool| {
-            let g = &scene.mesh.groups[gi];
+        let mut draw = |pass: &mut wgpu::RenderPass<'_>, bound: &mut Option<usize>, d: &ClusterDraw, blend: bool| {
+            let g = &scene.mesh.groups[d.group];
             let m = &gs.materials[g.material];
             pass.set_pipeline(&main.color[m.two_sided as usize | if blend { 2 } else { 0 }]);
             pass.set_bind_group(1, &m.bind_group, &[]);
-            gs.mesh.draw_group(pass, gi, bound, true);
-            stats.groups_drawn += 1;
-            stats.triangles += g.triangles as u64;
+            stats.triangles += gs.mesh.draw_cluster(pass, d.cluster, d.level, bound, true);
         };
-        for &gi in &list.opaque {
-            draw(&mut pass, &mut bound, gi, false);
+        for d in &list.opaque {
+            draw(&mut pass, &mut bound, d, false);
         }
         // The sky where nothing opaque was drawn, before the blended groups that show it.
         if let Some(bg) = &bindings.sky {
@@ -109,8 +107,8 @@ impl Renderer {
             pass.set_bind_group(0, &bindings.frame, &[]);
             bound = None;
         }
-        for &(gi, _) in &list.blended {
-            draw(&mut pass, &mut bound, gi, true);
+        for (d, _) in &list.blended {
+            draw(&mut pass, &mut bound, d, true);
         }
     }
 }

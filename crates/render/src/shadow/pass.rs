@@ -228,9 +228,10 @@ impl ShadowPass {
                     current = Some(mat.alpha_tested);
                 }
                 pass.set_bind_group(1, &mat.bind_group, &[]);
-                gs.mesh.draw_group(&mut pass, gi, &mut bound, false);
+                // Per cluster culled, always at full detail (shadows near the eye stay right).
+                let drawn = gs.mesh.draw_group_culled(&mut pass, gi, &mut bound, false, culling.then_some(&planes));
                 stats.casters_drawn += 1;
-                stats.triangles += g.triangles as u64;
+                stats.triangles += drawn.triangles;
             }
         }
         stats
