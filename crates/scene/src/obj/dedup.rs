@@ -9,7 +9,7 @@
 //! 1. (during [`super::build`]'s parallel pass over chunks) every kept corner lowers `first[v]`
 //!    to its global corner number: the *owner* of position v is its first corner in file order,
 //!    the corner that fills the dense slot in the sequential pass;
-//! 2. in parallel, each chunk lists its owners (local corner numbers), and each corner that is
+//! 2. in parallel, each chunk marks its owners (one bit per corner), and each corner that is
 //!    not its position's owner is compared with the owner's (vt, vn): equal means the owner's
 //!    vertex, different means the corner goes to the overflow list (rare: positions used with
 //!    several texture coordinates or normals);
@@ -17,7 +17,8 @@
 //!    decides which of them start a vertex;
 //! 4. a prefix sum over the chunks' new vertices gives each chunk its first vertex id; in
 //!    parallel, each chunk numbers its owners and new overflow vertices in corner order (a merge
-//!    of the two sorted lists, not another walk over the corners) and writes their keys (the
+//!    of the owner bits and the overflow list, not another walk over the corners) and writes
+//!    their keys (the
 //!    vertices are gathered from the keys after the corners are freed, as in the
 //!    sequential pass, so the peak memory is the same);
 //! 5. in parallel, each chunk writes its triangles' indices into its ranges of each group.
@@ -61,11 +62,29 @@ fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, &[u32; 3])) {
     }
 }
 
-/// Per chunk after step 2: its owners (new dense vertices) and overflow corners, as local
-/// corner numbers in corner order.
+/// Per chunk after step 2: its owners (new dense vertices) and overflow corners.
 struct Classified {
-    owners: Vec<u32>,
+    /// Bit i (of word i / 64) is set when the chunk's corner i owns its position.
+    owner_bits: Vec<u64>,
+    owners: u32,
+    /// The overflow corners' local numbers, in order.
     overflow: Vec<u32>,
+}
+
+impl Classified {
+    /// The owners' local corner numbers, in order.
+    fn owners_in_order(&self) -> impl Iterator<Item = u32> + '_ {
+        self.owner_bits.iter().enumerate().flat_map(|(w, &bits)| {
+            let mut b = bits;
+            std::iter::from_fn(move || {
+                (b != 0).then(|| {
+                    let i = b.trailing_zeros();
+                    b &= b - 1;
+                    (w * 64) as u32 + i
+                })
+            })
+        })
+    }
 }
 
 /// Steps 2 to 5. `corner_base[i]` is the global number of chunk i's first corner; `first` is
@@ -91,13 +110,17 @@ pub(crate) fn parallel(
         .par_iter()
         .zip(corner_base.par_iter())
         .map(|(c, &base)| {
-            let mut out = Classified { owners: Vec::with_capacity(c.corners.len() / 3), overflow: Vec::new() };
+            let mut out =
+                Classified { owner_bits: vec![0; c.corners.len().div_ceil(64)], owners: 0, overflow: Vec::new() };
             let end = base + c.corners.len() as u32;
             kept_corners(c, |i, k| {
                 let g = base + i as u32;
                 let o = first.get(k[0] as usize).map_or(g, |a| a.load(Relaxed));
                 if o == g {
-                    out.owners.push(i as u32);
+                    if let Some(w) = out.owner_bits.get_mut(i / 64) {
+                        *w |= 1 << (i % 64);
+                        out.owners += 1;
+                    }
                     return;
                 }
                 let ok = if o >= base && o < end { c.corners[(o - base) as usize] } else { corner_at(o) };
@@ -126,7 +149,7 @@ pub(crate) fn parallel(
             }
         }
         entries.push(e);
-        new_per_chunk.push((cl.owners.len() as u32 + fresh, fresh));
+        new_per_chunk.push((cl.owners + fresh, fresh));
     }
     drop(map);
     // Step 4: vertex ids. Each chunk writes its own range of `keys` and of `entry_ids`.
@@ -167,12 +190,10 @@ pub(crate) fn parallel(
                 }
                 None
             };
-            let owners = &cl.owners;
-            let mut a = 0usize;
+            let mut owners = cl.owners_in_order().peekable();
             for (&i, &e) in over.iter().zip(ent) {
-                while a < owners.len() && owners[a] < i {
-                    put(owners[a], true);
-                    a += 1;
+                while let Some(o) = owners.next_if(|&o| o < i) {
+                    put(o, true);
                 }
                 if e & NEW != 0 {
                     if let (Some(id), Some(slot)) = (put(i, false), eout.get_mut(((e & !NEW) - entry_base) as usize)) {
@@ -180,8 +201,8 @@ pub(crate) fn parallel(
                     }
                 }
             }
-            for &i in &owners[a..] {
-                put(i, true);
+            for o in owners {
+                put(o, true);
             }
         });
     }
@@ -286,6 +307,24 @@ pub(crate) fn write_face<'a>(out: &mut [u32], ids: &[u32], code: u8, big: &mut i
                 let t = big.next().copied().unwrap_or([0, 1, 2]);
                 slot.copy_from_slice(&[ids[t[0] as usize], ids[t[1] as usize], ids[t[2] as usize]]);
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Classified;
+
+    #[test]
+    fn owners_come_out_in_corner_order_across_words() {
+        for set in [vec![], vec![0], vec![63], vec![64], vec![0, 1, 62, 63, 64, 65, 127, 128, 200, 255]] {
+            let mut bits = vec![0u64; 4];
+            for &i in &set {
+                bits[i / 64] |= 1 << (i % 64);
+            }
+            let c = Classified { owner_bits: bits, owners: set.len() as u32, overflow: Vec::new() };
+            let got: Vec<u32> = c.owners_in_order().collect();
+            assert_eq!(got, set.iter().map(|&i| i as u32).collect::<Vec<_>>());
         }
     }
 }
