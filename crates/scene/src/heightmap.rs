@@ -56,7 +56,12 @@ fn height_in(p: &[[f32; 3]; 3], x: f32, y: f32) -> Option<f32> {
 /// The triangle's corners when it holds ground: inside `points`, finite, not vertical.
 #[inline]
 fn ground_tri(points: &[[f32; 3]], t: &[u32]) -> Option<[[f32; 3]; 3]> {
-    let p = [*points.get(t[0] as usize)?, *points.get(t[1] as usize)?, *points.get(t[2] as usize)?];
+    ground_corners([*points.get(t[0] as usize)?, *points.get(t[1] as usize)?, *points.get(t[2] as usize)?])
+}
+
+/// The corners `p` when they hold ground: finite, not vertical.
+#[inline]
+fn ground_corners(p: [[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
     (plan_det(&p).abs() > 1e-12 && p.iter().flatten().all(|c| c.is_finite())).then_some(p)
 }
 
@@ -270,56 +275,87 @@ impl Heightmap {
     /// which is at most its group's, so no triangle the full scan would take is left out: the
     /// answer is the same, at the cost of the groups near the point.
     pub fn height_scan_groups(&self, x: f32, y: f32, groups: &[crate::mesh::MeshGroup]) -> f32 {
-        let n = self.indices.len() / 3;
-        let ranges: Vec<std::ops::Range<usize>> = groups
-            .iter()
-            .filter(|g| {
-                let b = &g.bounds;
-                let eps = 2e-4 * (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]).max(1e-3);
-                x >= b.min[0] - eps && x <= b.max[0] + eps && y >= b.min[1] - eps && y <= b.max[1] + eps
-            })
-            .map(|g| {
-                let s = (g.first_index as usize / 3).min(n);
-                s..(s + g.triangles as usize).min(n)
-            })
-            .collect();
-        self.scan(x, y, &ranges)
+        self.scan(x, y, &group_ranges(self.indices.len() / 3, x, y, groups))
     }
 
     /// The highest triangle over (x, y) among the triangle ranges `ranges`, by testing each.
     fn scan(&self, x: f32, y: f32, ranges: &[std::ops::Range<usize>]) -> f32 {
-        use rayon::prelude::*;
-        if !x.is_finite() || !y.is_finite() {
-            return self.null_height;
-        }
-        let best = ranges
-            .iter()
-            .map(|r| {
-                self.indices[r.start * 3..r.end * 3]
-                    .par_chunks_exact(3)
-                    .filter_map(|t| {
-                        // The plan box first (six comparisons reject nearly every triangle; NaN
-                        // fails them too), then the full test.
-                        let pts = &self.points;
-                        let (a, b, c) = (pts.get(t[0] as usize)?, pts.get(t[1] as usize)?, pts.get(t[2] as usize)?);
-                        let (lo_x, hi_x) = (a[0].min(b[0]).min(c[0]), a[0].max(b[0]).max(c[0]));
-                        let (lo_y, hi_y) = (a[1].min(b[1]).min(c[1]), a[1].max(b[1]).max(c[1]));
-                        let eps = 1e-4 * (hi_x - lo_x).max(hi_y - lo_y).max(1e-3);
-                        let inside = x >= lo_x - eps && x <= hi_x + eps && y >= lo_y - eps && y <= hi_y + eps;
-                        if !inside {
-                            return None;
-                        }
-                        height_in(&ground_tri(pts, t)?, x, y)
-                    })
-                    .reduce(|| f32::NEG_INFINITY, f32::max)
-            })
-            .fold(f32::NEG_INFINITY, f32::max);
+        let best = scan_triangles(&|i| self.points.get(i as usize).copied(), &self.indices, ranges, x, y);
         if best == f32::NEG_INFINITY {
             self.null_height
         } else {
             best
         }
     }
+}
+
+/// The answer of [`Heightmap::height_scan_groups`] on a heightmap made from `mesh` (its vertex
+/// positions and indices, world metres) with null height `null_height`, without making one:
+/// for a single query on a scene that is not walked on (`LoadOptions::no_walking`), which then
+/// need not copy the mesh.
+pub fn mesh_height_scan_groups(mesh: &crate::mesh::Mesh, x: f32, y: f32, null_height: f32) -> f32 {
+    let ranges = group_ranges(mesh.indices.len() / 3, x, y, &mesh.groups);
+    let n = mesh.indices.len() / 3 * 3;
+    let best =
+        scan_triangles(&|i| mesh.vertices.get(i as usize).map(|v| v.position), &mesh.indices[..n], &ranges, x, y);
+    if best == f32::NEG_INFINITY {
+        null_height
+    } else {
+        best
+    }
+}
+
+/// The triangle ranges (of `n` triangles, in a mesh's index order) of the `groups` whose plan
+/// box, widened by twice the tolerance of the scan's box test, holds (x, y).
+fn group_ranges(n: usize, x: f32, y: f32, groups: &[crate::mesh::MeshGroup]) -> Vec<std::ops::Range<usize>> {
+    groups
+        .iter()
+        .filter(|g| {
+            let b = &g.bounds;
+            let eps = 2e-4 * (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]).max(1e-3);
+            x >= b.min[0] - eps && x <= b.max[0] + eps && y >= b.min[1] - eps && y <= b.max[1] + eps
+        })
+        .map(|g| {
+            let s = (g.first_index as usize / 3).min(n);
+            s..(s + g.triangles as usize).min(n)
+        })
+        .collect()
+}
+
+/// The highest of the triangles `ranges` (triples of `indices`; `point(i)` is vertex i's
+/// position) over (x, y), by testing each in parallel; `f32::NEG_INFINITY` for none.
+fn scan_triangles(
+    point: &(impl Fn(u32) -> Option<[f32; 3]> + Sync),
+    indices: &[u32],
+    ranges: &[std::ops::Range<usize>],
+    x: f32,
+    y: f32,
+) -> f32 {
+    use rayon::prelude::*;
+    if !x.is_finite() || !y.is_finite() {
+        return f32::NEG_INFINITY;
+    }
+    ranges
+        .iter()
+        .map(|r| {
+            indices[r.start * 3..r.end * 3]
+                .par_chunks_exact(3)
+                .filter_map(|t| {
+                    // The plan box first (six comparisons reject nearly every triangle; NaN
+                    // fails them too), then the full test.
+                    let (a, b, c) = (point(t[0])?, point(t[1])?, point(t[2])?);
+                    let (lo_x, hi_x) = (a[0].min(b[0]).min(c[0]), a[0].max(b[0]).max(c[0]));
+                    let (lo_y, hi_y) = (a[1].min(b[1]).min(c[1]), a[1].max(b[1]).max(c[1]));
+                    let eps = 1e-4 * (hi_x - lo_x).max(hi_y - lo_y).max(1e-3);
+                    let inside = x >= lo_x - eps && x <= hi_x + eps && y >= lo_y - eps && y <= hi_y + eps;
+                    if !inside {
+                        return None;
+                    }
+                    height_in(&ground_corners([a, b, c])?, x, y)
+                })
+                .reduce(|| f32::NEG_INFINITY, f32::max)
+        })
+        .fold(f32::NEG_INFINITY, f32::max)
 }
 
 #[cfg(test)]

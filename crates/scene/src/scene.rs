@@ -59,6 +59,11 @@ pub struct LoadOptions {
     /// out of it) in scenery3d.ini, `mtllib` and `map_*`; off by default, since scenes are shared
     /// (`--allow-outside-paths`).
     pub allow_outside_paths: bool,
+    /// The scene will not be walked on (`scenery3d info --json`): where the scenery itself is
+    /// the ground, no heightmap is made of it (which would copy the mesh's positions and indices,
+    /// 17 MB for a million triangles), so [`Scene::heightmap`] is flat at the null height; the
+    /// start view's height is the same as without (a scan of the scenery near the point).
+    pub no_walking: bool,
 }
 
 /// The vertex positions of a mesh (copied in parallel), for its heightmap.
@@ -257,6 +262,7 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     // Ground for walking.
     let (ground_tris, ground_bounds): (Option<Heightmap>, Aabb) = match &info.ground {
         GroundSpec::Flat => (None, Aabb::EMPTY),
+        GroundSpec::Scenery if opts.no_walking => (None, mesh.bounds),
         GroundSpec::Scenery => (Some(Heightmap::new(positions_of(&mesh), &mesh.indices, 0.0)), mesh.bounds),
         GroundSpec::File(f) => {
             let loc = ini_file(&resolver, &info, info.ground_line, "ground file", f)?;
@@ -296,6 +302,9 @@ pub fn load_scene(source: SceneSource, opts: &LoadOptions) -> Result<Scene> {
     // One query: a scan of the triangles, so the walking index is built only when walked on;
     // on the scenery, only of the groups near the point.
     let sz = match info.ground {
+        GroundSpec::Scenery if opts.no_walking => {
+            crate::heightmap::mesh_height_scan_groups(&mesh, sx as f32, sy as f32, null_height as f32)
+        }
         GroundSpec::Scenery => heightmap.height_scan_groups(sx as f32, sy as f32, &mesh.groups),
         _ => heightmap.height_scan(sx as f32, sy as f32),
     } as f64;

@@ -26,7 +26,8 @@ pub struct InfoArgs {
 
 pub fn run(a: InfoArgs) -> Result<()> {
     let source = resolve_scene_arg(a.scene.as_deref())?;
-    let opts = LoadOptions { skip_textures: a.no_textures, ..a.load.options()? };
+    // The JSON reports no ground (the text does: its triangle count), so it loads without one.
+    let opts = LoadOptions { skip_textures: a.no_textures, no_walking: a.json, ..a.load.options()? };
     let scene = load_scene(source, &opts)?;
     let budget = opts.texture_limits.budget_bytes;
     if a.json {
