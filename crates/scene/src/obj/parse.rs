@@ -342,8 +342,10 @@ fn fast_vertex(c: &mut Chunk, d: &[u8], pos: usize, t: &ModelTransform) -> Optio
         if !is_end(d, e) {
             return None;
         }
+        let next = after_end(d, e);
+        room(&mut c.texcoords, 1, (d.len() - next) / (next - pos));
         c.texcoords.push([a as f32, b as f32]);
-        return Some(after_end(d, e));
+        return Some(next);
     }
     let b = fast_float(d, &mut k)?;
     let z = fast_float(d, &mut k)?;
@@ -351,14 +353,29 @@ fn fast_vertex(c: &mut Chunk, d: &[u8], pos: usize, t: &ModelTransform) -> Optio
     if !is_end(d, e) {
         return None;
     }
+    let next = after_end(d, e);
+    let more = (d.len() - next) / (next - pos);
     if kind == b'n' {
         let w = t.normal([a, b, z]);
+        room(&mut c.normals, 1, more);
         c.normals.push([w[0] as f32, w[1] as f32, w[2] as f32]);
     } else {
         let w = t.position([a, b, z]);
+        room(&mut c.positions, 1, more);
         c.positions.push([w[0] as f32, w[1] as f32, w[2] as f32]);
     }
-    Some(after_end(d, e))
+    Some(next)
+}
+
+/// Makes room for `need` more elements in `v`, and when it must grow, for `more` beyond them
+/// (an estimate of the rest of a block of like lines: the chunk's remaining bytes over this
+/// line's length), so that a block is one allocation rather than a series of doublings, each
+/// a copy or a remap of what is already there. Unused capacity is address space only.
+#[inline(always)]
+fn room<T>(v: &mut Vec<T>, need: usize, more: usize) {
+    if v.capacity() - v.len() < need {
+        v.reserve(need + more);
+    }
 }
 
 /// A signed index of at most 10 digits, read in place.
@@ -431,9 +448,15 @@ fn fast_face(c: &mut Chunk, d: &[u8], pos: usize, line: u32) -> Option<usize> {
         return fail(c);
     }
     c.note_face(start);
+    let next = after_end(d, k);
+    let more = (d.len() - next) / (next - pos);
+    room(&mut c.face_len, 1, more);
+    room(&mut c.face_line, 1, more);
+    // The next face's corners (this face's count, a guess; a longer face grows the list).
+    room(&mut c.corners, n, more * n);
     c.face_len.push(n as u32);
     c.face_line.push(line);
-    Some(after_end(d, k))
+    Some(next)
 }
 
 /// End of the line starting at `pos` and the start of the next one (LF, CRLF or CR).
