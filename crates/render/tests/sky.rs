@@ -245,11 +245,12 @@ fn moonlit_night_shows_the_phase_and_the_bright_limb() {
     assert_eq!(c.source, astro::light::LightSource::Moon);
     let (mx, my) = pixel_of(&cam, m).unwrap_or((128.0, 128.0));
     let radius_px = (moon.illumination.angular_diameter / 2.0).tan() / (0.75f64.to_radians().tan()) * SIZE as f64 / 2.0;
-    // Lit pixels on the disc (above the midpoint of the disc's brightest pixel and the sky just
-    // outside it) over all disc pixels.
+    // Lit pixels on the disc (brighter than the sky just outside it by a tenth of the way to the
+    // disc's brightest pixel: the maria, 0.55 of the highlands' albedo, are lit too, and the
+    // dark side shows the sky) over all disc pixels.
     let (_, _, top) = brightest_near(&img, mx, my, radius_px);
     let outside = lum(rgb(&img, mx + radius_px * 1.3, my));
-    let threshold = 0.5 * (top + outside);
+    let threshold = outside + 0.1 * (top - outside);
     let (mut lit, mut all, mut cx, mut cy) = (0.0, 0.0, 0.0, 0.0);
     for py in 0..SIZE {
         for px in 0..SIZE {
@@ -366,4 +367,34 @@ fn the_dark_sky_is_dithered_not_banded() {
     assert!(levels.iter().all(|&l| l < 60), "a dark sky: {levels:?}");
     assert!(rows >= 200, "{rows} rows of sky");
     assert!(fractional * 2 >= rows, "{fractional} of {rows} rows carry a fraction of a level");
+}
+
+#[test]
+fn the_full_moon_shows_its_maria_in_the_north() {
+    // 2026-01-03 23:54 UT, the full Moon due south at 64°: its maria (Imbrium, Serenitatis,
+    // Frigoris, Crisium, Procellarum's northern part) lie mostly in its northern half, the
+    // southern highlands are bright (as any photograph from the northern hemisphere shows, the
+    // Moon's north up); before the map the disc was uniform.
+    let sky = goseck_sky(2461044.495833333);
+    let moon = sky.body(Body::Moon);
+    let m = body_dir(&sky, Body::Moon);
+    let cam = camera(moon.azimuth.to_degrees(), moon.altitude.to_degrees(), 1.5);
+    let (img, _) = render_sky(&sky, cam);
+    let (mx, my) = pixel_of(&cam, m).unwrap_or((128.0, 128.0));
+    let radius_px = (moon.illumination.angular_diameter / 2.0).tan() / (0.75f64.to_radians().tan()) * SIZE as f64 / 2.0;
+    let (mut north, mut south) = ((0.0, 0.0), (0.0, 0.0));
+    for py in 0..SIZE {
+        for px in 0..SIZE {
+            let (x, y) = (px as f64 + 0.5, py as f64 + 0.5);
+            if (x - mx).hypot(y - my) > 0.9 * radius_px {
+                continue;
+            }
+            let half = if y < my { &mut north } else { &mut south };
+            half.0 += lum(rgb(&img, x, y));
+            half.1 += 1.0;
+        }
+    }
+    let (n, s) = (north.0 / north.1, south.0 / south.1);
+    assert!(n < 0.93 * s, "northern half {n:.1}, southern half {s:.1}");
+    assert!(s > 200.0, "the full Moon's highlands are bright: {s:.1}");
 }

@@ -6,7 +6,8 @@
 // distance. Everything arrives in display units and leaves tone-mapped. Drawn at depth 0 (reversed Z:
 // the far end), with the depth test GreaterEqual, so only where no geometry was drawn.
 //
-// Prefixed at build time with tonemap.wgsl.
+// Prefixed at build time with tonemap.wgsl and the Moon's map (render::sky::moon_map:
+// MOON_FEATURES, MOON_FEATURE_ALBEDO).
 
 struct SkyCamera {
     rot_vp: mat4x4<f32>,      // world direction → clip (the camera's rotation and projection)
@@ -21,7 +22,9 @@ struct SkyLights {
     moon_dir: vec4<f32>,      // xyz: toward the Moon; w: its angular radius
     moon_radiance: vec4<f32>, // rgb: radiance of the surface at full phase; w: the Moon's azimuth
     moon_sun: vec4<f32>,      // xyz: from the Moon toward the Sun
+    moon_axis: vec4<f32>,     // xyz: the Moon's rotation axis; w: 1 / the map's mean albedo
     earthshine: vec4<f32>,    // rgb: the dark side's radiance
+    adaptation: vec4<f32>,    // x: the Sun's disc exposure over the scene's; y: the Moon's
 };
 
 @group(0) @binding(0) var<uniform> cam: SkyCamera;
@@ -139,25 +142,83 @@ fn landscape(dir: vec3<f32>, px: f32) -> vec4<f32> {
     return vec4<f32>(c, cover);
 }
 
+fn luminance(c: vec3<f32>) -> f32 {
+    return dot(c, vec3<f32>(0.2126, 0.7152, 0.0722));
+}
+
+// The part of a pixel `px` radians wide, at angular distance `t` from a disc's centre, that the
+// disc of radius `r` covers (a linear ramp over the pixel: an antialiased edge).
+fn disc_cover(t: f32, r: f32, px: f32) -> f32 {
+    if (r <= 0.0) {
+        return 0.0;
+    }
+    return clamp((r - t) / px + 0.5, 0.0, 1.0);
+}
+
+// The albedo of the Moon's surface at outward normal `n` (world frame) for the Moon toward `m`,
+// relative to the highlands' (× moon_axis.w: relative to the face's mean): the map's features in the Moon's frame — x toward the observer,
+// z along its axis, y east — combined as render::sky::moon_map::relative_albedo does.
+fn moon_albedo(n: vec3<f32>, m: vec3<f32>) -> f32 {
+    let zs = lights.moon_axis.xyz;
+    if (dot(zs, zs) < 0.5) {
+        return 1.0;
+    }
+    let xs = normalize(-m - zs * dot(-m, zs));
+    let ys = cross(zs, xs);
+    let p = vec3<f32>(dot(n, xs), dot(n, ys), dot(n, zs));
+    var clear = 1.0;
+    var bright = 1.0;
+    var features = MOON_FEATURES;
+    var albedo = MOON_FEATURE_ALBEDO;
+    for (var k = 0u; k < MOON_FEATURE_COUNT; k++) {
+        let f = features[k];
+        let d = acos(clamp(dot(p, f.xyz), -1.0, 1.0));
+        let w = 1.0 - smoothstep(0.7 * f.w, 1.2 * f.w, d);
+        if (albedo[k] < 1.0) {
+            clear *= 1.0 - w;
+        } else {
+            bright = max(bright, 1.0 + (albedo[k] - 1.0) * w);
+        }
+    }
+    return (1.0 + (MOON_MARE - 1.0) * (1.0 - clear)) * bright;
+}
+
 @fragment
 fn fs_sky(i: BgOut) -> @location(0) vec4<f32> {
     let p = cam.inv_rot_vp * vec4<f32>(i.ndc, 1.0, 1.0);
     let dir = normalize(p.xyz / p.w);
     var c = sky_table(0.0, dir, lights.sun_radiance.w) + sky_table(1.0, dir, lights.moon_radiance.w);
+    let px = sqrt(cam.viewport.z);
+    // How far the eye has adapted to a disc here (0: the scene's exposure): the disc is seen
+    // with the cones, without the night vision's shift.
+    var adapted = 0.0;
+    // The Moon's face seen by the adapted eye, applied after the tone map (1: none).
+    var face_after = 1.0;
     if (dir.z > -sin(lights.sun_limb.w)) {
-        // The Sun: I(μ) = I(1)(1 − u(1 − μ)), μ = √(1 − (θ/R)²).
+        // The Sun: I(μ) = I(1)(1 − u(1 − μ)), μ = √(1 − (θ/R)²), its edge antialiased over
+        // a pixel.
         let rs = lights.sun_dir.w;
         let ts = length(dir - lights.sun_dir.xyz);
-        if (rs > 0.0 && ts < rs) {
-            let mu = sqrt(max(0.0, 1.0 - (ts / rs) * (ts / rs)));
-            c += lights.sun_radiance.rgb * (vec3<f32>(1.0) - lights.sun_limb.rgb * (1.0 - mu));
+        let sun_cover = disc_cover(ts, rs, px);
+        if (sun_cover > 0.0) {
+            let t = min(ts / rs, 1.0);
+            let mu = sqrt(max(0.0, 1.0 - t * t));
+            let disc = c * lights.adaptation.x + lights.sun_radiance.rgb * (vec3<f32>(1.0) - lights.sun_limb.rgb * (1.0 - mu));
+            c = mix(c, disc, sun_cover);
+            adapted = max(adapted, sun_cover * (1.0 - lights.adaptation.x));
         }
-        // The Moon: a sphere seen from outside, its normal from the offset on the disc.
+        // The Moon: a sphere seen from outside, its normal from the offset on the disc, its
+        // face's albedo from the map.
         let rm = lights.moon_dir.w;
         let m = lights.moon_dir.xyz;
         let off = dir - m * dot(dir, m);
-        if (rm > 0.0 && length(off) < rm) {
-            let q = off / rm;
+        let moon_cover = select(0.0, disc_cover(length(off), rm, px), dot(dir, m) > 0.0);
+        if (moon_cover > 0.0) {
+            var q = off / rm;
+            let lq = length(q);
+            if (lq > 1.0) {
+                q = q / lq;
+            }
             let z = sqrt(max(0.0, 1.0 - dot(q, q)));
             let n = q - m * z;
             let cos_i = dot(n, lights.moon_sun.xyz);
@@ -165,12 +226,27 @@ fn fs_sky(i: BgOut) -> @location(0) vec4<f32> {
             if (cos_i > 0.0) {
                 l += lights.moon_radiance.rgb * (2.0 * cos_i / (cos_i + z));
             }
-            c += l;
+            // Seen at the scene's exposure (a daytime Moon) the face's albedo scales its light
+            // (relative to the face's mean, so the Moon's magnitude holds) and the sky in front
+            // adds to it. Seen by an eye adapted to the disc (`adaptation` < 1: the full Moon's
+            // surface brought down to MOON_DISC_DISPLAY), the lit face is drawn near white and
+            // its albedo applied after the tone map, so the maria keep their contrast on the
+            // curve's shoulder; the sky in front is dimmed where the lit face outshines it, and
+            // the dark side shows the sky, as the eye sees it.
+            let face = moon_albedo(n, m);
+            let w = moon_cover * (1.0 - lights.adaptation.y);
+            let ls = luminance(l);
+            let outshine = ls / (ls + luminance(c) + 1e-6);
+            c = c * (1.0 - w * outshine) + moon_cover * l * mix(face * lights.moon_axis.w, 1.0, w);
+            adapted = max(adapted, w * outshine);
+            face_after = mix(1.0, face, w * outshine);
         }
     }
-    let l = landscape(dir, sqrt(cam.viewport.z));
+    let l = landscape(dir, px);
     c = mix(c, l.rgb, l.a);
-    return vec4<f32>(dither(tone_map(night_vision(c, land.ambient.w)), i.clip.xy), 1.0);
+    let night = land.ambient.w * (1.0 - adapted * (1.0 - l.a));
+    let shown = tone_map(night_vision(c, night)) * mix(face_after, 1.0, l.a);
+    return vec4<f32>(dither(min(shown, vec3<f32>(1.0)), i.clip.xy), 1.0);
 }
 
 // Stars and planets: a quad of POINT_RADIUS pixels around each, a Gaussian of σ = SIGMA pixels

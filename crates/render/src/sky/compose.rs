@@ -72,10 +72,13 @@ pub const EMISSION_CD_M2: f64 = 10.0;
 /// over at a 2° Sun). Unbounded, the disc is 10 to 20 stops over and white at every altitude.
 pub const SUN_DISC_DISPLAY: f64 = 64.0;
 
-/// Display value of the full Moon's surface when the scene's exposure would make it brighter.
+/// Display value of the full Moon's surface when the scene's exposure would make it brighter
+/// (the eye adapted to the disc, [`super::Disc::adaptation`]): near white after the tone map;
+/// the face's albedo ([`super::moon_map`]) is then applied after the tone map, so the maria
+/// keep their contrast on the curve's shoulder.
 pub const MOON_DISC_DISPLAY: f64 = 2.0;
 
-/// The largest display value of the earthshine.
+/// The largest display value of the earthshine (at new Moon; less as the lit part grows).
 pub const EARTHSHINE_DISPLAY: f64 = 0.12;
 
 /// Mean B − V of the planets (Mallama 2017 and the Astronomical Almanac), for their colour.
@@ -110,6 +113,16 @@ pub fn key_value(l_white: f64) -> f64 {
 pub fn exposure_for(lux: f64, direct: f64) -> f64 {
     let l_white = lux.max(1e-6) / PI;
     key_value(l_white) * (0.5 + 0.5 * direct.clamp(0.0, 1.0)) / l_white
+}
+
+/// The Moon's rotation axis in the observer's frame (east, north, up): the pole of the true
+/// ecliptic of date, (0, −sin ε, cos ε) in the true equator and equinox, to within the 1.54° of
+/// the Moon's equator to the ecliptic (Cassini's laws; see [`super::moon_map`]).
+fn moon_axis(sky: &Sky) -> [f32; 3] {
+    let e = Epoch::at(sky.jd_tt);
+    let eps = e.orientation.eps_true();
+    let (az, alt) = sky.observer.az_alt([0.0, -eps.sin(), eps.cos()], e.orientation.gast(sky.jd_ut));
+    to_f32(Observer::enu(az, alt))
 }
 
 fn scale3(v: [f64; 3], s: f64) -> [f32; 3] {
@@ -293,6 +306,8 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
         radiance: sun_radiance.map(|x| (x * sun_adapted) as f32),
         extra: to_f32(SUN_LIMB_DARKENING),
         sun_from_body: [0.0; 3],
+        adaptation: sun_adapted as f32,
+        axis: [0.0; 3],
     };
     let moon_omega = disc_solid_angle(moon).max(1e-12);
     let phase = moon.illumination.phase_angle;
@@ -308,14 +323,19 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
     // The eye adapts to the Moon's disc when it looks at it: its exposure is capped so the full
     // Moon's surface reaches MOON_DISC_DISPLAY (details, phase and terminator stay visible
     // against a landscape exposed for moonlight), and the earthshine is shown with the scene's
-    // exposure up to EARTHSHINE_DISPLAY (the ashen light of a crescent in twilight).
+    // exposure up to EARTHSHINE_DISPLAY × (1 − k)², k the lit fraction (the ashen light of a
+    // crescent in twilight; beside a quarter's bright half the eye hardly sees it).
     let disc_exposure = exposure.min(MOON_DISC_DISPLAY / full);
+    let lit_fraction = (1.0 + phase.cos()) / 2.0;
+    let earthshine_cap = EARTHSHINE_DISPLAY * (1.0 - lit_fraction).powi(2);
     let moon_disc = Disc {
         direction: to_f32(moon.direction_enu()),
         angular_radius: (moon.illumination.angular_diameter / 2.0) as f32,
         radiance: [0, 1, 2].map(|c| (d_moon[c] * disc_exposure / (moon_omega * mean)) as f32),
-        extra: [0, 1, 2].map(|c| (earthshine * t_moon[c] * exposure).min(EARTHSHINE_DISPLAY) as f32),
+        extra: [0, 1, 2].map(|c| (earthshine * t_moon[c] * exposure).min(earthshine_cap) as f32),
         sun_from_body: to_f32(d.map(|x| x / dn)),
+        adaptation: (disc_exposure / exposure.max(1e-30)).min(1.0) as f32,
+        axis: moon_axis(sky),
     };
 
     // Planets and stars (those above the horizon).

@@ -10,6 +10,7 @@
 
 pub mod compose;
 pub mod landscape;
+pub mod moon_map;
 pub mod pass;
 
 /// Columns of each sky-view table (azimuth from the light, 0 … π).
@@ -32,6 +33,14 @@ pub struct Disc {
     pub extra: [f32; 3],
     /// Moon: unit vector from the Moon toward the Sun, world frame (unused for the Sun).
     pub sun_from_body: [f32; 3],
+    /// The eye's adaptation to the disc when it looks at it: the disc's exposure over the
+    /// scene's (1 = the same; below 1 when the disc is shown dimmer than the scene's exposure
+    /// would make it). The sky in front of the disc is shown at the same factor, and the disc
+    /// without the night vision's shift (the eye sees it with its cones).
+    pub adaptation: f32,
+    /// Moon: unit vector along its rotation axis (selenographic north), world frame, for the
+    /// map of its face ([`moon_map`]); unused for the Sun.
+    pub axis: [f32; 3],
 }
 
 /// A point source (a star or a planet).

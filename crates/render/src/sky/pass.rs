@@ -30,7 +30,9 @@ struct LightsUniform {
     moon_dir: [f32; 4],
     moon_radiance: [f32; 4],
     moon_sun: [f32; 4],
+    moon_axis: [f32; 4],
     earthshine: [f32; 4],
+    adaptation: [f32; 4],
 }
 
 /// Matches `Landscape` in sky.wgsl.
@@ -107,7 +109,9 @@ impl SkyPass {
     /// pass it is drawn in), with the depth format `depth`.
     pub fn new(gpu: &Gpu, samples: u32, format: wgpu::TextureFormat, depth: wgpu::TextureFormat) -> SkyPass {
         let d = &gpu.device;
-        let src = [include_str!("../shaders/tonemap.wgsl"), include_str!("../shaders/sky.wgsl")].join("\n");
+        let src =
+            [include_str!("../shaders/tonemap.wgsl"), &super::moon_map::wgsl(), include_str!("../shaders/sky.wgsl")]
+                .join("\n");
         let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("sky"),
             source: wgpu::ShaderSource::Wgsl(src.into()),
@@ -294,7 +298,9 @@ impl SkyPass {
             moon_dir: v4(s.moon.direction, s.moon.angular_radius),
             moon_radiance: v4(s.moon.radiance, s.moon_azimuth),
             moon_sun: v4(s.moon.sun_from_body, 0.0),
+            moon_axis: v4(s.moon.axis, 1.0 / super::moon_map::mean_near_side()),
             earthshine: v4(s.moon.extra, 0.0),
+            adaptation: [s.sun.adaptation, s.moon.adaptation, 0.0, 0.0],
         };
         let lights = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("sky lights"),
