@@ -298,6 +298,11 @@ fn mirroring_transforms_keep_front_faces_front() {
             // The sum of the corners' normals (a corner shared with a face at right angles, as
             // in colored_ascii.ply, has the other face's normal).
             let n: [f32; 3] = std::array::from_fn(|k| t.iter().map(|&i| s.mesh.vertices[i as usize].normal[k]).sum());
+            if n == [0.0; 3] {
+                // A glTF primitive without normals: flat, its normal derived by the renderer
+                // (MissingNormals::Derived); nothing stored to check the winding against.
+                continue;
+            }
             let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
             let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
             let x = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];

@@ -87,6 +87,10 @@ pub struct RenderArgs {
     /// Switch frustum culling off (for measurements).
     #[arg(long)]
     pub no_culling: bool,
+    /// Levels of detail of large meshes (render::lod): `on` draws far clusters of a scan at a
+    /// coarser level (error under a pixel), `off` every triangle (for measurements).
+    #[arg(long, value_name = "on|off", default_value = "on", action = clap::ArgAction::Set, value_parser = clap::builder::BoolishValueParser::new())]
+    pub lod: bool,
     /// AOVs to write beside the PNG as 32-bit float OpenEXR `OUT.<aov>.exr`: a comma list of
     /// depth, position, normal, albedo, shadow.
     #[arg(long, value_delimiter = ',')]
@@ -234,6 +238,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
         eprintln!("note: {} cannot render {asked} samples per pixel here; drawing with {samples}", gpu.summary);
     }
     let mut renderer = Renderer::new(&gpu, &gs, samples);
+    renderer.set_lod(a.lod);
     let site = crate::site::Site::load(&a.site, Some(&sc))?;
     if site.dem.is_some() {
         crate::progress::stage("render", "computing the terrain's horizon");

@@ -115,6 +115,16 @@ fn surface(i: VsOut, front: bool) -> Surface {
     let ddx = dpdx(i.uv);
     let ddy = dpdy(i.uv);
     var n = normalize(i.normal);
+    if (dot(i.normal, i.normal) < 1e-12) {
+        // A zero normal: a glTF primitive without normals, flat-shaded (glTF 2.0 §3.7.2.1) from
+        // the screen derivatives of the position instead of three vertices a triangle; the face
+        // normal toward the eye on front faces, away from it on back faces (as a stored one).
+        var f = normalize(cross(dpdx(i.world), dpdy(i.world)));
+        if (dot(f, frame.eye.xyz - i.world) < 0.0) {
+            f = -f;
+        }
+        n = select(-f, f, front);
+    }
     if (!front) {
         n = -n; // back faces of two-sided materials are lit from their own side
     }

@@ -26,7 +26,7 @@ use crate::diag::{quote, Diagnostic, Error, Result, Warnings};
 use crate::model_file::builder::{linear_to_srgb8, MeshBuilder, MissingNormals, Part};
 use crate::model_file::{FormatMaterial, FormatModel};
 use crate::obj::ObjCounts;
-use crate::source::{Located, Lookup, ReadLimits, Resolver, OUTSIDE};
+use crate::source::{Bytes, Located, Lookup, ReadLimits, Resolver, OUTSIDE};
 use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};
 use gltf::mesh::Mode;
 use std::collections::HashMap;
@@ -61,6 +61,33 @@ pub fn load_gltf(
     opts: &GltfOptions,
     warnings: &mut Warnings,
 ) -> Result<FormatModel> {
+    load_gltf_with(file, bytes, &|| {}, resolver, base, opts, warnings)
+}
+
+/// [`load_gltf`] of a file's [`Bytes`]: the pages of a memory-mapped GLB are handed back to the
+/// kernel after each primitive is read ([`Bytes::release`]; read again from the file if another
+/// primitive needs them), so the file does not stay resident beside the mesh made of it.
+pub fn load_gltf_bytes(
+    file: &str,
+    bytes: &Bytes,
+    resolver: &Resolver,
+    base: &str,
+    opts: &GltfOptions,
+    warnings: &mut Warnings,
+) -> Result<FormatModel> {
+    load_gltf_with(file, bytes, &|| bytes.release(0..bytes.len()), resolver, base, opts, warnings)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn load_gltf_with(
+    file: &str,
+    bytes: &[u8],
+    release: &dyn Fn(),
+    resolver: &Resolver,
+    base: &str,
+    opts: &GltfOptions,
+    warnings: &mut Warnings,
+) -> Result<FormatModel> {
     let err = |msg: String| Error::at(file, None, None, msg);
     let doc = parse_document(file, bytes)?;
     let (document, blob) = (doc.document, doc.blob);
@@ -89,6 +116,7 @@ pub fn load_gltf(
 
     let mut ctx = Ctx {
         file,
+        release,
         buffers: &buffers,
         builder: MeshBuilder::default(),
         materials: Vec::new(),
@@ -364,6 +392,8 @@ fn local_matrix(node: &gltf::Node) -> DMat4 {
 
 struct Ctx<'a> {
     file: &'a str,
+    /// Hands the file's pages back to the kernel (after a primitive's accessors are read).
+    release: &'a dyn Fn(),
     buffers: &'a [accessor::Buf<'a>],
     builder: MeshBuilder,
     materials: Vec<FormatMaterial>,
@@ -427,6 +457,16 @@ impl Ctx<'_> {
                 [v.x as f32, v.y as f32, v.z as f32]
             })
             .collect();
+        drop(raw_pos);
+        // A large primitive (a scan): the mapped file's pages go back to the kernel after each
+        // accessor is read (read again from the file if another one needs them).
+        let big = n > 1 << 18;
+        let release = || {
+            if big {
+                (self.release)();
+            }
+        };
+        release();
         let mut normals = Vec::new();
         if let Some(acc) = prim.get(&gltf::Semantic::Normals) {
             let raw =
@@ -442,6 +482,7 @@ impl Ctx<'_> {
                 })
                 .collect();
             self.counts.normals += n;
+            release();
         }
         let material = self.material_index(prim)?;
         // The texture coordinates of the base colour slot (else emissive, else normal map),
@@ -476,6 +517,7 @@ impl Ctx<'_> {
                 })
                 .collect();
             self.counts.texcoords += n;
+            release();
         }
         let mut colors = Vec::new();
         if let Some(acc) = prim.get(&gltf::Semantic::Colors(0)) {
@@ -491,6 +533,7 @@ impl Ctx<'_> {
                     [linear_to_srgb8(c[0]), linear_to_srgb8(c[1]), linear_to_srgb8(c[2]), a]
                 })
                 .collect();
+            release();
         }
         let indices: Vec<u32> = match prim.indices() {
             Some(acc) => {
@@ -511,11 +554,11 @@ impl Ctx<'_> {
             None => (0..n as u32).collect(),
         };
         let flip = det < 0.0;
-        let mut triangles = to_triangles(prim.mode(), &indices);
         if prim.mode() == Mode::Triangles && indices.len() % 3 != 0 {
             self.warn_once("rest", "a TRIANGLES primitive's index count is not a multiple of 3; the rest is ignored");
         }
-        drop(indices);
+        release();
+        let mut triangles = to_triangles(prim.mode(), indices);
         if flip {
             for t in &mut triangles {
                 t.swap(1, 2);
@@ -531,8 +574,11 @@ impl Ctx<'_> {
         }
         self.counts.positions += n;
         self.counts.faces += triangles.len();
+        // Flat shading without normals: derived per pixel, unless a normal map needs tangents
+        // (MikkTSpace works on stored normals).
+        let missing = if mat.normal_texture().is_some() { MissingNormals::Flat } else { MissingNormals::Derived };
         let part = Part { object, material, positions, normals, uvs, colors, triangles };
-        self.builder.add(part, MissingNormals::Flat, self.generate_normals);
+        self.builder.add(part, missing, self.generate_normals);
         Ok(())
     }
 
@@ -615,9 +661,22 @@ impl Ctx<'_> {
 /// Triangles of a primitive mode (§3.7.2.1): lists as they are, strips with every other
 /// triangle's winding restored, fans around the first vertex. Degenerate triangles (two equal
 /// indices: strip restarts) are dropped.
-pub(crate) fn to_triangles(mode: Mode, ix: &[u32]) -> Vec<[u32; 3]> {
+pub(crate) fn to_triangles(mode: Mode, mut ix: Vec<u32>) -> Vec<[u32; 3]> {
     let tris: Vec<[u32; 3]> = match mode {
-        Mode::Triangles => ix.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect(),
+        Mode::Triangles => {
+            // Taken from the end a million at a time, the index list shrinking as the
+            // triangles grow: never both in full (12 bytes a triangle each for a scan).
+            ix.truncate(ix.len() / 3 * 3);
+            let mut tris = Vec::with_capacity(ix.len() / 3);
+            while !ix.is_empty() {
+                let keep = ix.len().saturating_sub(3 << 20);
+                tris.extend(ix[keep..].chunks_exact(3).rev().map(|c| [c[0], c[1], c[2]]));
+                ix.truncate(keep);
+                ix.shrink_to_fit();
+            }
+            tris.reverse();
+            tris
+        }
         Mode::TriangleStrip if ix.len() >= 3 => (0..ix.len() - 2)
             .map(|i| if i % 2 == 0 { [ix[i], ix[i + 1], ix[i + 2]] } else { [ix[i], ix[i + 2], ix[i + 1]] })
             .collect(),
@@ -634,13 +693,13 @@ mod tests {
     #[test]
     fn strips_and_fans_keep_their_winding() {
         // A strip of 4 vertices: (0,1,2), (1,3,2) – both counter-clockwise for a zig-zag strip.
-        assert_eq!(to_triangles(Mode::TriangleStrip, &[0, 1, 2, 3]), vec![[0, 1, 2], [1, 3, 2]]);
-        assert_eq!(to_triangles(Mode::TriangleFan, &[0, 1, 2, 3]), vec![[1, 2, 0], [2, 3, 0]]);
-        assert_eq!(to_triangles(Mode::Triangles, &[0, 1, 2, 3]), vec![[0, 1, 2]]);
-        assert!(to_triangles(Mode::TriangleStrip, &[0, 1]).is_empty());
+        assert_eq!(to_triangles(Mode::TriangleStrip, [0, 1, 2, 3].to_vec()), vec![[0, 1, 2], [1, 3, 2]]);
+        assert_eq!(to_triangles(Mode::TriangleFan, [0, 1, 2, 3].to_vec()), vec![[1, 2, 0], [2, 3, 0]]);
+        assert_eq!(to_triangles(Mode::Triangles, [0, 1, 2, 3].to_vec()), vec![[0, 1, 2]]);
+        assert!(to_triangles(Mode::TriangleStrip, [0, 1].to_vec()).is_empty());
         // A restart by repeated indices: (0,1,2), then the degenerate ones dropped, (5,7,6), (6,7,8).
         assert_eq!(
-            to_triangles(Mode::TriangleStrip, &[0, 1, 2, 2, 5, 5, 6, 7, 8]),
+            to_triangles(Mode::TriangleStrip, [0, 1, 2, 2, 5, 5, 6, 7, 8].to_vec()),
             vec![[0, 1, 2], [5, 7, 6], [6, 7, 8]]
         );
     }

@@ -33,8 +33,12 @@ pub(crate) enum MissingNormals {
     /// Area-weighted vertex normals over the shared vertices (PLY scans).
     Smooth,
     /// One normal per triangle, vertices unshared (glTF 2.0 §3.7.2.1: "client implementations
-    /// MUST calculate flat normals").
+    /// MUST calculate flat normals"), for materials whose normal maps need tangents.
     Flat,
+    /// Flat too, but the vertices stay shared with a zero normal: the renderer takes the face
+    /// normal from the screen derivatives of the position (a third of the vertices of `Flat`:
+    /// 16 instead of 96 bytes a triangle for a scan).
+    Derived,
 }
 
 /// Builds a [`Mesh`] from parts.
@@ -72,38 +76,75 @@ impl MeshBuilder {
             self.add_flat(part);
             return;
         }
-        if part.normals.is_empty() {
-            part.normals = smooth_normals(&part.positions, &part.triangles);
-        }
+        let derived = part.normals.is_empty() && missing == MissingNormals::Derived;
+        // Written straight into the mesh, each of the part's arrays dropped once it is used
+        // (a 30 M-triangle scan: the part's positions, normals and triangles never live beside
+        // all of the mesh's arrays; the smooth normals are summed in the vertices themselves).
+        let smooth = part.normals.is_empty() && !derived;
         let base = self.mesh.vertices.len() as u32;
         let n = part.positions.len();
         if !part.colors.is_empty() && self.colors.len() < self.mesh.vertices.len() {
             self.colors.resize(self.mesh.vertices.len(), WHITE);
         }
         self.mesh.vertices.reserve(n);
-        for i in 0..n {
+        let normals = std::mem::take(&mut part.normals);
+        let uvs = std::mem::take(&mut part.uvs);
+        for (i, &position) in part.positions.iter().enumerate() {
             self.mesh.vertices.push(Vertex {
-                position: part.positions[i],
-                normal: unit_or_up(part.normals[i]),
-                uv: part.uvs.get(i).copied().unwrap_or([0.0; 2]),
+                position,
+                normal: if smooth { [0.0; 3] } else { normals.get(i).copied().unwrap_or([0.0; 3]) },
+                uv: uvs.get(i).copied().unwrap_or([0.0; 2]),
             });
         }
-        if !part.colors.is_empty() {
-            self.colors.extend_from_slice(&part.colors);
+        drop((normals, uvs));
+        drop(std::mem::take(&mut part.positions));
+        let colors = std::mem::take(&mut part.colors);
+        if !colors.is_empty() {
+            if self.colors.is_empty() && base == 0 {
+                self.colors = colors;
+            } else {
+                self.colors.extend_from_slice(&colors);
+            }
             self.colors.resize(self.mesh.vertices.len(), WHITE);
         } else if !self.colors.is_empty() {
             self.colors.resize(self.mesh.vertices.len(), WHITE);
         }
-        let first_index = self.mesh.indices.len() as u32;
-        let mut bounds = Aabb::EMPTY;
-        self.mesh.indices.reserve(part.triangles.len() * 3);
-        for t in &part.triangles {
-            for &i in t {
-                bounds.add(part.positions[i as usize]);
-                self.mesh.indices.push(base + i);
+        let own = &mut self.mesh.vertices[base as usize..];
+        if smooth {
+            // Area-weighted: the sum of the face normals around each vertex.
+            for t in &part.triangles {
+                let f = face_normal(t.map(|i| own[i as usize].position));
+                for &i in t {
+                    let a = &mut own[i as usize].normal;
+                    a[0] += f[0];
+                    a[1] += f[1];
+                    a[2] += f[2];
+                }
             }
         }
-        self.push_group(&part, first_index, bounds);
+        if !derived {
+            for v in own.iter_mut() {
+                v.normal = unit_or_up(v.normal);
+            }
+        }
+        // Bounds of the vertices the triangles use (a part's unused vertices do not count).
+        let mut bounds = Aabb::EMPTY;
+        for t in &part.triangles {
+            for &i in t {
+                bounds.add(own[i as usize].position);
+            }
+        }
+        let first_index = self.mesh.indices.len() as u32;
+        let count = part.triangles.len() as u32;
+        let tris = std::mem::take(&mut part.triangles);
+        if self.mesh.indices.is_empty() && base == 0 {
+            // The first part's triangles become the index list without a copy.
+            self.mesh.indices = tris.into_flattened();
+        } else {
+            self.mesh.indices.reserve(tris.len() * 3);
+            self.mesh.indices.extend(tris.iter().flatten().map(|&i| base + i));
+        }
+        self.push_group(part.object, part.material, count, first_index, bounds);
     }
 
     /// Appends a part without normals with three vertices of its own for every triangle, each
@@ -134,21 +175,15 @@ impl MeshBuilder {
                 }
             }
         }
-        self.push_group(&part, first_index, bounds);
+        self.push_group(part.object, part.material, part.triangles.len() as u32, first_index, bounds);
     }
 
-    fn push_group(&mut self, part: &Part, first_index: u32, bounds: Aabb) {
-        if let Some(o) = self.mesh.objects.get_mut(part.object) {
+    fn push_group(&mut self, object: usize, material: usize, triangles: u32, first_index: u32, bounds: Aabb) {
+        if let Some(o) = self.mesh.objects.get_mut(object) {
             o.bounds = o.bounds.union(&bounds);
         }
         self.mesh.bounds = self.mesh.bounds.union(&bounds);
-        self.mesh.groups.push(MeshGroup {
-            object: part.object,
-            material: part.material,
-            first_index,
-            triangles: part.triangles.len() as u32,
-            bounds,
-        });
+        self.mesh.groups.push(MeshGroup { object, material, first_index, triangles, bounds });
     }
 
     /// The mesh and its colours (one per vertex, or empty when no part had any).
@@ -162,21 +197,6 @@ fn face_normal(c: [[f32; 3]; 3]) -> [f32; 3] {
     let u = [c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2]];
     let v = [c[2][0] - c[0][0], c[2][1] - c[0][1], c[2][2] - c[0][2]];
     [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
-}
-
-/// Area-weighted vertex normals (the sum of the face normals around each vertex).
-pub(crate) fn smooth_normals(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> Vec<[f32; 3]> {
-    let mut n = vec![[0.0f32; 3]; positions.len()];
-    for t in triangles {
-        let f = face_normal(t.map(|i| positions[i as usize]));
-        for &i in t {
-            let a = &mut n[i as usize];
-            a[0] += f[0];
-            a[1] += f[1];
-            a[2] += f[2];
-        }
-    }
-    n
 }
 
 /// `n` normalised, or +z where it has no direction (a degenerate face, a NaN).

@@ -4,11 +4,11 @@
 use super::{finish_materials, FormatModel, ModelFormat};
 use crate::coords::ModelTransform;
 use crate::diag::{Diagnostic, Result, Warnings};
-use crate::gltf_model::{load_gltf, GltfOptions};
+use crate::gltf_model::{load_gltf_bytes, GltfOptions};
 use crate::material::Material;
 use crate::mesh::Mesh;
 use crate::obj::{load_obj, ObjCounts, ObjOptions};
-use crate::ply::{load_ply, PlyOptions};
+use crate::ply::{load_ply_bytes, PlyOptions};
 use crate::scene::LoadOptions;
 use crate::source::{parent_of, Located, Resolver};
 use crate::texture::TextureImage;
@@ -53,9 +53,9 @@ fn read_format_model(
     match format {
         ModelFormat::Gltf => {
             let o = GltfOptions { transform, generate_normals, read_limits: opts.read_limits };
-            load_gltf(&shown, &bytes, resolver, &base, &o, warnings)
+            load_gltf_bytes(&shown, &bytes, resolver, &base, &o, warnings)
         }
-        _ => load_ply(&shown, &bytes, resolver, &base, &PlyOptions { transform, generate_normals }, warnings),
+        _ => load_ply_bytes(&shown, &bytes, resolver, &base, &PlyOptions { transform, generate_normals }, warnings),
     }
 }
 

@@ -27,7 +27,7 @@ use crate::model_file::{FormatMaterial, FormatModel};
 use crate::mtl::{MaterialDef, TextureOptions, TextureRef};
 use crate::obj::triangulate::{newell_normal, triangulate};
 use crate::obj::{ObjCounts, MAX_FACE_CORNERS};
-use crate::source::{Lookup, Resolver, OUTSIDE};
+use crate::source::{Bytes, Lookup, Resolver, OUTSIDE};
 use header::{Format, Scalar};
 
 /// How to load a PLY file.
@@ -133,6 +133,64 @@ pub fn load_ply(
     opts: &PlyOptions,
     warnings: &mut Warnings,
 ) -> Result<FormatModel> {
+    load_ply_with(file, data, &|_| {}, resolver, base, opts, warnings)
+}
+
+/// [`load_ply`] of a file's [`Bytes`]: the pages of a memory-mapped file are handed back to the
+/// kernel as the body is parsed ([`Bytes::release`]), so a 600 MB scan does not stay resident
+/// beside the mesh made of it.
+pub fn load_ply_bytes(
+    file: &str,
+    bytes: &Bytes,
+    resolver: &Resolver,
+    base: &str,
+    opts: &PlyOptions,
+    warnings: &mut Warnings,
+) -> Result<FormatModel> {
+    load_ply_with(file, bytes, &|r| bytes.release(r), resolver, base, opts, warnings)
+}
+
+/// Bytes parsed between two [`Bytes::release`] calls.
+const RELEASE_STEP: usize = 32 << 20;
+
+/// The triangles of face `f` (vertex ids, checked) appended to `tris`: a triangle as it is
+/// (reversed where the transform mirrors), a polygon triangulated as OBJ's are.
+fn face_triangles(
+    f: &[u32],
+    positions: &[[f32; 3]],
+    flips: bool,
+    tris: &mut Vec<[u32; 3]>,
+    corners: &mut Vec<[f32; 3]>,
+    local: &mut Vec<[u32; 3]>,
+) {
+    if f.len() < 3 {
+        return;
+    }
+    if f.len() == 3 {
+        tris.push(if flips { [f[0], f[2], f[1]] } else { [f[0], f[1], f[2]] });
+        return;
+    }
+    let mut order: Vec<usize> = (0..f.len()).collect();
+    if flips {
+        order.reverse();
+    }
+    corners.clear();
+    corners.extend(order.iter().map(|&k| positions[f[k] as usize]));
+    local.clear();
+    triangulate(corners, newell_normal(corners), local);
+    tris.extend(local.iter().map(|tri| tri.map(|c| f[order[c as usize]])));
+}
+
+#[allow(clippy::too_many_arguments)]
+fn load_ply_with(
+    file: &str,
+    data: &[u8],
+    release: &dyn Fn(std::ops::Range<usize>),
+    resolver: &Resolver,
+    base: &str,
+    opts: &PlyOptions,
+    warnings: &mut Warnings,
+) -> Result<FormatModel> {
     let h = header::parse(file, data)?;
     let mut r = Reader { data, pos: h.body, format: h.format, line: h.lines + 1, file };
     let t = &opts.transform;
@@ -151,6 +209,13 @@ pub fn load_ply(
     let (mut has_n, mut has_c, mut has_uv) = (false, false, false);
     let mut vertex_seen = false;
     let mut face_seen = false;
+    // Faces without corner texture coordinates go straight to triangles (no face lists kept).
+    let mut tris: Vec<[u32; 3]> = Vec::new();
+    let mut faces_read = 0usize;
+    let mut fbuf: Vec<u32> = Vec::new();
+    let mut local: Vec<[u32; 3]> = Vec::new();
+    let mut corners: Vec<[f32; 3]> = Vec::new();
+    let mut released = 0usize;
     for el in &h.elements {
         let min_bytes: u64 = el.properties.iter().map(|p| p.list_count.unwrap_or(p.kind).size() as u64).sum();
         r.check_room(el.count, el.properties.len() as u64, min_bytes, &format!("element `{}`", quote(&el.name)))?;
@@ -196,12 +261,20 @@ pub fn load_ply(
             if idx_prop.is_none() {
                 return Err(Error::at(file, Some(el.line), None, "the face element has no vertex_indices list"));
             }
-            face_start.reserve(el.count as usize);
-            face_idx.reserve(3 * el.count as usize);
+            if tc_seen {
+                face_start.reserve(el.count as usize);
+                face_idx.reserve(3 * el.count as usize);
+            } else {
+                tris.reserve(el.count as usize);
+            }
         }
         let mut vals: Vec<f64> = vec![0.0; el.properties.len()];
         let mut list_vals: Vec<Vec<f64>> = vec![Vec::new(); el.properties.len()];
         for _ in 0..el.count {
+            if r.pos - released > RELEASE_STEP {
+                release(released..r.pos);
+                released = r.pos;
+            }
             for (k, p) in el.properties.iter().enumerate() {
                 match p.list_count {
                     None => vals[k] = r.value(p.kind)?,
@@ -251,16 +324,22 @@ pub fn load_ply(
                 if face_idx.len() + ix.len() > u32::MAX as usize {
                     return Err(r.err("more than 2^32 face corners".to_string()));
                 }
+                fbuf.clear();
                 for &v in ix {
                     if v.is_nan() || v < 0.0 || v >= positions.len() as f64 || v.fract() != 0.0 {
                         return Err(r.err(format!(
-                            "face {} names vertex {v}, but the file has {} vertices",
-                            face_start.len() - 1,
+                            "face {faces_read} names vertex {v}, but the file has {} vertices",
                             positions.len()
                         )));
                     }
-                    face_idx.push(v as u32);
+                    fbuf.push(v as u32);
                 }
+                faces_read += 1;
+                if tc_prop.is_none() {
+                    face_triangles(&fbuf, &positions, t.flips_winding, &mut tris, &mut corners, &mut local);
+                    continue;
+                }
+                face_idx.extend_from_slice(&fbuf);
                 face_start.push(face_idx.len() as u32);
                 if let Some(tp) = tc_prop {
                     let l = &list_vals[tp];
@@ -272,9 +351,10 @@ pub fn load_ply(
             }
         }
     }
+    release(released..r.pos);
     let face = |f: usize| &face_idx[face_start[f] as usize..face_start[f + 1] as usize];
     let n_faces = face_start.len() - 1;
-    if (0..n_faces).all(|f| face(f).len() < 3) {
+    if tris.is_empty() && (0..n_faces).all(|f| face(f).len() < 3) {
         return Err(Error::at(
             file,
             None,
@@ -290,9 +370,9 @@ pub fn load_ply(
         ObjCounts { positions: positions.len(), texcoords: uvs.len(), normals: normals.len(), faces: 0, lines: 0 };
     let has_corner_uvs = tc_seen && corner_uvs_ok && corner_uvs.len() == face_idx.len();
     let mut part = Part { object: 0, material: 0, ..Default::default() };
-    let mut tris: Vec<[u32; 3]> = Vec::with_capacity(n_faces);
-    let mut local: Vec<[u32; 3]> = Vec::new();
-    let mut corners: Vec<[f32; 3]> = Vec::new();
+    if n_faces > 0 {
+        tris.reserve(n_faces);
+    }
     for fi in 0..n_faces {
         let f = face(fi);
         if f.len() < 3 {
