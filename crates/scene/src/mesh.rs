@@ -9,7 +9,9 @@ use crate::aabb::Aabb;
 pub struct Vertex {
     /// Position, world frame, metres.
     pub position: [f32; 3],
-    /// Unit shading normal, world frame.
+    /// Unit shading normal, world frame; or zero: flat, the renderer takes the face normal from
+    /// the screen derivatives of the position (a glTF primitive without normals,
+    /// `model_file::builder::MissingNormals::Derived`; glTF 2.0 §3.7.2.1).
     pub normal: [f32; 3],
     /// Texture coordinate as written in the file (OBJ: v = 0 at the bottom of the image).
     pub uv: [f32; 2],
