@@ -385,15 +385,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
 
     let parallel = try_parallel && !m.chunks.iter().any(|c| c.normal_missing);
     let (keys, normal_acc) = if parallel {
-        let keys = super::dedup::parallel(
-            &m.chunks,
-            &shapes,
-            &corner_bases,
-            &first_use,
-            &first,
-            &mut indices,
-            m.positions.len(),
-        );
+        let keys = super::dedup::parallel(&m.chunks, &shapes, &corner_bases, &first_use, &first, &mut indices);
         drop(first_use);
         for c in &mut m.chunks {
             c.corners = Vec::new();

@@ -88,9 +88,9 @@ impl Classified {
 }
 
 /// Steps 2 to 5. `corner_base[i]` is the global number of chunk i's first corner; `first` is
-/// filled by step 1 (one entry per position, `positions` of them); `group_first[g]` is where
-/// group g's indices start in `indices`. Returns the vertices' (v, vt, vn) keys, in order.
-#[allow(clippy::too_many_arguments)]
+/// filled by step 1 (one entry per position; steps 4 and 5 reuse it for the positions' vertex
+/// ids); `group_first[g]` is where group g's indices start in `indices`. Returns the vertices'
+/// (v, vt, vn) keys, in order.
 pub(crate) fn parallel(
     chunks: &[Chunk],
     shapes: &[Shapes],
@@ -98,7 +98,6 @@ pub(crate) fn parallel(
     first: &[AtomicU32],
     group_first: &[u64],
     indices: &mut [u32],
-    positions: usize,
 ) -> Vec<[u32; 3]> {
     // The corner with global number g.
     let corner_at = |g: u32| -> [u32; 3] {
@@ -157,7 +156,9 @@ pub(crate) fn parallel(
     let mut keys: Vec<[u32; 3]> = vec![[0; 3]; total];
     let entry_total: usize = new_per_chunk.iter().map(|n| n.1 as usize).sum();
     let mut entry_ids: Vec<u32> = vec![0; entry_total];
-    let id_of_pos: Vec<AtomicU32> = (0..positions).into_par_iter().map(|_| AtomicU32::new(0)).collect();
+    // Step 2 was the last to read the owners' corners: `first` now takes each owned position's
+    // vertex id (a position no kept corner uses is never looked up).
+    let id_of_pos = first;
     {
         let mut krest: &mut [[u32; 3]] = &mut keys;
         let mut erest: &mut [u32] = &mut entry_ids;
@@ -238,7 +239,7 @@ pub(crate) fn parallel(
         slots.into_iter().map(|s| s.into_iter().map(Option::unwrap_or_default).collect()).collect();
     let entry_ids = &entry_ids;
     chunks.par_iter().zip(shapes.par_iter()).zip(classified.par_iter().zip(&entries).zip(outs)).for_each(
-        |((c, sh), ((cl, ent), mut outs))| write_indices(c, sh, &cl.overflow, ent, entry_ids, &id_of_pos, &mut outs),
+        |((c, sh), ((cl, ent), mut outs))| write_indices(c, sh, &cl.overflow, ent, entry_ids, id_of_pos, &mut outs),
     );
     keys
 }
