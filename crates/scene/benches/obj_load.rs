@@ -23,12 +23,31 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Instant;
 
+/// Grid side of the generated terrain for about `min_bytes` (~176 bytes per grid point: v +
+/// vt + vn + one quad; the file comes out about 1 % smaller).
+fn side_for(min_bytes: u64) -> usize {
+    ((min_bytes as f64 / 176.0).sqrt().ceil() as usize).max(64)
+}
+
+/// The first line [`generate`] writes for a grid of `side` points a side.
+fn header(side: usize) -> String {
+    format!("# scenery3d benchmark terrain, {side}x{side} vertices")
+}
+
+/// Whether `path` is the terrain [`generate`] writes for `min_bytes` (by its first line), so
+/// that it is not written again on every run.
+fn is_generated(path: &Path, min_bytes: u64) -> bool {
+    use std::io::BufRead;
+    let Ok(f) = std::fs::File::open(path) else { return false };
+    let mut first = String::new();
+    std::io::BufReader::new(f).read_line(&mut first).is_ok() && first.trim_end() == header(side_for(min_bytes))
+}
+
 fn generate(path: &Path, min_bytes: u64) -> std::io::Result<u64> {
-    // Grid side: ~180 bytes per grid point (v + vt + vn + one quad).
-    let side = ((min_bytes as f64 / 176.0).sqrt().ceil() as usize).max(64);
+    let side = side_for(min_bytes);
     let f = std::fs::File::create(path)?;
     let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
-    writeln!(w, "# scenery3d benchmark terrain, {side}x{side} vertices\nmtllib bench.mtl")?;
+    writeln!(w, "{}\nmtllib bench.mtl", header(side))?;
     let h = |x: usize, y: usize| {
         let (fx, fy) = (x as f64 * 0.5, y as f64 * 0.5);
         3.0 * (fx * 0.013).sin() * (fy * 0.017).cos() + 0.7 * (fx * 0.11 + fy * 0.07).sin()
@@ -305,7 +324,7 @@ fn main() {
     let _ = std::fs::create_dir_all(&dir);
     let path: PathBuf = dir.join(format!("terrain_{mb}mb.obj"));
     let size = match std::fs::metadata(&path) {
-        Ok(m) if m.len() >= mb << 20 => m.len(),
+        Ok(m) if is_generated(&path, mb << 20) && path.with_file_name("bench.mtl").is_file() => m.len(),
         _ => generate(&path, mb << 20).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display())),
     };
     let exe = std::env::current_exe().unwrap_or_else(|e| panic!("current_exe: {e}"));
