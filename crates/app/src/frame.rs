@@ -62,23 +62,21 @@ pub struct Look {
     pub culling: bool,
 }
 
-/// The renderer's settings for a `width`×`height` pixel frame from `camera` under `sky`.
+/// The renderer's settings for a `width`×`height` pixel frame from `camera` with `look` and
+/// `shadows`, in the dark: light it with [`Lighting::apply`].
 pub fn frame_settings(
-    sky: &Sky,
     camera: Camera,
     (width, height): (u32, u32),
     look: &Look,
     shadows: ShadowSettings,
 ) -> FrameSettings {
-    let sun_alt = sky.body(Body::Sun).altitude.to_degrees();
     FrameSettings {
-        background: background(sun_alt),
         normal_maps: look.normal_maps,
         culling: look.culling,
         shadows,
         torch: look.torch,
         parallax_scale: if look.parallax { PARALLAX_SCALE } else { 0.0 },
-        ..FrameSettings::new(camera, (width, height), FrameLight::from_astro(&sky.light, light_diameter(sky)))
+        ..FrameSettings::new(camera, (width, height), FrameLight::DARK)
     }
 }
 
@@ -105,50 +103,64 @@ impl SkyMode {
     }
 }
 
-/// A frame's settings with its sky.
-pub struct LitFrame {
-    /// The renderer's settings.
-    pub settings: FrameSettings,
+/// The light and the look of a frame from the sky of one instant, whatever its camera, size and
+/// shadows: what `render`, the viewer and the tests light a frame with ([`lighting`]).
+#[derive(Debug, Clone)]
+pub struct Lighting {
+    /// The scene's light (display units with the physical sky, Stellarium's otherwise).
+    pub light: FrameLight,
+    /// The background colour where no sky is drawn (linear RGB).
+    pub background: [f32; 3],
     /// The sky to upload with [`render::offscreen::Renderer::set_sky`] (`None`: Stellarium's
     /// plain background).
     pub sky: Option<SkyFrame>,
-    /// What the options line of the PNG says about the sky and the light.
-    pub description: String,
+    /// The tone map on (the physical sky's display units) or off (Stellarium's model).
+    pub tone_map: bool,
+    /// The eye's adaptation to the dark, 0 … 1.
+    pub night_vision: f32,
     /// The body whose direct light casts the shadows.
     pub source: LightSource,
+    /// What the options line of the PNG says about the sky and the light.
+    pub description: String,
 }
 
-/// The settings and the sky of a `width`×`height` frame from `camera` under `sky`, with the
-/// sky and light of `mode` at `exposure`; `refraction` places the stars.
-#[allow(clippy::too_many_arguments)]
-pub fn lit_frame(
-    sky: &Sky,
-    refraction: &Atmosphere,
-    camera: Camera,
-    size: (u32, u32),
-    look: &Look,
-    shadows: ShadowSettings,
-    mode: SkyMode,
-    exposure: &Exposure,
-) -> LitFrame {
-    let base = frame_settings(sky, camera, size, look, shadows);
+impl Lighting {
+    /// `base` (from [`frame_settings`]) lit by this lighting: its light, background, sky, tone
+    /// map and night vision.
+    pub fn apply(&self, base: FrameSettings) -> FrameSettings {
+        FrameSettings {
+            light: self.light,
+            background: self.background,
+            sky: self.sky.is_some(),
+            tone_map: self.tone_map,
+            night_vision: self.night_vision,
+            ..base
+        }
+    }
+}
+
+/// The lighting of `sky` in `mode` at `exposure` (the physical sky's; Stellarium's model has
+/// none); `refraction` places the stars.
+pub fn lighting(sky: &Sky, refraction: &Atmosphere, mode: SkyMode, exposure: &Exposure) -> Lighting {
+    let sun_alt = sky.body(Body::Sun).altitude.to_degrees();
     match mode {
-        SkyMode::Stellarium => LitFrame {
-            settings: base,
+        SkyMode::Stellarium => Lighting {
+            light: FrameLight::from_astro(&sky.light, light_diameter(sky)),
+            background: background(sun_alt),
             sky: None,
-            description: "sky stellarium (Stellarium's light model)".into(),
+            tone_map: false,
+            night_vision: 0.0,
             source: sky.light.source,
+            description: "sky stellarium (Stellarium's light model)".into(),
         },
         SkyMode::Atmosphere => {
             let c = compose_with(sky, refraction, true, exposure);
-            LitFrame {
-                settings: FrameSettings {
-                    light: c.light,
-                    sky: true,
-                    tone_map: true,
-                    night_vision: c.night_vision as f32,
-                    ..base
-                },
+            Lighting {
+                light: c.light,
+                background: background(sun_alt),
+                tone_map: true,
+                night_vision: c.night_vision as f32,
+                source: c.source,
                 description: format!(
                     "sky atmosphere (light {}, horizontal illuminance {:.4e} lx, exposure {:.4e} per cd/m² = EV100 {:.2}{}, {} stars and planets)",
                     c.source.name(),
@@ -162,7 +174,6 @@ pub fn lit_frame(
                     c.sky.points.len()
                 ),
                 sky: Some(c.sky),
-                source: c.source,
             }
         }
     }

@@ -1,7 +1,7 @@
 //! `scenery3d render`: the scene as the camera sees it at an instant, written as PNG (sRGB)
 //! with every parameter in the file's text chunks so a figure can be reproduced.
 
-use crate::frame::{light_diameter, lit_frame, options_text, png_text, Look, Metadata, SkyMode};
+use crate::frame::{frame_settings, light_diameter, lighting, options_text, png_text, Look, Metadata, SkyMode};
 use crate::output::{write_exr, write_png};
 use crate::place::{find_viewpoint, instant_at, scene_observer, InstantArgs, ModelArgs};
 use crate::shadow_args::{ShadowArgs, ShadowDebug};
@@ -322,9 +322,12 @@ fn frame(
         culling: !a.no_culling,
     };
     let exposure = Exposure { ev100: a.ev100, compensation_ev: a.exposure_compensation };
-    let lit = lit_frame(&sky, &a.model.atmosphere(), cam, (size.0, size.1), &look, view.shadows, a.sky, &exposure);
+    let lit = lighting(&sky, &a.model.atmosphere(), a.sky, &exposure);
     renderer.set_sky(gpu, lit.sky.as_ref());
-    let mut settings = FrameSettings { aovs: !a.aov.is_empty(), ..lit.settings };
+    let mut settings = FrameSettings {
+        aovs: !a.aov.is_empty(),
+        ..lit.apply(frame_settings(cam, (size.0, size.1), &look, view.shadows))
+    };
     if let Some(h) = view.light_horizon {
         settings.light = crate::site::light_over(settings.light, h);
     }

@@ -22,7 +22,7 @@ use super::surface::{Acquired, WindowSurface};
 use super::ui::{self, Action, UiState};
 use super::user_views::UserViews;
 use super::walk::{speed_factor, Walker};
-use crate::frame::{LitFrame, Look, SkyMode};
+use crate::frame::{Lighting, Look, SkyMode};
 use crate::place::{instant_at, ModelArgs};
 use analysis::Geometry;
 use anyhow::{anyhow, Result};
@@ -112,7 +112,7 @@ pub struct Viewer {
     sky: Sky,
     /// The composed sky and light of the shown instant (recomposed when the clock has moved
     /// [`RECOMPOSE_S`] or the sky mode changed).
-    lit_sky: Option<(f64, (SkyMode, u64), LitFrame)>,
+    lit_sky: Option<(f64, (SkyMode, u64), Lighting)>,
     /// `renderer` holds the sky of `lit_sky` (false after a recomposition or a new renderer).
     sky_uploaded: bool,
     /// The cube faces of the non-perspective projections.

@@ -3,7 +3,7 @@
 //! changed, and the renderer's settings of a frame.
 
 use super::{Viewer, RECOMPOSE_S};
-use crate::frame::{frame_settings, lit_frame, SkyMode};
+use crate::frame::{frame_settings, lighting, SkyMode};
 use crate::viewer::dynres::Quality;
 use render::offscreen::FrameSettings;
 use render::projection::Projection;
@@ -33,39 +33,26 @@ impl Viewer {
             None => true,
         };
         if stale {
-            let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
-            let shadows = self.settings.shadow_settings(&self.sc);
             let exposure = Exposure { ev100: None, compensation_ev: self.settings.exposure_compensation_ev };
-            let lit = lit_frame(
-                &self.sky,
-                &self.model.atmosphere(),
-                cam,
-                self.surface.size(),
-                &self.look(),
-                shadows,
-                mode.0,
-                &exposure,
-            );
+            let lit = lighting(&self.sky, &self.model.atmosphere(), mode.0, &exposure);
             self.lit_sky = Some((self.sky.jd_ut, mode, lit));
             self.sky_uploaded = false;
         }
     }
 
+    /// The renderer's settings of the frame now: the walker's camera, the window's size, the
+    /// look and shadows of the settings, lit by the composed sky (Stellarium's light until one
+    /// is composed), the light hidden behind the site's horizon.
     pub(super) fn frame_settings(&self) -> FrameSettings {
         let cam = self.walker.camera(self.sc.info.cam_near_z, self.sc.info.cam_far_z);
-        let base =
-            frame_settings(&self.sky, cam, self.surface.size(), &self.look(), self.settings.shadow_settings(&self.sc));
-        match &self.lit_sky {
-            Some((_, _, lit)) => FrameSettings {
-                light: self.light_over_site(lit.settings.light),
-                background: lit.settings.background,
-                sky: lit.settings.sky,
-                tone_map: lit.settings.tone_map,
-                night_vision: lit.settings.night_vision,
-                ..base
-            },
-            None => base,
-        }
+        let base = frame_settings(cam, self.surface.size(), &self.look(), self.settings.shadow_settings(&self.sc));
+        let lit = match &self.lit_sky {
+            Some((_, _, lit)) => lit.apply(base),
+            None => {
+                lighting(&self.sky, &self.model.atmosphere(), SkyMode::Stellarium, &Exposure::default()).apply(base)
+            }
+        };
+        FrameSettings { light: self.light_over_site(lit.light), ..lit }
     }
 
     /// The frame settings at quality `q`: the reduced size and, for the light moving frames,

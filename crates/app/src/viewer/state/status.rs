@@ -18,7 +18,7 @@ impl Viewer {
         let (mut laz, mut lalt) = light_az_alt_deg(&self.sky.light);
         let mut source = self.sky.light.source.name().to_string();
         if let Some((_, _, lit)) = &self.lit_sky {
-            (laz, lalt) = az_alt_deg(lit.settings.light.direction.map(f64::from));
+            (laz, lalt) = az_alt_deg(lit.light.direction.map(f64::from));
             source = lit.source.name().to_string();
         }
         let lon = self.obs.lon.to_degrees();
