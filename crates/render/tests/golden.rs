@@ -161,6 +161,21 @@ fn alpha_tested_fence_and_transparent_pane() {
     assert_eq!(at(64, 5), [255, 0, 0], "the wall above the fence and the pane");
     assert_eq!(at(2, 32), [0, 0, 0], "the background beside the wall");
     check("fence_and_pane", &img);
+    // The AOVs see the first surface, the pane too (issue 15: blended surfaces had none): the
+    // pane's plane at y = 6 m with its opacity 0.5, the wall at 10 m through a fence gap, a bar
+    // at 6 m, opaque.
+    let f = r.render(&gpu, &gs, &sc, &FrameSettings { aovs: true, ..settings }).unwrap_or_else(|e| panic!("{e}"));
+    let a = f.aovs.unwrap_or_else(|| panic!("no AOVs"));
+    let aov = |x: u32, y: u32| {
+        let i = (y * a.width + x) as usize;
+        (a.surface[i].unwrap_or_else(|| panic!("sky at ({x}, {y})")), a.albedo[i])
+    };
+    let (p, alb) = aov((64.0 + 2.5 / 6.0 * 64.0) as u32, 32);
+    assert!((p[1] - 6.0).abs() < 1e-3 && (alb[3] - 0.5).abs() < 0.01, "pane: position {p:?}, albedo {alb:?}");
+    let (p, _) = aov(col(0.37), 32);
+    assert!((p[1] - 10.0).abs() < 1e-3, "the wall through a gap: {p:?}");
+    let (p, alb) = aov(col(0.12), 32);
+    assert!((p[1] - 6.0).abs() < 1e-3 && alb[3] > 0.99, "a bar: {p:?} {alb:?}");
 }
 
 #[test]

@@ -1,5 +1,5 @@
 //! The AOV pass of a frame (CONVENTIONS.md AOVs, decoded by [`crate::aov::Aovs`]): the first
-//! opaque surface of each pixel into the float targets of [`AOV_FORMATS`], single-sampled,
+//! surface of each pixel (blended ones too, with their opacity) into the float targets of [`AOV_FORMATS`], single-sampled,
 //! with its own depth buffer; sky pixels keep the cleared zeros.
 
 use super::draw_list::DrawList;
@@ -11,7 +11,7 @@ use crate::readback::{self, Pending};
 impl Renderer {
     /// Records the AOV pass of a `(tw, th)` pixel frame into `enc` with the frame's bind group
     /// 0 `frame_bg`, and the copies of its two targets for reading back. Blended groups (glass,
-    /// fading objects) are left out.
+    /// fading objects) are drawn as surfaces like the opaque ones.
     pub(super) fn draw_aovs(
         &self,
         gpu: &Gpu,
@@ -57,8 +57,9 @@ impl Renderer {
             });
             pass.set_bind_group(0, frame_bg, &[]);
             let mut bound = None;
-            // The first opaque surface; blended groups (glass, fading objects) are left out.
-            for d in &list.opaque {
+            // The first surface, opaque or blended (glass, a fading object: its own position,
+            // normal and shadow, its opacity in the albedo's alpha), by the depth test.
+            for d in list.opaque.iter().chain(list.blended.iter().map(|(d, _)| d)) {
                 let g = &scene.mesh.groups[d.group];
                 let m = &gs.materials[g.material];
                 pass.set_pipeline(&self.main.aov[m.two_sided as usize]);
