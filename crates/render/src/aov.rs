@@ -1,9 +1,12 @@
 //! The arbitrary output variables of CONVENTIONS.md: `depth` (distance along the camera's axis,
-//! metres; +∞ for sky), `position` (world frame, metres), `normal` (world frame, shading normal),
+//! metres, or along the pixel's ray in the cube projections; +∞ for sky), `position` (world frame, metres), `normal` (world frame, shading normal),
 //! `albedo` (Kd × diffuse map, linear) and `shadow` (visibility of the directional light after
 //! filtering, 1 = lit). Sky pixels have position, normal and shadow NaN and albedo 0.
 
 use crate::readback::f16_to_f32;
+
+/// A texel of a cube face: (face 0…5, x, y in pixels).
+pub type FaceTexel = (usize, u32, u32);
 
 /// The names `--aov` accepts.
 pub const NAMES: [&str; 5] = ["depth", "position", "normal", "albedo", "shadow"];
@@ -69,6 +72,36 @@ impl Aovs {
             self.normal_shadow[dst..dst + w].copy_from_slice(&part.normal_shadow[src..src + w]);
             self.albedo[dst..dst + w].copy_from_slice(&part.albedo[src..src + w]);
         }
+    }
+
+    /// The AOVs of a `width`×`height` image drawn through cube faces: output pixel k shows
+    /// texel `lookup[k]` = (face, x, y) of `faces` (`None`: outside the projection's image, left
+    /// as sky). A panorama has no one camera axis, so its depth is the distance from `eye`
+    /// (world, metres) along the pixel's ray.
+    pub fn gather(
+        width: u32,
+        height: u32,
+        lookup: &[Option<(usize, u32, u32)>],
+        faces: &[Aovs],
+        eye: [f32; 3],
+    ) -> Aovs {
+        let mut out = Aovs::empty(width, height);
+        for (k, l) in lookup.iter().enumerate().take(out.surface.len()) {
+            let Some((face, x, y)) = *l else { continue };
+            let Some(f) = faces.get(face) else { continue };
+            let i = (y.min(f.height.saturating_sub(1)) * f.width + x.min(f.width.saturating_sub(1))) as usize;
+            let (Some(surface), Some(ns), Some(al)) = (f.surface.get(i), f.normal_shadow.get(i), f.albedo.get(i))
+            else {
+                continue;
+            };
+            out.surface[k] = surface.map(|p| {
+                let d = [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
+                [p[0], p[1], p[2], (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt().max(1e-30)]
+            });
+            out.normal_shadow[k] = *ns;
+            out.albedo[k] = *al;
+        }
+        out
     }
 
     /// One AOV by name as (channels, values row by row): 1 channel for `depth` and `shadow`,

@@ -82,7 +82,7 @@ impl FullscreenPass {
         let target = gpu.texture_2d("full-screen pass", (w, h), 1, format, usage);
         let mut enc = gpu.device.create_command_encoder(&Default::default());
         self.record(&mut enc, bind_group, &target.create_view(&Default::default()));
-        let copy = readback::copy(gpu, &mut enc, &target, 0, (w, h), 4);
+        let copy = readback::copy(gpu, &mut enc, &target, 0, (w, h), format.block_copy_size(None).unwrap_or(4));
         gpu.queue.submit([enc.finish()]);
         copy.read(gpu)
     }

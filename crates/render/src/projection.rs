@@ -5,6 +5,7 @@
 //! The faces are drawn a little wider than 90° so that bilinear sampling never reaches their
 //! edges.
 
+use crate::aov::{Aovs, FaceTexel};
 use crate::camera::Camera;
 use crate::device::Gpu;
 use crate::fullscreen::{FullscreenPass, UNIFORM};
@@ -169,8 +170,8 @@ impl Renderer {
 
     /// Draws `s` through `projection` (the camera's eye, view azimuth and altitude, FOV across
     /// the width where the projection uses one). Perspective is [`Renderer::render`]; the
-    /// others go through six cube faces of `face` pixels (default [`face_size`]). AOVs are not
-    /// drawn for the cube projections.
+    /// others go through six cube faces of `face` pixels (default [`face_size`]); with AOVs the
+    /// faces are drawn a second time with theirs, gathered per output pixel.
     pub fn render_projected(
         &mut self,
         gpu: &Gpu,
@@ -194,7 +195,30 @@ impl Renderer {
         let remapper = Remapper::new(gpu, self.format());
         let bg = remapper.bind_group(gpu, &cube, s, projection);
         let rgba = remapper.pass.draw(gpu, &bg, cube.format, (s.width, s.height))?;
-        Ok(Frame { image: Image { width: s.width, height: s.height, rgba }, aovs: None, stats, shadow_plan: None })
+        let aovs = if s.aovs { Some(self.projected_aovs(gpu, gs, scene, s, projection, &cube)?) } else { None };
+        Ok(Frame { image: Image { width: s.width, height: s.height, rgba }, aovs, stats, shadow_plan: None })
+    }
+
+    /// The AOVs of `s` through `projection`: each face of `cube` drawn again with its AOVs, and
+    /// every output pixel given its face's nearest texel ([`Aovs::gather`]; depth along the ray).
+    fn projected_aovs(
+        &mut self,
+        gpu: &Gpu,
+        gs: &GpuScene,
+        scene: &Scene,
+        s: &FrameSettings,
+        projection: Projection,
+        cube: &CubeFaces,
+    ) -> Result<Aovs, RenderError> {
+        let mut faces = Vec::with_capacity(6);
+        for cam in cube.cams {
+            let fs = FrameSettings { camera: cam, width: cube.size, height: cube.size, aovs: true, ..*s };
+            let f = self.render(gpu, gs, scene, &fs)?;
+            faces.push(f.aovs.ok_or_else(|| RenderError::Device("a cube face drew no AOVs".into()))?);
+        }
+        let lookup = Remapper::face_lookup(gpu).lookup(gpu, cube, s, projection)?;
+        let e = s.camera.eye.as_vec3();
+        Ok(Aovs::gather(s.width, s.height, &lookup, &faces, [e.x, e.y, e.z]))
     }
 }
 
@@ -207,6 +231,38 @@ pub struct Remapper {
 impl Remapper {
     /// Compiles the remap for targets of `format` (the faces' format).
     pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Remapper {
+        Remapper::with_entry(gpu, format, "fs_remap")
+    }
+
+    /// The pass that says where each output pixel falls on the faces (`fs_face_lookup`).
+    fn face_lookup(gpu: &Gpu) -> Remapper {
+        Remapper::with_entry(gpu, wgpu::TextureFormat::Rgba32Float, "fs_face_lookup")
+    }
+
+    /// Per output pixel of `s` through `projection`, the face of `cube` and the texel on it it
+    /// shows (`None` outside the projection's image).
+    fn lookup(
+        &self,
+        gpu: &Gpu,
+        cube: &CubeFaces,
+        s: &FrameSettings,
+        projection: Projection,
+    ) -> Result<Vec<Option<FaceTexel>>, RenderError> {
+        let bg = self.bind_group(gpu, cube, s, projection);
+        let bytes = self.pass.draw(gpu, &bg, wgpu::TextureFormat::Rgba32Float, (s.width, s.height))?;
+        let n = cube.size as f32;
+        Ok(bytes
+            .chunks_exact(16)
+            .map(|c| {
+                let f = |k: usize| f32::from_le_bytes([c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]]);
+                let face = f(2).round() as i32 - 1;
+                let texel = |u: f32| ((u * n) as u32).min(cube.size - 1);
+                (0..6).contains(&face).then(|| (face as usize, texel(f(0)), texel(f(1))))
+            })
+            .collect())
+    }
+
+    fn with_entry(gpu: &Gpu, format: wgpu::TextureFormat, entry: &str) -> Remapper {
         let face = wgpu::BindingType::Texture {
             sample_type: wgpu::TextureSampleType::Float { filterable: true },
             view_dimension: wgpu::TextureViewDimension::D2,
@@ -217,7 +273,7 @@ impl Remapper {
             gpu,
             "projection",
             include_str!("shaders/projection.wgsl"),
-            "fs_remap",
+            entry,
             &[UNIFORM, sampler_ty, face, face, face, face, face, face],
             format,
         );

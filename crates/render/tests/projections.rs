@@ -198,3 +198,50 @@ fn outside_the_projections_circle_is_black() {
         assert!(c[2] > 100, "{}: inside the circle {c:?}", p.name());
     }
 }
+
+/// Issue 15: the cube projections had no AOVs. At the pixel where each projection's formula
+/// puts a marker's centre, the position AOV lies on that marker (a 2 m cube: within √3 m of
+/// its centre), the depth is the distance from the eye along the ray, and outside the
+/// domemaster's circle there is no surface.
+#[test]
+fn cube_projections_write_aovs_where_their_formulas_put_the_ring() {
+    let sc = ring();
+    let gpu = gpu();
+    let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
+    let mut r = Renderer::new(&gpu, &gs, 1);
+    for (p, w, h, fov) in [
+        (Projection::Equirect, 256, 128, 0.0),
+        (Projection::Domemaster, 192, 192, 0.0),
+        (Projection::Fisheye, 192, 192, 360.0),
+    ] {
+        let settings = FrameSettings { aovs: true, ..flat_settings(fov, (w, h)) };
+        let f = r.render_projected(&gpu, &gs, &sc, &settings, p, None).unwrap_or_else(|e| panic!("{e}"));
+        let a = f.aovs.unwrap_or_else(|| panic!("{}: no AOVs", p.name()));
+        assert_eq!((a.width, a.height), (w, h));
+        let mut checked = 0;
+        for k in 0..12 {
+            let centre = dir(30.0 * k as f64, ALT) * 20.0;
+            let Some((x, y)) = expected(p, dir(30.0 * k as f64, ALT), w as f64, h as f64, fov) else { continue };
+            let i = (y as u32 * w + x as u32) as usize;
+            let s = a.surface[i].unwrap_or_else(|| panic!("{}: marker {k} at ({x:.1}, {y:.1}) is sky", p.name()));
+            let pos = DVec3::new(s[0] as f64, s[1] as f64, s[2] as f64);
+            assert!(
+                (pos - centre).length() < 3f64.sqrt() + 0.05,
+                "{}: marker {k}: position {pos} off {centre}",
+                p.name()
+            );
+            assert!(
+                (s[3] as f64 - pos.length()).abs() < 1e-3,
+                "{}: marker {k}: depth {} at distance {}",
+                p.name(),
+                s[3],
+                pos.length()
+            );
+            checked += 1;
+        }
+        assert!(checked >= 5, "{}: only {checked} markers checked", p.name());
+        if p == Projection::Domemaster {
+            assert!(a.surface[0].is_none(), "the domemaster's corner has no surface");
+        }
+    }
+}

@@ -92,7 +92,8 @@ pub struct RenderArgs {
     #[arg(long, value_name = "on|off", default_value = "on", action = clap::ArgAction::Set, value_parser = clap::builder::BoolishValueParser::new())]
     pub lod: bool,
     /// AOVs to write beside the PNG as 32-bit float OpenEXR `OUT.<aov>.exr`: a comma list of
-    /// depth, position, normal, albedo, shadow.
+    /// depth, position, normal, albedo, shadow (of the first surface, glass too; with the cube
+    /// projections the depth is the distance along each pixel's ray).
     #[arg(long, value_delimiter = ',')]
     pub aov: Vec<String>,
     /// The sky and the light: `atmosphere` (a physically based sky with the Sun, the Moon,
@@ -217,9 +218,6 @@ pub fn run(a: RenderArgs) -> Result<()> {
         }
     }
     let shadows = a.shadows.settings(&sc)?;
-    if a.projection != Projection::Perspective && !a.aov.is_empty() {
-        bail!("--aov needs --projection perspective (the cube projections draw no AOVs)");
-    }
     if !(a.torch_brightness.is_finite()
         && a.torch_brightness >= 0.0
         && a.torch_range.is_finite()

@@ -93,15 +93,9 @@ fn direction(p: vec2<f32>) -> vec3<f32> {
     return enu(az, 1.57079633 * (1.0 - rho));
 }
 
-@fragment
-fn fs_remap(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
-    let d = direction(p.xy);
-    if (dot(d, d) < 0.5) {
-        // Outside the projection's image (the corners of a fisheye or domemaster): black, as a
-        // planetarium's projector and dome masters want.
-        return vec4<f32>(0.0, 0.0, 0.0, 1.0);
-    }
-    // The face whose axis is nearest the direction.
+// The face (z: 0..5) whose axis is nearest the direction `d`, and the texture coordinate (xy)
+// of `d` on it, from the face's own camera basis.
+fn face_of(d: vec3<f32>) -> vec3<f32> {
     var best = 0;
     var best_dot = -2.0;
     for (var k = 0; k < 6; k++) {
@@ -117,5 +111,30 @@ fn fs_remap(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
     let z = dot(d, ff);
     let t = remap.size.z;
     let uv = vec2<f32>(0.5 + 0.5 * dot(d, fr) / (z * t), 0.5 - 0.5 * dot(d, fu) / (z * t));
-    return sample_face(best, clamp(uv, vec2<f32>(0.0), vec2<f32>(1.0)));
+    return vec3<f32>(clamp(uv, vec2<f32>(0.0), vec2<f32>(1.0)), f32(best));
+}
+
+@fragment
+fn fs_remap(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
+    let d = direction(p.xy);
+    if (dot(d, d) < 0.5) {
+        // Outside the projection's image (the corners of a fisheye or domemaster): black, as a
+        // planetarium's projector and dome masters want.
+        return vec4<f32>(0.0, 0.0, 0.0, 1.0);
+    }
+    let f = face_of(d);
+    return sample_face(i32(f.z), f.xy);
+}
+
+// Where each output pixel falls on the faces, for the AOVs (gathered on the CPU, nearest
+// texel: positions and depths are not blended across surfaces): (u, v, face + 1, 0), all 0
+// outside the projection's image.
+@fragment
+fn fs_face_lookup(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
+    let d = direction(p.xy);
+    if (dot(d, d) < 0.5) {
+        return vec4<f32>(0.0);
+    }
+    let f = face_of(d);
+    return vec4<f32>(f.xy, f.z + 1.0, 0.0);
 }
