@@ -37,6 +37,9 @@ pub struct Settings {
     pub vsync: bool,
     /// Show the debug overlay (frame time, triangles, culling, splits).
     pub debug_overlay: bool,
+    /// Levels of detail of large meshes (render::lod): far clusters of a scan drawn coarser,
+    /// their error under a pixel; off draws every triangle.
+    pub lod: bool,
     /// Walls stop the walker (the scene's shadow-casting surfaces, by ray casting).
     pub collision: bool,
     /// Multisample anti-aliasing: samples per pixel, 1 (off) or 4.
@@ -82,6 +85,7 @@ impl Default for Settings {
             torch_range: 5.0,
             vsync: true,
             debug_overlay: false,
+            lod: true,
             collision: false,
             msaa: 1,
             sky: "atmosphere".into(),

@@ -668,6 +668,7 @@ impl Viewer {
             self.renderer.set_sky(&self.gpu, sky_frame);
             self.sky_uploaded = true;
         }
+        self.renderer.set_lod(self.settings.lod);
         self.follow_site();
         let projection = self.projection();
         let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());

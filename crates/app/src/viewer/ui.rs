@@ -639,6 +639,7 @@ fn settings_panel(ui: &mut egui::Ui, s: &mut Settings, actions: &mut Vec<Action>
     ui.checkbox(&mut s.dynamic_resolution, "lower resolution while moving when frames are slow");
     ui.checkbox(&mut s.vsync, "vsync");
     ui.checkbox(&mut s.debug_overlay, "debug overlay (F3)");
+    ui.checkbox(&mut s.lod, "levels of detail (far parts of large scans coarser)");
     if ui.button("Reset to defaults").clicked() {
         actions.push(Action::ResetSettings);
     }

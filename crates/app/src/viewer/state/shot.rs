@@ -22,6 +22,7 @@ impl Viewer {
         let projection = self.projection();
         let r = self.shot_renderer.as_mut().ok_or_else(|| anyhow!("no renderer"))?;
         r.set_sky(&self.gpu, sky_frame);
+        r.set_lod(self.settings.lod);
         let layer = self.settings.landscape.then(|| self.site.layer(&self.sc, fs.camera.eye)).flatten();
         r.set_landscape(&self.gpu, layer.as_ref())?;
         let shot = match projection {
