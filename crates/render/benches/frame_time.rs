@@ -2,13 +2,17 @@
 //! million triangles at 1280×720, with frustum culling on and off, the camera looking at half
 //! of the scene.
 //!
-//! `cargo bench -p scenery3d-render --bench frame_time [-- --max-mtris 16 --frames 3 --big-mtris 30]`
+//! `cargo bench -p scenery3d-render --bench frame_time [-- --max-mtris 16 --frames 3 --colour-mtris 4
+//! --big-mtris 30]`
 //!
 //! The scene is a terrain of 32×32 tiles (one material group each, 1024 groups) of gently
 //! undulating quads, lit by a low sun. The camera stands at the west edge looking east along
 //! the middle row, so about half the tiles are behind it or outside the view. Each figure is
 //! the median of the frames, each including the read-back of the image (so a software
 //! adapter's full cost is counted).
+//!
+//! Then the cost of the vertex-colour stream (`--colour-mtris`, 0 skips it): the 4 M terrain
+//! without colours and with all-white ones, frames alternating.
 //!
 //! Then one displaced terrain of `--big-mtris` million triangles (default 30; 0 skips it) in a
 //! single material group with vertex colours, as a scan arrives: one group, so only its
@@ -160,6 +164,40 @@ fn time_frames(
     (times[times.len() / 2], stats)
 }
 
+/// The cost of the vertex-colour stream: the `mtris` terrain without colours (the colour-less
+/// pipelines, no colour buffer) and with an all-white colour list (the stream and its varying,
+/// as every scene drew before the colour-less variant), frames alternating in one process so
+/// both see the same machine load; medians of `frames` each.
+fn colour_case(gpu: &Gpu, mtris: usize, frames: usize) {
+    let plain = terrain(mtris * 1_000_000);
+    let mut white = terrain(mtris * 1_000_000);
+    white.vertex_colors = vec![[255; 4]; white.mesh.vertices.len()];
+    let (gp, gw) = (GpuScene::upload(gpu, &plain, 2_451_545.0), GpuScene::upload(gpu, &white, 2_451_545.0));
+    let (mut rp, mut rw) = (Renderer::new(gpu, &gp, 1), Renderer::new(gpu, &gw, 1));
+    let cam = Camera {
+        eye: DVec3::new(-450.0, 0.0, 20.0),
+        azimuth_deg: 90.0,
+        altitude_deg: -5.0,
+        fov_deg: 70.0,
+        near: 0.3,
+        far: 3000.0,
+    };
+    println!("\ncolour stream, {:.1} M triangles, frames alternating:", plain.mesh.triangle_count() as f64 / 1e6);
+    println!("{:>8} {:>16} {:>16} {:>8}", "culling", "none ms", "white ms", "ratio");
+    for culling in [true, false] {
+        let s = settings(cam, culling);
+        let (mut tp, mut tw) = (Vec::new(), Vec::new());
+        for _ in 0..frames {
+            tp.push(time_frames(gpu, &mut rp, &gp, &plain, &s, 1).0);
+            tw.push(time_frames(gpu, &mut rw, &gw, &white, &s, 1).0);
+        }
+        tp.sort_by(|a, b| a.total_cmp(b));
+        tw.sort_by(|a, b| a.total_cmp(b));
+        let (mp, mw) = (tp[tp.len() / 2], tw[tw.len() / 2]);
+        println!("{:>8} {:>16.1} {:>16.1} {:>8.3}", if culling { "on" } else { "off" }, mp, mw, mw / mp);
+    }
+}
+
 /// The single-group scan with levels of detail off and on.
 fn big_case(gpu: &Gpu, mtris: usize, frames: usize) {
     let t = Instant::now();
@@ -254,6 +292,10 @@ fn main() {
                 st.groups_culled
             );
         }
+    }
+    let colour = get("--colour-mtris", 4);
+    if colour > 0 {
+        colour_case(&gpu, colour, frames.max(5));
     }
     if big > 0 {
         big_case(&gpu, big, frames);
