@@ -111,8 +111,8 @@ pub struct Lighting {
     pub light: FrameLight,
     /// The background colour where no sky is drawn (linear RGB).
     pub background: [f32; 3],
-    /// The sky to upload with [`render::offscreen::Renderer::set_sky`] (`None`: Stellarium's
-    /// plain background).
+    /// The sky to upload with [`render::offscreen::Renderer::set_sky`]: the physical sky, or
+    /// Stellarium's plain background ([`SkyFrame::plain`], so the landscape is drawn over it).
     pub sky: Option<SkyFrame>,
     /// The tone map on (the physical sky's display units) or off (Stellarium's model).
     pub tone_map: bool,
@@ -147,7 +147,8 @@ pub fn lighting(sky: &Sky, refraction: &Atmosphere, mode: SkyMode, exposure: &Ex
         SkyMode::Stellarium => Lighting {
             light: FrameLight::from_astro(&sky.light, light_diameter(sky)),
             background: background(sun_alt),
-            sky: None,
+            // The plain background drawn by the sky pass, so a landscape stands over it.
+            sky: Some(SkyFrame::plain(background(sun_alt))),
             tone_map: false,
             night_vision: 0.0,
             source: sky.light.source,

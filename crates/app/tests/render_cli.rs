@@ -168,20 +168,34 @@ fn aovs_are_float_exr_with_world_positions_and_nan_sky() {
     assert!(n[0].abs() < 0.01 && n[1].abs() < 0.01 && (n[2] - 1.0).abs() < 0.01, "ground normal {n:?}");
     let (_, _, shadow) = read_exr(&d.path().join("a.shadow.exr"));
     assert!((0.99..=1.0).contains(&shadow[18 * 65 + 32][0]), "open ground at 10 UT is lit: {:?}", shadow[18 * 65 + 32]);
-    // AOVs and a cube projection do not go together.
+    // The cube projections write AOVs too (issue 15): an equirect of 65×33 from the same eye,
+    // its pixel (32, 31) looking north (azimuth 0) at altitude (½ − 31.5/33)·180° = −81.82°,
+    // meets the ground 10 / tan 81.82° = 1.44 m ahead, at world (0, −8.56, 0), 10 / sin 81.82°
+    // = 10.10 m along the ray (a panorama's depth); the top row is sky.
     let (code, err) = run(&[
         "render",
+        &scene,
         "--at",
         "2026-06-21T10:00:00Z",
+        "--camera",
+        "0,-10,10,0,-10,60",
         "--projection",
-        "fisheye",
+        "equirect",
+        "--size",
+        "65x33",
         "--aov",
-        "depth",
+        "depth,position",
         "--out",
         &out.display().to_string(),
     ]);
-    assert_eq!(code, 1, "{err}");
-    assert!(err.contains("--projection perspective"), "{err}");
+    assert_eq!(code, 0, "{err}");
+    let (w, h, pos) = read_exr(&d.path().join("a.position.exr"));
+    assert_eq!((w, h), (65, 33));
+    let c = &pos[31 * 65 + 32];
+    assert!(c[0].abs() < 0.2 && (c[1] + 8.56).abs() < 0.3 && c[2].abs() < 1e-3, "equirect ground at {c:?}");
+    assert!(pos[0].iter().all(|v| v.is_nan()), "sky has NaN positions: {:?}", pos[0]);
+    let (_, _, depth) = read_exr(&d.path().join("a.depth.exr"));
+    assert!((depth[31 * 65 + 32][0] - 10.10).abs() < 0.2, "depth along the ray {:?}", depth[31 * 65 + 32]);
 }
 
 /// Mean sRGB level of a PNG's colour channels, and its options text.

@@ -231,4 +231,18 @@ fn a_stellarium_landscape_is_drawn_and_hides_the_sky() {
     assert_eq!(code, 0, "{err}");
     let without = px(&bare);
     assert!(without[2] > without[1] && without[2] > without[0] + 10.0, "sky expected, got {without:?}");
+    // With Stellarium's light model (its plain background) the landscape is drawn too, as
+    // Stellarium draws it (it was the background only).
+    let stel = d.path().join("stel.png");
+    let st = stel.display().to_string();
+    let mut a: Vec<&str> = base.to_vec();
+    a.extend(cam);
+    a.extend(["--sky", "stellarium", "--landscape", &geneva, "--out", &st]);
+    let (code, _, err) = run(&a);
+    assert_eq!(code, 0, "{err}");
+    let s = px(&stel);
+    assert!(
+        s[1] > s[0] + 15.0 && s[2] > s[0] + 15.0 && s[2] < s[1] + 10.0,
+        "teal ground under --sky stellarium, got {s:?}"
+    );
 }

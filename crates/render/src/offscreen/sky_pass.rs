@@ -36,6 +36,7 @@ impl Renderer {
             pixel_solid_angle: (px * px) as f32,
             light,
             night_vision: s.night_vision.clamp(0.0, 1.0),
+            tone_map: s.tone_map,
         };
         self.sky.bind_group(gpu, &view)
     }

@@ -12,7 +12,8 @@
 struct SkyCamera {
     rot_vp: mat4x4<f32>,      // world direction → clip (the camera's rotation and projection)
     inv_rot_vp: mat4x4<f32>,  // its inverse
-    viewport: vec4<f32>,      // x, y: target size in pixels; z: solid angle of a pixel, sr
+    viewport: vec4<f32>,      // x, y: target size in pixels; z: solid angle of a pixel, sr;
+                              // w: tone map on (1: display units) or off (0: Stellarium's values)
 };
 
 struct SkyLights {
@@ -245,6 +246,10 @@ fn fs_sky(i: BgOut) -> @location(0) vec4<f32> {
     let l = landscape(dir, px);
     c = mix(c, l.rgb, l.a);
     let night = land.ambient.w * (1.0 - adapted * (1.0 - l.a));
+    if (cam.viewport.w < 0.5) {
+        // Stellarium's light model: its values are the display's, drawn as they are.
+        return vec4<f32>(clamp(c, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+    }
     let shown = tone_map(night_vision(c, night)) * mix(face_after, 1.0, l.a);
     return vec4<f32>(dither(min(shown, vec3<f32>(1.0)), i.clip.xy), 1.0);
 }

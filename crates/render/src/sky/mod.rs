@@ -77,3 +77,23 @@ pub struct SkyFrame {
     /// discs are hidden below it (the ground of the tables is there).
     pub horizon_dip: f32,
 }
+
+impl SkyFrame {
+    /// A plain sky of one colour `background` (linear RGB, drawn as it is, not tone-mapped:
+    /// Stellarium's light model, `--sky stellarium`) with no discs and no stars: what the sky
+    /// pass draws so that a landscape layer stands over Stellarium's plain background too, and
+    /// fades into that colour with its distance.
+    pub fn plain(background: [f32; 3]) -> SkyFrame {
+        let disc = Disc::default();
+        SkyFrame {
+            sun_view: vec![background; VIEW_WIDTH * VIEW_HEIGHT],
+            moon_view: vec![[0.0; 3]; VIEW_WIDTH * VIEW_HEIGHT],
+            sun_azimuth: 0.0,
+            moon_azimuth: 0.0,
+            sun: disc,
+            moon: disc,
+            points: Vec::new(),
+            horizon_dip: 0.0,
+        }
+    }
+}

@@ -102,6 +102,9 @@ pub struct SkyView {
     pub light: ([f32; 3], [f32; 3], [f32; 3]),
     /// The eye's adaptation to the dark, 0 … 1 ([`crate::offscreen::FrameSettings::night_vision`]).
     pub night_vision: f32,
+    /// Tone-map the sky (display units) or draw its values as they are (Stellarium's light
+    /// model, [`crate::offscreen::FrameSettings::tone_map`]).
+    pub tone_map: bool,
 }
 
 impl SkyPass {
@@ -357,7 +360,12 @@ impl SkyPass {
         let cam = CameraUniform {
             rot_vp: view.rot_vp.to_cols_array_2d(),
             inv_rot_vp: view.rot_vp.inverse().to_cols_array_2d(),
-            viewport: [view.size.0 as f32, view.size.1 as f32, view.pixel_solid_angle.max(1e-12), 0.0],
+            viewport: [
+                view.size.0 as f32,
+                view.size.1 as f32,
+                view.pixel_solid_angle.max(1e-12),
+                view.tone_map as u8 as f32,
+            ],
         };
         let cam = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("sky camera"),
