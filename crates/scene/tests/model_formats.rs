@@ -210,7 +210,7 @@ fn khronos_sample_models() {
         .filter(|(k, _)| k.starts_with("khronos/"))
         .map(|(k, v)| (k.clone(), v.clone()))
         .collect();
-    assert_eq!(cases.len(), 5);
+    assert_eq!(cases.len(), 6);
     for (key, e) in cases {
         let name = key.trim_start_matches("khronos/");
         let r = load_in(dir().join("khronos"), name);
@@ -224,6 +224,15 @@ fn khronos_sample_models() {
         check_bounds(name, &s, &e);
         if let Some(w) = e["warning_contains"].as_str() {
             assert!(s.warnings.to_strings().iter().any(|m| m.contains(w)), "{name}: {:?}", s.warnings.to_strings());
+        }
+        // BoxTextured: its data-URI PNG decoded at the size its header gives, on material 0.
+        if let Some(t) = e["textures"].as_array() {
+            let sizes: Vec<(u64, u64)> =
+                t.iter().map(|wh| (wh[0].as_u64().unwrap_or(0), wh[1].as_u64().unwrap_or(0))).collect();
+            let got: Vec<(u64, u64)> = s.textures.iter().map(|x| (x.width as u64, x.height as u64)).collect();
+            assert_eq!(got, sizes, "{name}: textures");
+            assert!(s.materials[0].map_kd.is_some(), "{name}: base colour texture");
+            assert!(s.textures[0].rgba.chunks(4).any(|p| p != s.textures[0].rgba[..4].as_ref()), "{name}: a blank texture");
         }
         if e["kd"].is_array() {
             let kd = vec3(&e["kd"]);

@@ -26,6 +26,10 @@ fn tone_map(c: vec3<f32>) -> vec3<f32> {
     }
     let fm = aces_curve(vec3<f32>(m)).r;
     let hue_kept = x * (fm / m);
+    if (m <= 1.0) {
+        // No channel over the display's white (most pixels): no path to white to take.
+        return hue_kept;
+    }
     let stops = clamp(log2(max(x, vec3<f32>(1.0))) / PATH_TO_WHITE_STOPS, vec3<f32>(0.0), vec3<f32>(1.0));
     let toward_white = stops * stops;
     return clamp(mix(hue_kept, vec3<f32>(fm), toward_white), vec3<f32>(0.0), vec3<f32>(1.0));
