@@ -232,7 +232,10 @@ fn khronos_sample_models() {
             let got: Vec<(u64, u64)> = s.textures.iter().map(|x| (x.width as u64, x.height as u64)).collect();
             assert_eq!(got, sizes, "{name}: textures");
             assert!(s.materials[0].map_kd.is_some(), "{name}: base colour texture");
-            assert!(s.textures[0].rgba.chunks(4).any(|p| p != s.textures[0].rgba[..4].as_ref()), "{name}: a blank texture");
+            assert!(
+                s.textures[0].rgba.chunks(4).any(|p| p != s.textures[0].rgba[..4].as_ref()),
+                "{name}: a blank texture"
+            );
         }
         if e["kd"].is_array() {
             let kd = vec3(&e["kd"]);
