@@ -6,8 +6,8 @@
 // distance. Everything arrives in display units and leaves tone-mapped. Drawn at depth 0 (reversed Z:
 // the far end), with the depth test GreaterEqual, so only where no geometry was drawn.
 //
-// Prefixed at build time with tonemap.wgsl and the Moon's map (render::sky::moon_map:
-// MOON_FEATURES, MOON_FEATURE_ALBEDO).
+// Prefixed at build time with tonemap.wgsl and the Moon's map (render::sky::moon_map::wgsl:
+// moon_face).
 
 struct SkyCamera {
     rot_vp: mat4x4<f32>,      // world direction → clip (the camera's rotation and projection)
@@ -157,8 +157,8 @@ fn disc_cover(t: f32, r: f32, px: f32) -> f32 {
 }
 
 // The albedo of the Moon's surface at outward normal `n` (world frame) for the Moon toward `m`,
-// relative to the highlands' (× moon_axis.w: relative to the face's mean): the map's features in the Moon's frame — x toward the observer,
-// z along its axis, y east — combined as render::sky::moon_map::relative_albedo does.
+// relative to the highlands' (× moon_axis.w: relative to the face's mean): the map
+// (moon_face) in the Moon's frame — x toward the observer, z along its axis, y east.
 fn moon_albedo(n: vec3<f32>, m: vec3<f32>) -> f32 {
     let zs = lights.moon_axis.xyz;
     if (dot(zs, zs) < 0.5) {
@@ -167,21 +167,7 @@ fn moon_albedo(n: vec3<f32>, m: vec3<f32>) -> f32 {
     let xs = normalize(-m - zs * dot(-m, zs));
     let ys = cross(zs, xs);
     let p = vec3<f32>(dot(n, xs), dot(n, ys), dot(n, zs));
-    var clear = 1.0;
-    var bright = 1.0;
-    var features = MOON_FEATURES;
-    var albedo = MOON_FEATURE_ALBEDO;
-    for (var k = 0u; k < MOON_FEATURE_COUNT; k++) {
-        let f = features[k];
-        let d = acos(clamp(dot(p, f.xyz), -1.0, 1.0));
-        let w = 1.0 - smoothstep(0.7 * f.w, 1.2 * f.w, d);
-        if (albedo[k] < 1.0) {
-            clear *= 1.0 - w;
-        } else {
-            bright = max(bright, 1.0 + (albedo[k] - 1.0) * w);
-        }
-    }
-    return (1.0 + (MOON_MARE - 1.0) * (1.0 - clear)) * bright;
+    return moon_face(p);
 }
 
 @fragment

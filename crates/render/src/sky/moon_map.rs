@@ -125,24 +125,26 @@ pub fn mean_near_side() -> f32 {
     })
 }
 
-/// The features as a WGSL constant, `MOON_FEATURES: array<vec4<f32>, N>` of (unit vector of the
-/// centre in the Moon's frame — x toward the mean sub-Earth point, y east, z north — and the
-/// radius in radians), with `MOON_FEATURE_ALBEDO`, `MOON_FEATURE_COUNT` and `MOON_MARE` beside it,
-/// for sky.wgsl.
+/// The map as WGSL for sky.wgsl: `moon_face(p) -> f32`, [`relative_albedo`] at the unit
+/// vector `p` of the Moon's frame (x toward the mean sub-Earth point, y east, z north), one
+/// straight line per feature with its centre and radius as constants, so that no array of the
+/// features is copied into a function variable to be indexed (SPIR-V declares function
+/// variables at the top of the entry point, outside the Moon's branch).
 pub fn wgsl() -> String {
-    let vecs: Vec<String> = FEATURES
-        .iter()
-        .map(|ft| {
-            let c = unit(ft.lat_deg.to_radians(), ft.lon_deg.to_radians());
-            format!("vec4<f32>({:.6}, {:.6}, {:.6}, {:.6})", c[0], c[1], c[2], ft.radius_deg.to_radians())
-        })
-        .collect();
-    let albedo: Vec<String> = FEATURES.iter().map(|ft| format!("{:.4}", ft.albedo)).collect();
+    let mut body = String::new();
+    for ft in FEATURES {
+        let c = unit(ft.lat_deg.to_radians(), ft.lon_deg.to_radians());
+        let cap =
+            format!("moon_cap(p, vec3<f32>({:.6}, {:.6}, {:.6}), {:.6})", c[0], c[1], c[2], ft.radius_deg.to_radians());
+        if ft.albedo < 1.0 {
+            body += &format!("    clear *= 1.0 - {cap};\n");
+        } else {
+            body += &format!("    bright = max(bright, 1.0 + {:.4} * {cap});\n", ft.albedo - 1.0);
+        }
+    }
     format!(
-        "const MOON_MARE: f32 = {MARE:.4};\nconst MOON_FEATURE_COUNT: u32 = {n}u;\nconst MOON_FEATURES = array<vec4<f32>, {n}>({});\nconst MOON_FEATURE_ALBEDO = array<f32, {n}>({});\n",
-        vecs.join(", "),
-        albedo.join(", "),
-        n = FEATURES.len()
+        "fn moon_cap(p: vec3<f32>, c: vec3<f32>, r: f32) -> f32 {{\n    let d = acos(clamp(dot(p, c), -1.0, 1.0));\n    return 1.0 - smoothstep(0.7 * r, 1.2 * r, d);\n}}\n\nfn moon_face(p: vec3<f32>) -> f32 {{\n    var clear = 1.0;\n    var bright = 1.0;\n{body}    return (1.0 + {:.4} * (1.0 - clear)) * bright;\n}}\n",
+        MARE - 1.0
     )
 }
 
