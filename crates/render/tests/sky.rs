@@ -398,3 +398,16 @@ fn the_full_moon_shows_its_maria_in_the_north() {
     assert!(n < 0.93 * s, "northern half {n:.1}, southern half {s:.1}");
     assert!(s > 200.0, "the full Moon's highlands are bright: {s:.1}");
 }
+
+#[test]
+fn emission_follows_the_exposure() {
+    // A material's Ke = 1 shows at 10 cd/m² × the exposure (issue 15: it was Stellarium's
+    // switch at a fixed display value): invisible beside the noon Sun (under 1 % of white), a
+    // lit window's glow at dusk, blinding in a moonless night (over twice white; Stellarium's
+    // switch gave 1).
+    let noon = compose(&goseck_sky(2460482.965277778), &Atmosphere::default(), false);
+    let night = compose(&goseck_sky(2460320.5), &Atmosphere::default(), false); // 2024-01-11 0 UT, new Moon
+    assert!(noon.light.emissive < 0.01, "noon: emission {}", noon.light.emissive);
+    assert!(night.light.emissive > 2.0, "moonless night: emission {}", night.light.emissive);
+    assert!((noon.light.emissive as f64 - 10.0 * noon.exposure).abs() < 1e-6 * noon.light.emissive as f64 + 1e-9);
+}
