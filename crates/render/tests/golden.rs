@@ -107,6 +107,46 @@ fn lit_quad_has_the_colour_worked_out_by_hand() {
 }
 
 #[test]
+fn a_wall_in_the_shade_gets_half_the_sky_and_half_the_sunlit_ground() {
+    // The same quad, a wall facing south, now with the light behind it (from the north, 30° up:
+    // its face is in the shade) and the hemisphere ambient of the physical sky on: sky ambient
+    // 0.2, ground albedo 0.3, directional 1.0. By the view factors of a vertical surface, it
+    // receives half the sky, 0.1, and half the light the ground reflects, 0.3 × (0.2 + 1.0 ×
+    // sin 30°) / 2 = 0.105: Ka × 0.205, with Ka = (0.8, 0.4, 0.2): (0.164, 0.082, 0.041) → sRGB
+    // (112, 80, 57). Stellarium's uniform ambient (no ground albedo) gives Ka × 0.2.
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("q.mtl"), "newmtl m\nKd 0.8 0.4 0.2\nKa 0.8 0.4 0.2\n")
+        .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(
+        d.path().join("q.obj"),
+        "mtllib q.mtl\nv -5 5 -5\nv 5 5 -5\nv 5 5 5\nv -5 5 5\nvn 0 -1 0\nusemtl m\nf 1//1 2//1 3//1 4//1\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let sc = load_model(d.path(), "q.obj");
+    let gpu = gpu();
+    let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
+    let mut r = Renderer::new(&gpu, &gs, 1);
+    let (s, c) = 30f32.to_radians().sin_cos();
+    let light = FrameLight { ground_albedo: Some([0.3; 3]), ..grey_light([0.0, c, s], 1.0, 0.2, 0.0) };
+    let cam = Camera { eye: DVec3::ZERO, azimuth_deg: 0.0, altitude_deg: 0.0, fov_deg: 60.0, near: 0.3, far: 100.0 };
+    let mut px = |light: FrameLight| {
+        let f = r.render(&gpu, &gs, &sc, &base_settings(cam, (32, 32), light)).unwrap_or_else(|e| panic!("{e}"));
+        let i = (16 * 32 + 16) * 4;
+        [f.image.rgba[i], f.image.rgba[i + 1], f.image.rgba[i + 2]]
+    };
+    let got = px(light);
+    let want = [0.8f32, 0.4, 0.2].map(|k| srgb(k * 0.205));
+    for ch in 0..3 {
+        assert!(got[ch].abs_diff(want[ch]) <= 1, "hemisphere: pixel {got:?}, expected {want:?}");
+    }
+    let got = px(FrameLight { ground_albedo: None, ..light });
+    let want = [0.8f32, 0.4, 0.2].map(|k| srgb(k * 0.2));
+    for ch in 0..3 {
+        assert!(got[ch].abs_diff(want[ch]) <= 1, "uniform: pixel {got:?}, expected {want:?}");
+    }
+}
+
+#[test]
 fn alpha_tested_fence_and_transparent_pane() {
     // A red wall 10 m north; in front of it, on the left, a fence whose texture is opaque white
     // bars and fully transparent gaps (alpha-tested, bAlphatest), and on the right a blue pane
