@@ -59,11 +59,9 @@ fn srgb(c: f32) -> u8 {
     (s * 255.0).round() as u8
 }
 
-#[test]
-fn lit_quad_has_the_colour_worked_out_by_hand() {
-    // A 10 m white-ish quad facing −y (south) 5 m north of the eye, lit from 60° off its normal:
-    // colour = Ka·ambient + Kd·light·cos 60° in linear light, stored as sRGB. With Kd = Ka =
-    // (0.8, 0.4, 0.2), ambient 0.1 and light 1.0: (0.48, 0.24, 0.12) → sRGB (184, 134, 97).
+/// A 10 m quad facing −y (south) 5 m north of the origin, Kd = Ka = (0.8, 0.4, 0.2), in a
+/// temporary folder that lives as long as the returned guard.
+fn south_wall() -> (tempfile::TempDir, scene::Scene) {
     let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
     std::fs::write(d.path().join("q.mtl"), "newmtl m\nKd 0.8 0.4 0.2\nKa 0.8 0.4 0.2\n")
         .unwrap_or_else(|e| panic!("{e}"));
@@ -73,6 +71,15 @@ fn lit_quad_has_the_colour_worked_out_by_hand() {
     )
     .unwrap_or_else(|e| panic!("{e}"));
     let sc = load_model(d.path(), "q.obj");
+    (d, sc)
+}
+
+#[test]
+fn lit_quad_has_the_colour_worked_out_by_hand() {
+    // A 10 m white-ish quad facing −y (south) 5 m north of the eye, lit from 60° off its normal:
+    // colour = Ka·ambient + Kd·light·cos 60° in linear light, stored as sRGB. With Kd = Ka =
+    // (0.8, 0.4, 0.2), ambient 0.1 and light 1.0: (0.48, 0.24, 0.12) → sRGB (184, 134, 97).
+    let (_d, sc) = south_wall();
     let gpu = gpu();
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     let mut r = Renderer::new(&gpu, &gs, 1);
@@ -114,15 +121,7 @@ fn a_wall_in_the_shade_gets_half_the_sky_and_half_the_sunlit_ground() {
     // receives half the sky, 0.1, and half the light the ground reflects, 0.3 × (0.2 + 1.0 ×
     // sin 30°) / 2 = 0.105: Ka × 0.205, with Ka = (0.8, 0.4, 0.2): (0.164, 0.082, 0.041) → sRGB
     // (112, 80, 57). Stellarium's uniform ambient (no ground albedo) gives Ka × 0.2.
-    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("q.mtl"), "newmtl m\nKd 0.8 0.4 0.2\nKa 0.8 0.4 0.2\n")
-        .unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(
-        d.path().join("q.obj"),
-        "mtllib q.mtl\nv -5 5 -5\nv 5 5 -5\nv 5 5 5\nv -5 5 5\nvn 0 -1 0\nusemtl m\nf 1//1 2//1 3//1 4//1\n",
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
-    let sc = load_model(d.path(), "q.obj");
+    let (_d, sc) = south_wall();
     let gpu = gpu();
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     let mut r = Renderer::new(&gpu, &gs, 1);
