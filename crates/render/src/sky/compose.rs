@@ -24,7 +24,10 @@ pub struct Composed {
     /// What the sky pass draws.
     pub sky: SkyFrame,
     /// The scene's light: the brightest direct light (Sun, Moon or Venus) with its
-    /// illuminance/π × exposure, and the sky's illuminance/π × exposure as the ambient term.
+    /// illuminance/π × exposure, the sky's illuminance/π × exposure as the ambient term from
+    /// above, the sky model's ground albedo for the light the ground reflects from below
+    /// ([`FrameLight::ground_albedo`]; the app puts the scene's own there), and emission at
+    /// [`EMISSION_CD_M2`] × exposure.
     pub light: FrameLight,
     /// The body whose direct light casts the shadows (`None` when none is above the horizon).
     pub source: LightSource,
