@@ -235,7 +235,20 @@ impl Renderer {
         target: &wgpu::TextureView,
     ) -> Result<FrameStats, RenderError> {
         let s = FrameSettings { aovs: false, ..*s };
-        self.checked(gpu, |r| r.record(gpu, gs, scene, &s, Some(target), None)).map(|f| f.stats)
+        self.render_into_view_with_aovs(gpu, gs, scene, &s, target).map(|(stats, _)| stats)
+    }
+
+    /// [`Renderer::render_into_view`] that also draws and reads back the AOVs when `s.aovs` is
+    /// set (the cube projections' faces).
+    pub(crate) fn render_into_view_with_aovs(
+        &mut self,
+        gpu: &Gpu,
+        gs: &GpuScene,
+        scene: &Scene,
+        s: &FrameSettings,
+        target: &wgpu::TextureView,
+    ) -> Result<(FrameStats, Option<Aovs>), RenderError> {
+        self.checked(gpu, |r| r.record(gpu, gs, scene, s, Some(target), None)).map(|f| (f.stats, f.aovs))
     }
 
     /// Records one frame (or `tile` of it) pass by pass — shadow maps, colour with the sky,

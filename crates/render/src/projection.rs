@@ -119,12 +119,14 @@ pub struct CubeFaces {
     /// tan of half the faces' FOV (a little over 1: two texels of margin).
     tan_half: f64,
     cams: [Camera; 6],
+    /// Each face's AOVs, when the frame that drew them asked for AOVs (else empty).
+    aovs: Vec<Aovs>,
 }
 
 impl Renderer {
     /// Draws the six faces of side `n` for `s` (its eye, light, sky and options; its view
     /// direction and size do not matter) into `cube`, reusing its textures when the size and
-    /// format match.
+    /// format match; with `s.aovs` each face's AOVs are drawn with it and kept in `cube`.
     pub fn render_faces(
         &mut self,
         gpu: &Gpu,
@@ -147,15 +149,17 @@ impl Renderer {
             let views = (0..6)
                 .map(|_| gpu.texture_2d("cube face", (n, n), 1, format, usage).create_view(&Default::default()))
                 .collect();
-            *cube = Some(CubeFaces { size: n, format, views, tan_half: t, cams });
+            *cube = Some(CubeFaces { size: n, format, views, tan_half: t, cams, aovs: Vec::new() });
         }
         let Some(c) = cube.as_mut() else { return Err(RenderError::Device("no cube faces".into())) };
         c.cams = cams;
         c.tan_half = t;
+        c.aovs.clear();
         let mut stats = FrameStats::default();
         for (cam, view) in cams.iter().zip(&c.views) {
-            let fs = FrameSettings { camera: *cam, width: n, height: n, aovs: false, ..*s };
-            let st = self.render_into_view(gpu, gs, scene, &fs, view)?;
+            let fs = FrameSettings { camera: *cam, width: n, height: n, ..*s };
+            let (st, aovs) = self.render_into_view_with_aovs(gpu, gs, scene, &fs, view)?;
+            c.aovs.extend(aovs);
             stats.groups_drawn += st.groups_drawn;
             stats.groups_culled += st.groups_culled;
             stats.triangles += st.triangles;
@@ -170,8 +174,8 @@ impl Renderer {
 
     /// Draws `s` through `projection` (the camera's eye, view azimuth and altitude, FOV across
     /// the width where the projection uses one). Perspective is [`Renderer::render`]; the
-    /// others go through six cube faces of `face` pixels (default [`face_size`]); with AOVs the
-    /// faces are drawn a second time with theirs, gathered per output pixel.
+    /// others go through six cube faces of `face` pixels (default [`face_size`]); with AOVs each
+    /// face draws its own, gathered per output pixel.
     pub fn render_projected(
         &mut self,
         gpu: &Gpu,
@@ -195,31 +199,21 @@ impl Renderer {
         let remapper = Remapper::new(gpu, self.format());
         let bg = remapper.bind_group(gpu, &cube, s, projection);
         let rgba = remapper.pass.draw(gpu, &bg, cube.format, (s.width, s.height))?;
-        let aovs = if s.aovs { Some(self.projected_aovs(gpu, gs, scene, s, projection, &cube)?) } else { None };
+        let aovs = if s.aovs { Some(projected_aovs(gpu, s, projection, &cube)?) } else { None };
         Ok(Frame { image: Image { width: s.width, height: s.height, rgba }, aovs, stats, shadow_plan: None })
     }
+}
 
-    /// The AOVs of `s` through `projection`: each face of `cube` drawn again with its AOVs, and
-    /// every output pixel given its face's nearest texel ([`Aovs::gather`]; depth along the ray).
-    fn projected_aovs(
-        &mut self,
-        gpu: &Gpu,
-        gs: &GpuScene,
-        scene: &Scene,
-        s: &FrameSettings,
-        projection: Projection,
-        cube: &CubeFaces,
-    ) -> Result<Aovs, RenderError> {
-        let mut faces = Vec::with_capacity(6);
-        for cam in cube.cams {
-            let fs = FrameSettings { camera: cam, width: cube.size, height: cube.size, aovs: true, ..*s };
-            let f = self.render(gpu, gs, scene, &fs)?;
-            faces.push(f.aovs.ok_or_else(|| RenderError::Device("a cube face drew no AOVs".into()))?);
-        }
-        let lookup = Remapper::face_lookup(gpu).lookup(gpu, cube, s, projection)?;
-        let e = s.camera.eye.as_vec3();
-        Ok(Aovs::gather(s.width, s.height, &lookup, &faces, [e.x, e.y, e.z]))
+/// The AOVs of `s` through `projection` from the faces' own (drawn with them by
+/// [`Renderer::render_faces`]): every output pixel given its face's nearest texel
+/// ([`Aovs::gather`]; depth along the ray).
+fn projected_aovs(gpu: &Gpu, s: &FrameSettings, projection: Projection, cube: &CubeFaces) -> Result<Aovs, RenderError> {
+    if cube.aovs.len() != 6 {
+        return Err(RenderError::Device("the cube faces drew no AOVs".into()));
     }
+    let lookup = Remapper::face_lookup(gpu).lookup(gpu, cube, s, projection)?;
+    let e = s.camera.eye.as_vec3();
+    Ok(Aovs::gather(s.width, s.height, &lookup, &cube.aovs, [e.x, e.y, e.z]))
 }
 
 /// The remap pass: every output pixel from the faces, by the projection's formula.
