@@ -118,13 +118,13 @@ pub fn exposure_for(lux: f64, direct: f64) -> f64 {
     key_value(l_white) * (0.5 + 0.5 * direct.clamp(0.0, 1.0)) / l_white
 }
 
-/// The Moon's rotation axis in the observer's frame (east, north, up): the pole of the true
+/// The Moon's rotation axis in the observer's frame (east, north, up) at epoch `e` (sidereal time
+/// `gast`, radians): the pole of the true
 /// ecliptic of date, (0, −sin ε, cos ε) in the true equator and equinox, to within the 1.54° of
 /// the Moon's equator to the ecliptic (Cassini's laws; see [`super::moon_map`]).
-fn moon_axis(sky: &Sky) -> [f32; 3] {
-    let e = Epoch::at(sky.jd_tt);
+fn moon_axis(sky: &Sky, e: &Epoch, gast: f64) -> [f32; 3] {
     let eps = e.orientation.eps_true();
-    let (az, alt) = sky.observer.az_alt([0.0, -eps.sin(), eps.cos()], e.orientation.gast(sky.jd_ut));
+    let (az, alt) = sky.observer.az_alt([0.0, -eps.sin(), eps.cos()], gast);
     to_f32(Observer::enu(az, alt))
 }
 
@@ -312,6 +312,9 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
         adaptation: sun_adapted as f32,
         axis: [0.0; 3],
     };
+    // The epoch's orientation, once: the Moon's axis and the stars' places.
+    let epoch = Epoch::at(sky.jd_tt);
+    let gast = epoch.orientation.gast(sky.jd_ut);
     let moon_omega = disc_solid_angle(moon).max(1e-12);
     let phase = moon.illumination.phase_angle;
     let mean = mean_lunar_shading(phase).max(1e-6);
@@ -338,7 +341,7 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
         extra: [0, 1, 2].map(|c| (earthshine * t_moon[c] * exposure).min(earthshine_cap) as f32),
         sun_from_body: to_f32(d.map(|x| x / dn)),
         adaptation: (disc_exposure / exposure.max(1e-30)).min(1.0) as f32,
-        axis: moon_axis(sky),
+        axis: moon_axis(sky, &epoch, gast),
     };
 
     // Planets and stars (those above the horizon).
@@ -358,12 +361,10 @@ pub fn compose_with(sky: &Sky, refraction: &Atmosphere, stars: bool, exposure: &
         .filter_map(|b| point(b.direction_enu(), b.altitude, b.illumination.magnitude, planet_bv(b.apparent.body)))
         .collect();
     if stars {
-        let e = Epoch::at(sky.jd_tt);
-        let gast = e.orientation.gast(sky.jd_ut);
         let star_points: Vec<SkyPoint> = astro::stars::catalogue()
             .par_iter()
             .filter_map(|s| {
-                let (az, alt0) = sky.observer.az_alt(s.apparent_direction(&e), gast);
+                let (az, alt0) = sky.observer.az_alt(s.apparent_direction(&epoch), gast);
                 let alt = alt0 + refraction.refraction_from_true(alt0);
                 point(Observer::enu(az, alt), alt, s.v_mag as f64, s.b_v as f64)
             })
