@@ -160,8 +160,25 @@ fn time_frames(
         times.push(t.elapsed().as_secs_f64() * 1000.0);
         stats = f.stats;
     }
-    times.sort_by(|a, b| a.total_cmp(b));
-    (times[times.len() / 2], stats)
+    (median(times), stats)
+}
+
+/// The median of `v` (the upper one of an even count).
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    v[v.len() / 2]
+}
+
+/// The tiled terrain's camera: at the west edge, 20 m up, looking east along the middle row.
+fn tile_camera() -> Camera {
+    Camera {
+        eye: DVec3::new(-450.0, 0.0, 20.0),
+        azimuth_deg: 90.0,
+        altitude_deg: -5.0,
+        fov_deg: 70.0,
+        near: 0.3,
+        far: 3000.0,
+    }
 }
 
 /// The cost of the vertex-colour stream: the `mtris` terrain without colours (the colour-less
@@ -174,14 +191,7 @@ fn colour_case(gpu: &Gpu, mtris: usize, frames: usize) {
     white.vertex_colors = vec![[255; 4]; white.mesh.vertices.len()];
     let (gp, gw) = (GpuScene::upload(gpu, &plain, 2_451_545.0), GpuScene::upload(gpu, &white, 2_451_545.0));
     let (mut rp, mut rw) = (Renderer::new(gpu, &gp, 1), Renderer::new(gpu, &gw, 1));
-    let cam = Camera {
-        eye: DVec3::new(-450.0, 0.0, 20.0),
-        azimuth_deg: 90.0,
-        altitude_deg: -5.0,
-        fov_deg: 70.0,
-        near: 0.3,
-        far: 3000.0,
-    };
+    let cam = tile_camera();
     println!("\ncolour stream, {:.1} M triangles, frames alternating:", plain.mesh.triangle_count() as f64 / 1e6);
     println!("{:>8} {:>16} {:>16} {:>8}", "culling", "none ms", "white ms", "ratio");
     for culling in [true, false] {
@@ -191,9 +201,7 @@ fn colour_case(gpu: &Gpu, mtris: usize, frames: usize) {
             tp.push(time_frames(gpu, &mut rp, &gp, &plain, &s, 1).0);
             tw.push(time_frames(gpu, &mut rw, &gw, &white, &s, 1).0);
         }
-        tp.sort_by(|a, b| a.total_cmp(b));
-        tw.sort_by(|a, b| a.total_cmp(b));
-        let (mp, mw) = (tp[tp.len() / 2], tw[tw.len() / 2]);
+        let (mp, mw) = (median(tp), median(tw));
         println!("{:>8} {:>16.1} {:>16.1} {:>8.3}", if culling { "on" } else { "off" }, mp, mw, mw / mp);
     }
 }
@@ -272,15 +280,7 @@ fn main() {
         let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
         let mut r = Renderer::new(&gpu, &gs, 1);
         for culling in [true, false] {
-            let camera = Camera {
-                eye: DVec3::new(-450.0, 0.0, 20.0),
-                azimuth_deg: 90.0,
-                altitude_deg: -5.0,
-                fov_deg: 70.0,
-                near: 0.3,
-                far: 3000.0,
-            };
-            let settings = settings(camera, culling);
+            let settings = settings(tile_camera(), culling);
             let (ms, st) = time_frames(&gpu, &mut r, &gs, &sc, &settings, frames);
             println!(
                 "{:>8} {:>10} {:>12.1} {:>12.1} {:>14} {:>10}",
