@@ -39,6 +39,20 @@ fn sun(az_deg: f64, alt_deg: f64) -> [f32; 3] {
     [(h.cos() * a.sin()) as f32, (h.cos() * a.cos()) as f32, h.sin() as f32]
 }
 
+/// The Sun's light at azimuth 120° and altitude `alt_deg`, with the solar disc's radius for
+/// PCSS.
+fn sun_light(alt_deg: f64) -> FrameLight {
+    FrameLight {
+        direction: sun(120.0, alt_deg),
+        directional: [0.7; 3],
+        ambient: [0.2; 3],
+        ground_albedo: None,
+        specular: 0.0,
+        emissive: 0.0,
+        angular_radius: 0.00465,
+    }
+}
+
 #[test]
 fn open_ground_is_fully_lit_at_a_low_sun_for_every_filter_and_cascade() {
     let g = gpu();
@@ -60,15 +74,7 @@ fn open_ground_is_fully_lit_at_a_low_sun_for_every_filter_and_cascade() {
                     near: 0.3,
                     far: 1000.0,
                 };
-                let light = FrameLight {
-                    direction: sun(120.0, alt),
-                    directional: [0.7; 3],
-                    ambient: [0.2; 3],
-                    ground_albedo: None,
-                    specular: 0.0,
-                    emissive: 0.0,
-                    angular_radius: 0.00465,
-                };
+                let light = sun_light(alt);
                 let shadows = ShadowSettings { filter, splits: 4, map_size: 2048, ..ShadowSettings::default() };
                 let s = FrameSettings { aovs: true, shadows, ..base_settings(cam, (192, 108), light) };
                 let f = r.render(&g, &gs, &sc, &s).unwrap_or_else(|e| panic!("{e}"));
@@ -118,15 +124,7 @@ fn an_equirect_of_open_ground_has_no_step_at_the_face_edges() {
         near: 0.3,
         far: 1000.0,
     };
-    let light = FrameLight {
-        direction: sun(120.0, 7.0),
-        directional: [0.7; 3],
-        ambient: [0.2; 3],
-        ground_albedo: None,
-        specular: 0.0,
-        emissive: 0.0,
-        angular_radius: 0.00465,
-    };
+    let light = sun_light(7.0);
     let s = FrameSettings { shadows: ShadowSettings::default(), ..base_settings(cam, (512, 256), light) };
     let f = r
         .render_projected(&g, &gs, &sc, &s, render::projection::Projection::Equirect, Some(256))
