@@ -9,24 +9,7 @@ use render::gpu_scene::GpuScene;
 use render::offscreen::Renderer;
 
 mod common;
-use common::{base_settings, gpu, grey_light, load_model};
-
-/// Standard base64 (RFC 4648 §4) for a data URI.
-fn base64_encode(b: &[u8]) -> String {
-    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::new();
-    for c in b.chunks(3) {
-        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                s.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                s.push('=');
-            }
-        }
-    }
-    s
-}
+use common::{base64_encode, base_settings, gpu, grey_light, load_model};
 
 /// A 10 m quad 5 m north (glTF: y up, −z north), tilted 30° about its horizontal axis, facing
 /// south-ish; with or without its face normal; `double` makes the material double-sided.

@@ -9,7 +9,7 @@ use render::gpu_scene::GpuScene;
 use render::offscreen::Renderer;
 
 mod common;
-use common::{base_settings, gpu, grey_light, load_model};
+use common::{base64_encode, base_settings, gpu, grey_light, load_model};
 
 fn srgb_decode(c: u8) -> f32 {
     let c = c as f32 / 255.0;
@@ -121,21 +121,4 @@ fn gltf_colour_0_is_linear() {
         // The colour went through 8-bit sRGB storage: one step of slack more.
         assert!(got[ch].abs_diff(want[ch]) <= 2, "glTF pixel {got:?}, expected {want:?}");
     }
-}
-
-/// Standard base64 (RFC 4648 §4) for the test's data URI.
-fn base64_encode(b: &[u8]) -> String {
-    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::new();
-    for c in b.chunks(3) {
-        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                s.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                s.push('=');
-            }
-        }
-    }
-    s
 }

@@ -127,3 +127,21 @@ pub fn grey_ground(half: f64) -> (tempfile::TempDir, Scene) {
     let s = load_model(d.path(), "g.obj");
     (d, s)
 }
+
+/// Standard base64 (RFC 4648 §4), for the tests' data URIs.
+#[allow(dead_code)]
+pub fn base64_encode(b: &[u8]) -> String {
+    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut s = String::new();
+    for c in b.chunks(3) {
+        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
+        for k in 0..4 {
+            if k <= c.len() {
+                s.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                s.push('=');
+            }
+        }
+    }
+    s
+}
