@@ -17,6 +17,7 @@
 
 mod build;
 mod dedup;
+mod fast_number;
 mod merge;
 pub(crate) mod parse;
 pub mod triangulate;

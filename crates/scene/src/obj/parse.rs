@@ -5,6 +5,7 @@
 //! ([`crate::number`]), positions and normals go through the model transform in `f64` and are
 //! stored as `f32` in the world frame.
 
+use super::fast_number::{fast_float, fast_index};
 use super::MAX_FACE_CORNERS;
 use crate::coords::ModelTransform;
 use crate::diag::quote_bytes;
@@ -233,13 +234,8 @@ pub(crate) fn parse_chunk(data: &[u8], transform: &ModelTransform) -> Chunk {
     c
 }
 
-const POW10: [f64; 23] = [
-    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
-    1e21, 1e22,
-];
-
 #[inline(always)]
-fn skip_blanks(d: &[u8], mut k: usize) -> usize {
+pub(super) fn skip_blanks(d: &[u8], mut k: usize) -> usize {
     while k < d.len() && (d[k] == b' ' || d[k] == b'\t') {
         k += 1;
     }
@@ -252,7 +248,7 @@ fn is_end(d: &[u8], k: usize) -> bool {
 }
 
 #[inline(always)]
-fn is_sep(d: &[u8], k: usize) -> bool {
+pub(super) fn is_sep(d: &[u8], k: usize) -> bool {
     k >= d.len() || matches!(d[k], b' ' | b'\t' | b'\n' | b'\r')
 }
 
@@ -266,61 +262,6 @@ fn after_end(d: &[u8], k: usize) -> usize {
     } else {
         k + 1
     }
-}
-
-/// One decimal in Clinger's exact range (see [`crate::number`]), read in place; None for
-/// anything else (the general path then parses the line and reports errors).
-#[inline(always)]
-fn fast_float(d: &[u8], k: &mut usize) -> Option<f64> {
-    let mut i = skip_blanks(d, *k);
-    let neg = i < d.len() && d[i] == b'-';
-    if i < d.len() && (d[i] == b'-' || d[i] == b'+') {
-        i += 1;
-    }
-    let mut m: u64 = 0;
-    let mut nd = 0u32;
-    let mut e: i32 = 0;
-    while i < d.len() && d[i].is_ascii_digit() {
-        m = m.wrapping_mul(10).wrapping_add((d[i] - b'0') as u64);
-        nd += 1;
-        i += 1;
-    }
-    if i < d.len() && d[i] == b'.' {
-        i += 1;
-        while i < d.len() && d[i].is_ascii_digit() {
-            m = m.wrapping_mul(10).wrapping_add((d[i] - b'0') as u64);
-            nd += 1;
-            e -= 1;
-            i += 1;
-        }
-    }
-    if nd == 0 || nd > 19 {
-        return None;
-    }
-    if i < d.len() && (d[i] == b'e' || d[i] == b'E') {
-        i += 1;
-        let eneg = i < d.len() && d[i] == b'-';
-        if i < d.len() && (d[i] == b'-' || d[i] == b'+') {
-            i += 1;
-        }
-        let mut x = 0i32;
-        let mut ne = 0;
-        while i < d.len() && d[i].is_ascii_digit() && ne < 4 {
-            x = x * 10 + (d[i] - b'0') as i32;
-            ne += 1;
-            i += 1;
-        }
-        if ne == 0 {
-            return None;
-        }
-        e += if eneg { -x } else { x };
-    }
-    if !is_sep(d, i) || m >= (1u64 << 53) || !(-22..=22).contains(&e) {
-        return None;
-    }
-    let v = if e >= 0 { m as f64 * POW10[e as usize] } else { m as f64 / POW10[(-e) as usize] };
-    *k = i;
-    Some(if neg { -v } else { v })
 }
 
 /// `v x y z`, `vt u [v [w]]` and `vn x y z` lines.
@@ -376,30 +317,6 @@ fn room<T>(v: &mut Vec<T>, need: usize, more: usize) {
     if v.capacity() - v.len() < need {
         v.reserve(need + more);
     }
-}
-
-/// A signed index of at most 10 digits, read in place.
-#[inline(always)]
-fn fast_index(d: &[u8], k: &mut usize) -> Option<i64> {
-    let mut i = *k;
-    let neg = i < d.len() && d[i] == b'-';
-    if neg {
-        i += 1;
-    }
-    let s = i;
-    let mut v: i64 = 0;
-    while i < d.len() && d[i].is_ascii_digit() {
-        v = v * 10 + (d[i] - b'0') as i64;
-        i += 1;
-        if i - s > 10 {
-            return None;
-        }
-    }
-    if i == s {
-        return None;
-    }
-    *k = i;
-    Some(if neg { -v } else { v })
 }
 
 /// `f` lines in any of the four corner forms with valid indices.
