@@ -1,14 +1,26 @@
 //! Clusters with levels of detail: the mesh's groups cut into spatially coherent clusters
 //! ([`scene::cluster`]), each with a chain of coarser index lists from meshoptimizer's
-//! simplifier (Kapoulkine, meshoptimizer `meshopt_simplify`: quadric edge collapse after Garland
-//! & Heckbert 1997, through the `meshopt` crate) and the choice of a level per cluster per frame
-//! from its error projected to pixels.
+//! attribute-aware simplifier (Kapoulkine, meshoptimizer 1.3 `meshopt_simplifyWithAttributes`:
+//! quadric edge collapse after Garland & Heckbert 1997, with attribute quadrics after Hoppe 1999,
+//! through the `meshopt` crate) and the choice of a level per cluster per frame from its error
+//! projected to pixels.
 //!
 //! Every level of a cluster ¼ of the triangles of the one before (while that still removes at
 //! least 40 %), simplified from the one before with the cluster's border locked
 //! (`LockBorder`), so neighbouring clusters at different levels share their border vertices
-//! and do not crack. A level's error is the sum of the simplifier's errors down the chain
-//! (metres, world frame; an upper bound of how far the coarse surface lies from the full one).
+//! and do not crack. The simplifier weighs the shading normal, the texture coordinates and the
+//! vertex colours besides the positions ([`NORMAL_WEIGHT`], [`COLOUR_WEIGHT`], [`uv_weight`]),
+//! so flat but textured or coloured parts keep the vertices their texture mapping or colours
+//! need. UV seams (vertices of one position with different texture coordinates) are kept by
+//! the bundled meshoptimizer 1.3 without being told: it finds the vertices that share a
+//! position and classifies them as seam vertices, which collapse only along the seam, both
+//! sides together, never across it (`classifyVertices`, `kCanCollapse` in `simplifier.cpp`;
+//! `meshopt_SimplifyPermissive`, which would allow collapses across them, is not used).
+//! A level's error is the sum of the simplifier's errors down the chain (metres, world frame;
+//! absolute errors, `ErrorAbsolute`): how far the coarse surface may lie from the full one, an
+//! attribute deviation Δa over a patch of size d counted as d · Δa · weight metres (the
+//! README's "a change of 1/weight in attribute value over a distance d is approximately
+//! equivalent to a change of d in position").
 //!
 //! Only clusters of at least [`LOD_MIN_TRIANGLES`] get coarser levels: small models draw as
 //! they always did.
@@ -35,7 +47,8 @@ pub struct Level {
     pub first_index: u32,
     /// Triangles.
     pub triangles: u32,
-    /// How far its surface may lie from the full one, metres (0 for level 0).
+    /// How far its surface may lie from the full one, metres (0 for level 0), its attributes'
+    /// deviations included as the module's documentation says.
     pub error_m: f32,
 }
 
@@ -69,9 +82,56 @@ pub struct ClusteredMesh {
     pub group_clusters: Vec<std::ops::Range<usize>>,
 }
 
-/// The coarser levels of the triangles `tris` (global vertex ids into `mesh`): index lists of
-/// global ids with their cumulative errors, metres.
-fn coarser_levels(mesh: &Mesh, tris: &[u32]) -> Vec<(Vec<u32>, f32)> {
+/// Weight of each component of the shading normal (unit vector) in the simplifier's error:
+/// meshoptimizer's README ("Attribute-aware simplification") uses 0.5 for normals.
+pub const NORMAL_WEIGHT: f32 = 0.5;
+/// Weight of each channel of a vertex colour (sRGB-encoded, as 0 … 1): the README's "around
+/// 1.0" for normalised attributes such as vertex colours.
+pub const COLOUR_WEIGHT: f32 = 1.0;
+/// Floats of attributes a vertex: normal (3), texture coordinates (2), colour RGBA (4).
+const ATTRIBUTES: usize = 9;
+
+/// The weight of the texture coordinates of the triangles `tris` (vertex ids into `mesh`):
+/// the README's automatic weight, the reciprocal of the average UV density
+/// 1 / √(Σ |UV area| / triangles), so that a texture coordinate off by one triangle's extent in
+/// the texture weighs as much as a position off by that triangle's size. 0 where the
+/// triangles have no UV area (untextured meshes carry zero coordinates).
+pub fn uv_weight(mesh: &Mesh, tris: &[u32]) -> f32 {
+    let uv = |i: u32| mesh.vertices.get(i as usize).map_or([0.0; 2], |v| v.uv);
+    let (mut area, mut n) = (0.0f64, 0usize);
+    for t in tris.chunks_exact(3) {
+        let (a, b, c) = (uv(t[0]), uv(t[1]), uv(t[2]));
+        let cross = (b[0] - a[0]) as f64 * (c[1] - a[1]) as f64 - (b[1] - a[1]) as f64 * (c[0] - a[0]) as f64;
+        if cross.is_finite() {
+            area += 0.5 * cross.abs();
+        }
+        n += 1;
+    }
+    let mean = if n == 0 { 0.0 } else { area / n as f64 };
+    if mean > 1e-18 {
+        (1.0 / mean.sqrt()) as f32
+    } else {
+        0.0
+    }
+}
+
+/// The attributes of the vertices `ids` of `mesh` for the simplifier, [`ATTRIBUTES`] floats
+/// each (normal, UV, colour in 0 … 1 from `colors`, white where it has none); non-finite
+/// values read as 0.
+fn attributes(mesh: &Mesh, colors: &[[u8; 4]], ids: &[u32]) -> Vec<f32> {
+    let mut out = Vec::with_capacity(ids.len() * ATTRIBUTES);
+    for &i in ids {
+        let v = mesh.vertices.get(i as usize).copied().unwrap_or_default();
+        let c = colors.get(i as usize).copied().unwrap_or([255; 4]);
+        let values = v.normal.iter().chain(&v.uv).copied().chain(c.iter().map(|&x| x as f32 / 255.0));
+        out.extend(values.map(|x| if x.is_finite() { x } else { 0.0 }));
+    }
+    out
+}
+
+/// The coarser levels of the triangles `tris` (global vertex ids into `mesh`, vertex colours
+/// `colors` or none): index lists of global ids with their cumulative errors, metres.
+fn coarser_levels(mesh: &Mesh, colors: &[[u8; 4]], tris: &[u32]) -> Vec<(Vec<u32>, f32)> {
     let mut ids = tris.to_vec();
     ids.sort_unstable();
     ids.dedup();
@@ -79,17 +139,43 @@ fn coarser_levels(mesh: &Mesh, tris: &[u32]) -> Vec<(Vec<u32>, f32)> {
     let pos: Vec<[f32; 3]> =
         ids.iter().map(|&i| mesh.vertices.get(i as usize).map_or([0.0; 3], |v| v.position)).collect();
     let Ok(adapter) = meshopt::VertexDataAdapter::new(bytemuck::cast_slice(&pos), 12, 0) else { return Vec::new() };
-    let scale = meshopt::simplify_scale(&adapter);
+    let attrs = attributes(mesh, colors, &ids);
+    let uv = uv_weight(mesh, tris);
+    let colour = if colors.is_empty() { 0.0 } else { COLOUR_WEIGHT };
+    let n = NORMAL_WEIGHT;
+    let mut weights = [n, n, n, uv, uv, colour, colour, colour, colour];
+    // An attribute the same on every vertex of the cluster (the alpha of opaque colours, the
+    // normal of flat ground) adds no error: weight 0 leaves it out of the quadrics.
+    for (k, w) in weights.iter_mut().enumerate() {
+        let mut values = attrs.iter().skip(k).step_by(ATTRIBUTES);
+        let first = values.next().copied().unwrap_or(0.0);
+        if values.all(|&x| x == first) {
+            *w = 0.0;
+        }
+    }
+    let locks = vec![meshopt::SimplifyVertex::None; ids.len()];
+    let options = meshopt::SimplifyOptions::LockBorder | meshopt::SimplifyOptions::ErrorAbsolute;
     let mut out = Vec::new();
     let mut error = 0.0f32;
     while out.len() + 1 < MAX_LEVELS && cur.len() / 3 >= COARSEST_FROM {
         let target = (cur.len() / 12).max(1) * 3;
         let mut e = 0.0f32;
-        let next = meshopt::simplify(&cur, &adapter, target, 1.0, meshopt::SimplifyOptions::LockBorder, Some(&mut e));
+        let next = meshopt::simplify_with_attributes_and_locks(
+            &cur,
+            &adapter,
+            &attrs,
+            &weights,
+            ATTRIBUTES * 4,
+            &locks,
+            target,
+            f32::MAX,
+            options,
+            Some(&mut e),
+        );
         if next.is_empty() || next.len() * 10 > cur.len() * 6 {
             break;
         }
-        error += e * scale;
+        error += if e.is_finite() { e } else { f32::MAX };
         out.push((next.iter().map(|&l| ids.get(l as usize).copied().unwrap_or(0)).collect(), error));
         cur = next;
     }
@@ -98,14 +184,15 @@ fn coarser_levels(mesh: &Mesh, tris: &[u32]) -> Vec<(Vec<u32>, f32)> {
 
 /// Clusters `mesh` (at most `max_triangles` a cluster, [`MAX_CLUSTER_TRIANGLES`] by default)
 /// and, with `lod`, builds the coarser levels of clusters of at least [`LOD_MIN_TRIANGLES`]
-/// (in parallel).
-pub fn build(mesh: &Mesh, max_triangles: u32, lod: bool) -> ClusteredMesh {
+/// (in parallel), weighing `colors` (one per vertex, sRGB RGBA8, `scene::Scene::vertex_colors`;
+/// empty = none) with the normals and texture coordinates.
+pub fn build(mesh: &Mesh, colors: &[[u8; 4]], max_triangles: u32, lod: bool) -> ClusteredMesh {
     let Clustering { mut indices, clusters } = cluster_mesh(mesh, max_triangles);
     let coarse: Vec<Vec<(Vec<u32>, f32)>> = clusters
         .par_iter()
         .map(|c| {
             if lod && c.triangles >= LOD_MIN_TRIANGLES {
-                indices.get(c.index_range()).map_or_else(Vec::new, |t| coarser_levels(mesh, t))
+                indices.get(c.index_range()).map_or_else(Vec::new, |t| coarser_levels(mesh, colors, t))
             } else {
                 Vec::new()
             }
@@ -132,8 +219,8 @@ pub fn build(mesh: &Mesh, max_triangles: u32, lod: bool) -> ClusteredMesh {
 }
 
 /// The default clustering of [`build`].
-pub fn build_default(mesh: &Mesh, lod: bool) -> ClusteredMesh {
-    build(mesh, MAX_CLUSTER_TRIANGLES, lod)
+pub fn build_default(mesh: &Mesh, colors: &[[u8; 4]], lod: bool) -> ClusteredMesh {
+    build(mesh, colors, MAX_CLUSTER_TRIANGLES, lod)
 }
 
 /// Distance from `eye` to the box `b`, metres (0 inside it).
@@ -183,7 +270,7 @@ mod tests {
     #[test]
     fn levels_shrink_their_errors_grow_and_level_0_is_the_mesh() {
         let m = hills(256);
-        let c = build(&m, 32_768, true);
+        let c = build(&m, &[], 32_768, true);
         assert_eq!(c.clusters.len(), 4);
         assert_eq!(c.group_clusters, vec![0..4]);
         let mut level0 = Vec::new();
@@ -216,7 +303,7 @@ mod tests {
         // The border vertices of each cluster (edges used by one triangle of it) are in each of
         // its levels: neighbours at different levels meet without cracks.
         let m = hills(256);
-        let c = build(&m, 32_768, true);
+        let c = build(&m, &[], 32_768, true);
         for cl in &c.clusters {
             let full = &c.indices[cl.levels[0].index_range()];
             let mut edges = std::collections::HashMap::new();
@@ -238,9 +325,9 @@ mod tests {
     #[test]
     fn without_lod_or_for_small_clusters_there_is_one_level() {
         let m = hills(256);
-        assert!(build(&m, 32_768, false).clusters.iter().all(|c| c.levels.len() == 1));
-        assert!(build(&m, 1000, true).clusters.iter().all(|c| c.levels.len() == 1));
-        let e = build(&Mesh::default(), 8192, true);
+        assert!(build(&m, &[], 32_768, false).clusters.iter().all(|c| c.levels.len() == 1));
+        assert!(build(&m, &[], 1000, true).clusters.iter().all(|c| c.levels.len() == 1));
+        let e = build(&Mesh::default(), &[], 8192, true);
         assert!(e.clusters.is_empty() && e.indices.is_empty());
     }
 

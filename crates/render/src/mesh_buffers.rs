@@ -130,7 +130,7 @@ impl MeshBuffers {
         let max = gpu.device.limits().max_buffer_size;
         let with_colours = !colors.is_empty();
         let (max_v, max_i) = ((max / VERTEX_BYTES) as usize, (max / 4) as usize);
-        let ClusteredMesh { indices, mut clusters, group_clusters } = lod::build_default(mesh, true);
+        let ClusteredMesh { indices, mut clusters, group_clusters } = lod::build_default(mesh, colors, true);
         let fits = mesh.vertices.len() <= max_v && indices.len() <= max_i;
         if !fits {
             for c in &mut clusters {
@@ -233,11 +233,12 @@ impl MeshBuffers {
 
     /// Records every cluster of group `gi` at level 0 (see [`MeshBuffers::draw_cluster`]).
     pub fn draw_group(&self, pass: &mut wgpu::RenderPass<'_>, gi: usize, bound: &mut Option<usize>, tangents: bool) {
-        self.draw_group_culled(pass, gi, bound, tangents, None);
+        self.draw_group_culled(pass, gi, bound, tangents, None, &[]);
     }
 
-    /// Records the clusters of group `gi` at level 0 that are not outside `planes` (all of them
-    /// for `None`): the shadow pass's casters, always at full detail.
+    /// Records the clusters of group `gi` that are not outside `planes` (all of them for
+    /// `None`), cluster `ci` at level `levels[ci]` (level 0 past the end of `levels`): the
+    /// shadow pass's casters, at the levels the camera draws them.
     pub fn draw_group_culled(
         &self,
         pass: &mut wgpu::RenderPass<'_>,
@@ -245,6 +246,7 @@ impl MeshBuffers {
         bound: &mut Option<usize>,
         tangents: bool,
         planes: Option<&[Vec4; 6]>,
+        levels: &[usize],
     ) -> Drawn {
         let mut d = Drawn::default();
         for ci in self.group_clusters.get(gi).cloned().unwrap_or(0..0) {
@@ -253,7 +255,7 @@ impl MeshBuffers {
                 d.culled += 1;
                 continue;
             }
-            d.triangles += self.draw_cluster(pass, ci, 0, bound, tangents);
+            d.triangles += self.draw_cluster(pass, ci, levels.get(ci).copied().unwrap_or(0), bound, tangents);
             d.clusters += 1;
         }
         d

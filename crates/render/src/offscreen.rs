@@ -41,10 +41,10 @@ pub struct Renderer {
     main: MainPipelines,
     shadow_pass: ShadowPass,
     maps: Option<ShadowMaps>,
-    /// What the maps hold: the plan, the scene generation and culling they were drawn for,
-    /// and that pass's statistics. A frame with the same plan reuses them (the six faces of an
-    /// unfocused map, a still camera under a still sky).
-    drawn_maps: Option<(ShadowPlan, u64, bool, ShadowStats)>,
+    /// What the maps hold: the plan, the scene generation, culling and the clusters' levels of
+    /// detail they were drawn for, and that pass's statistics. A frame with the same plan and
+    /// levels reuses them (the six faces of an unfocused map, a still camera under a still sky).
+    drawn_maps: Option<(ShadowPlan, u64, bool, Vec<usize>, ShadowStats)>,
     compare_sampler: wgpu::Sampler,
     max_tile: u32,
     sky: SkyPass,
@@ -185,7 +185,8 @@ impl Renderer {
 
     /// Draws each cluster of the scene at the coarsest level of detail whose error stays
     /// under [`crate::lod::LOD_ERROR_PIXELS`] pixels (`true`, the default), or every triangle
-    /// (`false`: to measure what the levels save). The shadow pass always draws level 0.
+    /// (`false`: to measure what the levels save). The shadow pass draws each cluster at the
+    /// level the camera chose for it (its own surface: no self-shadowing of a coarse level).
     pub fn set_lod(&mut self, on: bool) {
         self.lod = on;
     }

@@ -1,7 +1,10 @@
 //! What the passes of one frame draw: the clusters in view ([`crate::lod`]) at the level of
 //! detail their distance allows, opaque ones by material, blended ones far to near by the
 //! distance of their bounding-box centres (the painter's order for transparency), after frustum
-//! culling per group and then per cluster.
+//! culling per group and then per cluster; and the level of every cluster, in view or not, for
+//! the shadow casters: the shadow maps draw the surface the camera sees (one cut of the
+//! clusters for the view and its shadows, as Nanite does), so a coarse level never lies below a
+//! finer caster of itself and shadows itself (acne).
 
 use super::{FrameSettings, FrameStats};
 use crate::culling::{frustum_planes, outside};
@@ -31,12 +34,16 @@ pub(super) struct DrawList<'a> {
     pub opaque: Vec<ClusterDraw>,
     /// Visible blended clusters with their squared distance from the eye (m²), far to near.
     pub blended: Vec<(ClusterDraw, f32)>,
+    /// Per cluster of `gs.mesh.clusters`, the level this frame draws it at (0 without levels
+    /// of detail): the shadow pass draws its casters at these levels.
+    pub levels: Vec<usize>,
 }
 
 impl<'a> DrawList<'a> {
     /// The clusters of `scene` that frame `s` sees through `vp` (world → clip), at the coarsest
     /// level whose error stays within [`LOD_ERROR_PIXELS`] of the frame's pixels with `lod`
-    /// (else level 0); groups drawn and culled (all of their clusters) are counted in `stats`.
+    /// (else level 0), that level chosen for every cluster (`levels`); groups drawn and culled
+    /// (all of their clusters) are counted in `stats`.
     /// Invisible materials and empty groups are left out.
     pub(super) fn new(
         gs: &'a GpuScene,
@@ -53,6 +60,11 @@ impl<'a> DrawList<'a> {
         let mut opaque = Vec::new();
         let mut blended = Vec::new();
         let mesh = &gs.mesh;
+        let levels: Vec<usize> = mesh
+            .clusters
+            .iter()
+            .map(|c| if lod { choose_level(&c.levels, &c.bounds, e, pixel_angle, LOD_ERROR_PIXELS) } else { 0 })
+            .collect();
         for (gi, g) in scene.mesh.groups.iter().enumerate() {
             let Some(m) = gs.materials.get(g.material) else { continue };
             if m.invisible || g.triangles == 0 {
@@ -68,7 +80,7 @@ impl<'a> DrawList<'a> {
                 if s.culling && !c.bounds.is_empty() && outside(&planes, c.bounds.min, c.bounds.max) {
                     continue;
                 }
-                let level = if lod { choose_level(&c.levels, &c.bounds, e, pixel_angle, LOD_ERROR_PIXELS) } else { 0 };
+                let level = levels.get(ci).copied().unwrap_or(0);
                 let d = ClusterDraw { group: gi, cluster: ci, level };
                 any = true;
                 if m.blended {
@@ -87,6 +99,6 @@ impl<'a> DrawList<'a> {
         }
         opaque.sort_by_key(|d| scene.mesh.groups[d.group].material);
         blended.sort_by(|a, b| b.1.total_cmp(&a.1));
-        DrawList { gs, scene, opaque, blended }
+        DrawList { gs, scene, opaque, blended, levels }
     }
 }

@@ -35,8 +35,9 @@ impl Renderer {
         (plan, shadows, size)
     }
 
-    /// Records the drawing of `plan`'s maps into `enc`, or reuses those drawn last for the same
-    /// plan, scene generation and `culling`; the pass's statistics go to `stats`.
+    /// Records the drawing of `plan`'s maps into `enc` with the casters at the levels of detail
+    /// of `list`, or reuses those drawn last for the same plan, scene generation, `culling` and
+    /// levels; the pass's statistics go to `stats`.
     pub(super) fn draw_shadows(
         &mut self,
         gpu: &Gpu,
@@ -49,14 +50,16 @@ impl Renderer {
         let (gs, scene) = (list.gs, list.scene);
         let Some(maps) = self.maps.as_ref() else { return Err(RenderError::Device("no shadow maps".into())) };
         match &self.drawn_maps {
-            Some((q, generation, c, st)) if q == plan && *generation == gs.generation && *c == culling => {
+            Some((q, generation, c, levels, st))
+                if q == plan && *generation == gs.generation && *c == culling && *levels == list.levels =>
+            {
                 stats.shadow = *st;
                 stats.shadow_maps_reused = 1;
             }
             _ => {
                 self.shadow_pass.prepare(gpu, maps, plan);
-                stats.shadow = self.shadow_pass.draw(enc, maps, gs, scene, plan, culling);
-                self.drawn_maps = Some((plan.clone(), gs.generation, culling, stats.shadow));
+                stats.shadow = self.shadow_pass.draw(enc, maps, gs, scene, plan, culling, &list.levels);
+                self.drawn_maps = Some((plan.clone(), gs.generation, culling, list.levels.clone(), stats.shadow));
             }
         }
         Ok(())

@@ -184,7 +184,9 @@ impl ShadowPass {
 
     /// Records the shadow maps of `plan` (after [`ShadowPass::prepare`]) into `enc`: each split
     /// cleared to the far plane and drawn with the casters inside its light volume (all casters
-    /// when `culling` is off).
+    /// when `culling` is off), cluster `ci` at level of detail `levels[ci]` (the camera's
+    /// choice, so that receivers are the casters' own surface; level 0 past its end).
+    #[allow(clippy::too_many_arguments)]
     pub fn draw(
         &self,
         enc: &mut wgpu::CommandEncoder,
@@ -193,6 +195,7 @@ impl ShadowPass {
         scene: &Scene,
         plan: &ShadowPlan,
         culling: bool,
+        levels: &[usize],
     ) -> ShadowStats {
         let mut stats = ShadowStats::default();
         for (k, split) in plan.splits.iter().enumerate().take(maps.layers as usize) {
@@ -228,8 +231,10 @@ impl ShadowPass {
                     current = Some(mat.alpha_tested);
                 }
                 pass.set_bind_group(1, &mat.bind_group, &[]);
-                // Per cluster culled, always at full detail (shadows near the eye stay right).
-                let drawn = gs.mesh.draw_group_culled(&mut pass, gi, &mut bound, false, culling.then_some(&planes));
+                // Per cluster culled, at the camera's level of detail: a coarser receiver under a
+                // finer caster of the same surface would shadow itself.
+                let planes = culling.then_some(&planes);
+                let drawn = gs.mesh.draw_group_culled(&mut pass, gi, &mut bound, false, planes, levels);
                 stats.casters_drawn += 1;
                 stats.triangles += drawn.triangles;
             }
