@@ -210,7 +210,7 @@ fn khronos_sample_models() {
         .filter(|(k, _)| k.starts_with("khronos/"))
         .map(|(k, v)| (k.clone(), v.clone()))
         .collect();
-    assert_eq!(cases.len(), 6);
+    assert_eq!(cases.len(), 9);
     for (key, e) in cases {
         let name = key.trim_start_matches("khronos/");
         let r = load_in(dir().join("khronos"), name);
@@ -241,6 +241,12 @@ fn khronos_sample_models() {
             let kd = vec3(&e["kd"]);
             assert_eq!(s.materials[0].kd.map(|c| c as f64), kd.map(|c| c as f32 as f64), "{name}");
         }
+        if let Some(modes) = e["alpha_modes"].as_object() {
+            alpha_modes(name, &s, modes);
+        }
+        if let Some(t) = e["texture_transforms"].as_object() {
+            texture_transforms(name, &s, t);
+        }
         // Box's normals point out of the cube (its faces are wound counter-clockwise).
         if name == "Box.gltf" {
             for t in s.mesh.indices.chunks(3) {
@@ -255,6 +261,50 @@ fn khronos_sample_models() {
                 let x = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
                 assert!(x[0] * n[0] + x[1] * n[1] + x[2] * n[2] > 0.0, "{name}: a back face outside");
             }
+        }
+    }
+}
+
+/// AlphaBlendModeTest: each material's alphaMode as the glTF JSON gives it (khronos_samples.py):
+/// MASK → alpha test at alphaCutoff (0.5 when not written), BLEND → blended, OPAQUE → neither
+/// (its texture's alpha ignored), doubleSided → no culling.
+fn alpha_modes(name: &str, s: &Scene, modes: &serde_json::Map<String, Value>) {
+    assert_eq!(s.materials.len(), modes.len(), "{name}");
+    for (mat, want) in modes {
+        let m = s.materials.iter().find(|m| &m.name == mat).unwrap_or_else(|| panic!("{name}: no material {mat}"));
+        assert_eq!(m.alpha_test, want["alpha_test"].as_bool().unwrap_or(true), "{name} {mat}: alpha test");
+        if m.alpha_test {
+            assert_eq!(m.alpha_threshold as f64, f(&want["alpha_threshold"]), "{name} {mat}: cutoff");
+        }
+        assert_eq!(m.traits.has_transparency, want["blend"].as_bool().unwrap_or(true), "{name} {mat}: blended");
+        assert_eq!(m.backface, want["double_sided"].as_bool().unwrap_or(false), "{name} {mat}: two-sided");
+    }
+}
+
+/// TextureTransformTest: every material's vertices carry TEXCOORD_0 through its
+/// KHR_texture_transform, v flipped (khronos_samples.py), and a base colour texture that clamps
+/// where its sampler says CLAMP_TO_EDGE.
+fn texture_transforms(name: &str, s: &Scene, t: &serde_json::Map<String, Value>) {
+    for (mat, want) in t {
+        let mi = s.materials.iter().position(|m| &m.name == mat).unwrap_or_else(|| panic!("{name}: no material {mat}"));
+        let clamp = s.materials[mi].refs.map_kd.as_ref().and_then(|r| r.options.clamp);
+        assert_eq!(clamp, want["clamp"].as_bool().unwrap_or(false).then_some(true), "{name} {mat}: clamp");
+        let mut got: Vec<[f64; 2]> = s
+            .mesh
+            .groups
+            .iter()
+            .filter(|g| g.material == mi)
+            .flat_map(|g| s.mesh.indices[g.index_range()].iter())
+            .map(|&i| s.mesh.vertices[i as usize].uv.map(|c| c as f64))
+            .collect();
+        got.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+        got.dedup();
+        let uvs = want["uvs"].as_array().map(Vec::as_slice).unwrap_or_default();
+        let mut want_uvs: Vec<[f64; 2]> = uvs.iter().map(|u| [f(&u[0]), f(&u[1])]).collect();
+        want_uvs.dedup();
+        assert_eq!(got.len(), want_uvs.len(), "{name} {mat}: {got:?} vs {want_uvs:?}");
+        for (g, w) in got.iter().zip(&want_uvs) {
+            assert!((g[0] - w[0]).abs() < 1e-5 && (g[1] - w[1]).abs() < 1e-5, "{name} {mat}: {got:?} vs {want_uvs:?}");
         }
     }
 }

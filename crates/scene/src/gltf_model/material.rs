@@ -12,6 +12,7 @@
 //! - `alphaMode`: OPAQUE → opaque (`illum` 2); MASK → alpha test at `alphaCutoff` (default 0.5);
 //!   BLEND → blended (`illum` 9, `d` = base colour alpha).
 //! - `doubleSided` → `bBackface` (no culling).
+//! - A texture whose sampler clamps both ways (CLAMP_TO_EDGE) → `-clamp on`.
 //!
 //! Not drawn: the metallic-roughness and occlusion textures (the renderer has no slot).
 
@@ -38,7 +39,8 @@ pub(crate) fn material_def(
         Some(i) => format!("material {i}"),
         None => "default material".to_string(),
     });
-    let mut tref = |t: &gltf::Texture, options: TextureOptions| {
+    let mut tref = |t: &gltf::Texture, mut options: TextureOptions| {
+        options.clamp = clamped(t);
         image(t).map(|(i, path)| (i, TextureRef { path, options, line: 0 }))
     };
     let kd_map = pbr.base_color_texture().and_then(|i| tref(&i.texture(), TextureOptions::default()));
@@ -69,6 +71,16 @@ pub(crate) fn material_def(
         ..MaterialDef::default()
     };
     (def, [kd_map.map(|(i, _)| i), ke_map.map(|(i, _)| i), bump_map.map(|(i, _)| i)])
+}
+
+/// The sampler's wrapping as MTL's `-clamp`: `Some(true)` when both `wrapS` and `wrapT` are
+/// CLAMP_TO_EDGE (§3.8.4.2, 33071), else `None` (REPEAT, glTF's default, or MIRRORED_REPEAT,
+/// which the renderer draws as repeat; it then clamps only where the coordinates stay inside
+/// [0, 1]).
+fn clamped(t: &gltf::Texture) -> Option<bool> {
+    use gltf::texture::WrappingMode::ClampToEdge;
+    let s = t.sampler();
+    (s.wrap_s() == ClampToEdge && s.wrap_t() == ClampToEdge).then_some(true)
 }
 
 /// KHR_texture_transform of a texture slot as an affine map of glTF texture coordinates
