@@ -332,6 +332,25 @@ mod tests {
     }
 
     #[test]
+    fn the_uv_weight_is_the_reciprocal_of_the_mean_uv_triangle_side() {
+        // Two triangles over a 1 m square mapped to a 0.1 × 0.4 patch of the texture: mean UV
+        // area 0.02, weight 1/√0.02; no UV area (untextured): weight 0, never infinite.
+        let mut m = Mesh::default();
+        for (p, uv) in
+            [([0.0, 0.0], [0.0, 0.0]), ([1.0, 0.0], [0.1, 0.0]), ([1.0, 1.0], [0.1, 0.4]), ([0.0, 1.0], [0.0, 0.4])]
+        {
+            m.vertices.push(Vertex { position: [p[0], p[1], 0.0], normal: [0.0, 0.0, 1.0], uv });
+        }
+        let tris = [0, 1, 2, 0, 2, 3];
+        assert!((uv_weight(&m, &tris) - 1.0 / 0.02f32.sqrt()).abs() < 1e-3);
+        for v in &mut m.vertices {
+            v.uv = [0.5, 0.5];
+        }
+        assert_eq!(uv_weight(&m, &tris), 0.0);
+        assert_eq!(uv_weight(&m, &[]), 0.0);
+    }
+
+    #[test]
     fn the_level_follows_the_projected_error() {
         let b = Aabb { min: [0.0; 3], max: [10.0; 3] };
         let levels: Vec<Level> =

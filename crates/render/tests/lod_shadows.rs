@@ -121,6 +121,7 @@ fn lit_terrain_drawn_at_coarse_levels_does_not_shadow_itself() {
     let _ = std::fs::create_dir_all(&out);
     let mut report = Vec::new();
     let mut shares = Vec::new();
+    let mut shadow_full = 0;
     for lod in [false, true] {
         r.set_lod(lod);
         let f = r.render(&gpu, &gs, &sc, &s).unwrap_or_else(|e| panic!("{e}"));
@@ -136,8 +137,14 @@ fn lit_terrain_drawn_at_coarse_levels_does_not_shadow_itself() {
         ));
         assert!(n > 4000, "{tag}: {n} terrain pixels");
         if lod {
-            // The camera draws coarse levels: far fewer triangles than the 180 000 of level 0.
+            // The camera draws coarse levels: far fewer triangles than the 180 000 of level 0;
+            // the maps are drawn again for them (not reused from the frame without levels:
+            // the same plan) with the casters at those levels.
             assert!(f.stats.triangles * 4 < 180_000, "{} triangles with LOD", f.stats.triangles);
+            assert_eq!(f.stats.shadow_maps_reused, 0);
+            assert!(f.stats.shadow.triangles * 4 < shadow_full, "{} shadow triangles", f.stats.shadow.triangles);
+        } else {
+            shadow_full = f.stats.shadow.triangles;
         }
         shares.push(share);
     }
