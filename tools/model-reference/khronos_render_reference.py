@@ -50,17 +50,21 @@ def srgb_to_linear(c):
 
 
 class Camera:
-    def __init__(self, eye, fov_deg, w, h):
+    def __init__(self, eye, fov_deg, w, h, alt_deg=0.0):
         self.eye, self.w, self.h = np.array(eye, float), w, h
         self.t = math.tan(math.radians(fov_deg) / 2)
-        self.arg = f"{eye[0]},{eye[1]},{eye[2]},0,0,{fov_deg}"
+        a = math.radians(alt_deg)
+        self.fwd = np.array([0.0, math.cos(a), math.sin(a)])  # north, tilted up by the altitude
+        self.up = np.array([0.0, -math.sin(a), math.cos(a)])
+        self.arg = f"{eye[0]},{eye[1]},{eye[2]},0,{alt_deg},{fov_deg}"
 
     def ray(self, x, y):
-        """Direction through image point (x, y) in pixels (x right, y down; centres at +½)."""
-        return np.array([self.t * (2 * x - self.w) / self.w, 1.0, self.t * (self.h - 2 * y) / self.w])
+        """Direction through image point (x, y) in pixels (x right = east, y down; centres at +½)."""
+        sx, sy = self.t * (2 * x - self.w) / self.w, self.t * (self.h - 2 * y) / self.w
+        return self.fwd + sx * np.array([1.0, 0.0, 0.0]) + sy * self.up
 
     def project(self, p):
-        """Image point (x, y) of world points p (N × 3), looking along +y."""
+        """Image point (x, y) of world points p (N × 3), looking along +y (altitude 0)."""
         d = p - self.eye
         x = (d[:, 0] / d[:, 1] / self.t * self.w + self.w) / 2
         y = (self.h - d[:, 2] / d[:, 1] / self.t * self.w) / 2
@@ -200,13 +204,12 @@ def texture_transform_test():
 
 
 # --- AlphaBlendModeTest --------------------------------------------------------------------
-def alpha_blend_mode_test():
+def alpha_blend_mode_test(cam, step, decals_only=False):
     g, images, tris = load(KHR / "AlphaBlendModeTest/AlphaBlendModeTest.gltf")
     mats = g["materials"]
-    cam = Camera((0.0, -9.0, 1.0), 56, 512, 256)
     samples = []
-    for j in range(1, cam.h, 3):
-        for i in range(1, cam.w, 3):
+    for j in range(1, cam.h, step):
+        for i in range(1, cam.w, step):
             x, y = i + 0.5, j + 0.5
             outcome = set()
             for px, py in footprint(cam, x, y):
@@ -251,6 +254,8 @@ def alpha_blend_mode_test():
             if len(outcome) != 1 or None in outcome or ("doubt",) in outcome:
                 continue  # an edge, doubt, or past the model
             (kind, rgb, on, through), = outcome
+            if decals_only and not on.startswith("Decal"):
+                continue
             if kind == "bed" and (through or (i + j) % 30 == 2):  # the bed behind a cut-out, and some plain bed
                 samples.append([i, j, on, through, "bed"])
             elif kind == "texel" and max(rgb) - min(rgb) >= 100:  # saturated: stripes, ticks, crosses
@@ -287,11 +292,18 @@ def duck():
 
 
 out = {"source": "tools/model-reference/khronos_render_reference.py", "TextureTransformTest": texture_transform_test(),
-       "AlphaBlendModeTest": alpha_blend_mode_test(), "Duck": duck()}
+       "AlphaBlendModeTest": alpha_blend_mode_test(Camera((0.0, -9.0, 1.0), 56, 512, 256), 3),
+       # The labels under OPAQUE and BLEND, head-on (their normal is (0, −0.555, 0.832): 56.3° down):
+       # the ticks and crosses of AlphaBlendLabels.png the alpha modes show or hide.
+       "AlphaBlendModeTestLabels": alpha_blend_mode_test(
+           Camera((-1.85, -0.41 - 1.5 * 0.555, 1.5 * 0.832), 70, 384, 192, -56.3), 2, decals_only=True),
+       "Duck": duck()}
 OUT.write_text(json.dumps(out, separators=(",", ":")).replace("],[", "],\n[") + "\n")
 t = out["TextureTransformTest"]["samples"]
 print("TTT samples", {k: len(v) for k, v in t.items()})
 a = out["AlphaBlendModeTest"]["samples"]
 import collections
 print("ABM samples", collections.Counter((s[2], s[3], s[4] == "bed") for s in a))
+a = out["AlphaBlendModeTestLabels"]["samples"]
+print("ABM label samples", collections.Counter((s[2], s[3], tuple(s[4])) for s in a))
 print("Duck silhouette", out["Duck"]["silhouette_pixels"])

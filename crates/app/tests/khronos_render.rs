@@ -11,7 +11,8 @@
 //! - AlphaBlendModeTest: where MASK cuts at 0.25, 0.5 (the default) and 0.75, where BLEND lets
 //!   the bed show through, and that OPAQUE ignores alpha: the bed (white: its textures are not
 //!   brought in) where the reference composites down to it, the texture's saturated colours
-//!   where a quad decides.
+//!   where a quad decides; and, seen head-on, the green ticks of the OPAQUE and BLEND labels
+//!   (a red cross where a mode is wrong).
 //! - Duck: its yellow over the silhouette the projected triangles fill, nothing yellow outside.
 //!
 //! Lit by the Sun of 2026-12-21 09:00 UT over 0° N 0° E (the bare files have no location),
@@ -39,7 +40,8 @@ fn render(r: &Value, dir: &Path, name: &str, albedo: bool) -> PathBuf {
     let field = |k: &str| r[k].as_str().unwrap_or_else(|| panic!("{name}: no `{k}` in the reference"));
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_scenery3d"));
     cmd.arg("render").arg(models(field("model")));
-    cmd.args(["--at", "2026-12-21T09:00:00Z", "--camera", field("camera"), "--size", field("size")]);
+    // `--camera=…`: the value may start with a minus sign.
+    cmd.args(["--at", "2026-12-21T09:00:00Z", &format!("--camera={}", field("camera")), "--size", field("size")]);
     cmd.args(["--no-shadows", "--no-landscape", "--out"]).arg(&out);
     if albedo {
         cmd.args(["--aov", "albedo"]);
@@ -148,25 +150,18 @@ fn texture_transform_test_shows_every_square_right() {
     assert!(failures.is_empty(), "albedo against the transformed, clamped texture:\n{}", failures.join("\n"));
 }
 
-#[test]
-fn alpha_blend_mode_test_cuts_blends_and_ignores_alpha_where_designed() {
-    let r = &reference()["AlphaBlendModeTest"];
+/// Renders the reference `key` of AlphaBlendModeTest and checks every sample: the plain bed
+/// (grey under the light) where the reference composites down to it, else the texel's colour
+/// (saturated, the same hue). `seen` are (surface, surface passed through, at least) that must
+/// be among the samples.
+fn check_alpha_modes(key: &str, seen: &[(&str, &str, usize)]) {
+    let r = &reference()[key];
     let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
-    let (w, px) = read_png(&render(r, d.path(), "AlphaBlendModeTest", false));
+    let (w, px) = read_png(&render(r, d.path(), key, false));
     let samples = r["samples"].as_array().map(Vec::as_slice).unwrap_or_default();
-    // Every test quad is seen deciding somewhere, and the bed through every cut-out and blend.
-    for (on, through) in [
-        ("TestOpaque", ""),
-        ("TestCutoff25", ""),
-        ("TestCutoffDefault", ""),
-        ("TestCutoff75", ""),
-        ("Bed", "TestBlend"),
-        ("Bed", "TestCutoff25"),
-        ("Bed", "TestCutoffDefault"),
-        ("Bed", "TestCutoff75"),
-    ] {
+    for &(on, through, least) in seen {
         let n = samples.iter().filter(|s| s[2] == on && s[3] == through).count();
-        assert!(n >= 10, "{on} through {through:?}: {n} samples");
+        assert!(n >= least, "{key}: {on} through {through:?}: {n} samples");
     }
     let mut failures = Vec::new();
     for s in samples {
@@ -188,11 +183,36 @@ fn alpha_blend_mode_test_cuts_blends_and_ignores_alpha_where_designed() {
     }
     assert!(
         failures.is_empty(),
-        "{} of {} pixels wrong:\n{}",
+        "{key}: {} of {} pixels wrong:\n{}",
         failures.len(),
         samples.len(),
         failures[..failures.len().min(12)].join("\n")
     );
+}
+
+#[test]
+fn alpha_blend_mode_test_cuts_blends_and_ignores_alpha_where_designed() {
+    // Every test quad is seen deciding somewhere, and the bed through every cut-out and blend.
+    check_alpha_modes(
+        "AlphaBlendModeTest",
+        &[
+            ("TestOpaque", "", 10),
+            ("TestCutoff25", "", 10),
+            ("TestCutoffDefault", "", 10),
+            ("TestCutoff75", "", 10),
+            ("Bed", "TestBlend", 10),
+            ("Bed", "TestCutoff25", 10),
+            ("Bed", "TestCutoffDefault", 10),
+            ("Bed", "TestCutoff75", 10),
+        ],
+    );
+}
+
+#[test]
+fn alpha_blend_mode_test_labels_show_green_ticks() {
+    // README: under OPAQUE a tick whose alpha is 0 must show (a red cross appears where alpha is
+    // used); under BLEND a cross whose alpha is 0 must blend away, showing the tick behind it.
+    check_alpha_modes("AlphaBlendModeTestLabels", &[("DecalOpaque", "", 4), ("DecalOpaque", "DecalBlend", 4)]);
 }
 
 #[test]
