@@ -23,6 +23,8 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod common;
+
 fn models(rel: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../scene/tests/data/models/khronos").join(rel)
 }
@@ -67,20 +69,9 @@ fn read_png(path: &Path) -> (usize, Vec<[u8; 4]>) {
 
 /// A float EXR's R, G, B as (width, pixels).
 fn read_exr_rgb(path: &Path) -> (usize, Vec<[f32; 3]>) {
-    use exr::prelude::*;
-    let img = read_all_flat_layers_from_file(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let layer = &img.layer_data[0];
-    let named = |n: &str| {
-        layer
-            .channel_data
-            .list
-            .iter()
-            .find(|c| c.name.to_string() == n)
-            .map(|c| c.sample_data.values_as_f32().collect::<Vec<f32>>())
-            .unwrap_or_else(|| panic!("{}: no channel {n}", path.display()))
-    };
-    let [r, g, b] = ["R", "G", "B"].map(named);
-    (layer.size.width(), (0..r.len()).map(|i| [r[i], g[i], b[i]]).collect())
+    let (w, _, px) = common::read_exr(path);
+    assert!(px.first().is_some_and(|p| p.len() >= 3), "{}: no R, G, B", path.display());
+    (w, px.iter().map(|p| [p[0], p[1], p[2]]).collect())
 }
 
 fn num(v: &Value) -> f64 {

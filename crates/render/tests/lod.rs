@@ -8,7 +8,6 @@ use glam::DVec3;
 use render::camera::Camera;
 use render::gpu_scene::GpuScene;
 use render::offscreen::Renderer;
-use std::fmt::Write;
 
 mod common;
 use common::{base_settings, check, gpu, grey_light, load_model};
@@ -22,37 +21,12 @@ fn height(x: f64, y: f64) -> (f64, f64, f64) {
     (z, dx, dy)
 }
 
-/// A 600 m square of 300 × 300 quads (180 000 triangles) as an OBJ with one material.
-fn terrain_obj() -> String {
-    let n = 300;
-    let step = 2.0;
-    let mut s = String::from("mtllib t.mtl\nusemtl ground\n");
-    for j in 0..=n {
-        for i in 0..=n {
-            let (x, y) = (i as f64 * step - 300.0, j as f64 * step - 300.0);
-            let (z, dx, dy) = height(x, y);
-            let l = (dx * dx + dy * dy + 1.0).sqrt();
-            // OBJ is written in the scene frame's order (XYZ: x east, y north, z up).
-            let _ = writeln!(s, "v {x} {y} {z:.4}\nvn {:.5} {:.5} {:.5}", -dx / l, -dy / l, 1.0 / l);
-        }
-    }
-    let r = n + 1;
-    for j in 0..n {
-        for i in 0..n {
-            let a = j * r + i + 1;
-            let (b, c, d) = (a + 1, a + r + 1, a + r);
-            let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}\nf {a}//{a} {c}//{c} {d}//{d}");
-        }
-    }
-    s
-}
-
 #[test]
 fn a_far_view_with_levels_of_detail_matches_the_full_mesh() {
     let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
     std::fs::write(d.path().join("t.mtl"), "newmtl ground\nKa 0.35 0.3 0.2\nKd 0.35 0.3 0.2\n")
         .unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("t.obj"), terrain_obj()).unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("t.obj"), common::heightfield_obj(height)).unwrap_or_else(|e| panic!("{e}"));
     let sc = load_model(d.path(), "t.obj");
     assert_eq!(sc.mesh.triangle_count(), 180_000);
     let gpu = gpu();

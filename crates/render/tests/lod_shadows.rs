@@ -18,7 +18,6 @@ use render::camera::Camera;
 use render::gpu_scene::GpuScene;
 use render::offscreen::{FrameSettings, Image, Renderer};
 use render::shadow::ShadowSettings;
-use std::fmt::Write;
 
 mod common;
 use common::{base_settings, encode, gpu, grey_light, load_model};
@@ -33,30 +32,6 @@ fn height(x: f64, y: f64) -> (f64, f64, f64) {
     let dy = -6.0 / 50.0 * (x / 40.0).sin() * (y / 50.0).sin() + 2.0 / 20.0 * (x / 15.0).cos() * (y / 20.0).cos()
         - 0.4 / 7.0 * (x / 6.0).sin() * (y / 7.0).sin();
     (z, dx, dy)
-}
-
-/// A 600 m square of 300 × 300 quads (180 000 triangles) as an OBJ with one material, smooth
-/// normals from the analytic surface.
-fn terrain_obj() -> String {
-    let (n, step) = (300, 2.0);
-    let mut s = String::from("mtllib t.mtl\nusemtl ground\n");
-    for j in 0..=n {
-        for i in 0..=n {
-            let (x, y) = (i as f64 * step - 300.0, j as f64 * step - 300.0);
-            let (z, dx, dy) = height(x, y);
-            let l = (dx * dx + dy * dy + 1.0).sqrt();
-            let _ = writeln!(s, "v {x} {y} {z:.4}\nvn {:.5} {:.5} {:.5}", -dx / l, -dy / l, 1.0 / l);
-        }
-    }
-    let r = n + 1;
-    for j in 0..n {
-        for i in 0..n {
-            let a = j * r + i + 1;
-            let (b, c, d) = (a + 1, a + r + 1, a + r);
-            let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}\nf {a}//{a} {c}//{c} {d}//{d}");
-        }
-    }
-    s
 }
 
 /// Toward the Sun at azimuth `az_deg`, altitude `alt_deg` (world frame: x east, y north, z up).
@@ -89,7 +64,7 @@ fn lit_terrain_drawn_at_coarse_levels_does_not_shadow_itself() {
     let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
     std::fs::write(d.path().join("t.mtl"), "newmtl ground\nKa 0.35 0.3 0.2\nKd 0.35 0.3 0.2\n")
         .unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("t.obj"), terrain_obj()).unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("t.obj"), common::heightfield_obj(height)).unwrap_or_else(|e| panic!("{e}"));
     let sc = load_model(d.path(), "t.obj");
     assert_eq!(sc.mesh.triangle_count(), 180_000);
     let gpu = gpu();

@@ -145,3 +145,30 @@ pub fn base64_encode(b: &[u8]) -> String {
     }
     s
 }
+
+/// A 600 m square heightfield of 300 × 300 quads (2 m cells, 180 000 triangles, one material
+/// `ground` from `t.mtl`) as OBJ text in the scene frame (x east, y north, z up), with smooth
+/// normals from `height(x, y) = (z, ∂z/∂x, ∂z/∂y)`, metres.
+#[allow(dead_code)]
+pub fn heightfield_obj(height: impl Fn(f64, f64) -> (f64, f64, f64)) -> String {
+    use std::fmt::Write;
+    let (n, step) = (300, 2.0);
+    let mut s = String::from("mtllib t.mtl\nusemtl ground\n");
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, y) = (i as f64 * step - 300.0, j as f64 * step - 300.0);
+            let (z, dx, dy) = height(x, y);
+            let l = (dx * dx + dy * dy + 1.0).sqrt();
+            let _ = writeln!(s, "v {x} {y} {z:.4}\nvn {:.5} {:.5} {:.5}", -dx / l, -dy / l, 1.0 / l);
+        }
+    }
+    let r = n + 1;
+    for j in 0..n {
+        for i in 0..n {
+            let a = j * r + i + 1;
+            let (b, c, d) = (a + 1, a + r + 1, a + r);
+            let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}\nf {a}//{a} {c}//{c} {d}//{d}");
+        }
+    }
+    s
+}
