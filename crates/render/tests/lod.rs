@@ -10,7 +10,7 @@ use render::gpu_scene::GpuScene;
 use render::offscreen::Renderer;
 
 mod common;
-use common::{base_settings, check, gpu, grey_light, load_model};
+use common::{base_settings, check, gpu, grey_light};
 
 /// Height of the terrain at (x, y), metres, and its gradient.
 fn height(x: f64, y: f64) -> (f64, f64, f64) {
@@ -23,12 +23,7 @@ fn height(x: f64, y: f64) -> (f64, f64, f64) {
 
 #[test]
 fn a_far_view_with_levels_of_detail_matches_the_full_mesh() {
-    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("t.mtl"), "newmtl ground\nKa 0.35 0.3 0.2\nKd 0.35 0.3 0.2\n")
-        .unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("t.obj"), common::heightfield_obj(height)).unwrap_or_else(|e| panic!("{e}"));
-    let sc = load_model(d.path(), "t.obj");
-    assert_eq!(sc.mesh.triangle_count(), 180_000);
+    let (_dir, sc) = common::heightfield_scene(height);
     let gpu = gpu();
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     assert_eq!(gs.mesh.clusters.len(), 3);

@@ -20,7 +20,7 @@ use render::offscreen::{FrameSettings, Image, Renderer};
 use render::shadow::ShadowSettings;
 
 mod common;
-use common::{base_settings, encode, gpu, grey_light, load_model};
+use common::{base_settings, encode, gpu, grey_light};
 
 /// Height of the terrain at (x, y), metres, and its gradient.
 fn height(x: f64, y: f64) -> (f64, f64, f64) {
@@ -61,12 +61,7 @@ fn lit_share(f: &render::offscreen::Frame) -> (f64, usize, Image) {
 
 #[test]
 fn lit_terrain_drawn_at_coarse_levels_does_not_shadow_itself() {
-    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("t.mtl"), "newmtl ground\nKa 0.35 0.3 0.2\nKd 0.35 0.3 0.2\n")
-        .unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(d.path().join("t.obj"), common::heightfield_obj(height)).unwrap_or_else(|e| panic!("{e}"));
-    let sc = load_model(d.path(), "t.obj");
-    assert_eq!(sc.mesh.triangle_count(), 180_000);
+    let (_dir, sc) = common::heightfield_scene(height);
     let gpu = gpu();
     let gs = GpuScene::upload(&gpu, &sc, 2_451_545.0);
     assert!(gs.mesh.clusters.iter().all(|c| c.levels.len() >= 3), "levels: {:?}", gs.mesh.clusters[0].levels);

@@ -149,8 +149,7 @@ pub fn base64_encode(b: &[u8]) -> String {
 /// A 600 m square heightfield of 300 × 300 quads (2 m cells, 180 000 triangles, one material
 /// `ground` from `t.mtl`) as OBJ text in the scene frame (x east, y north, z up), with smooth
 /// normals from `height(x, y) = (z, ∂z/∂x, ∂z/∂y)`, metres.
-#[allow(dead_code)]
-pub fn heightfield_obj(height: impl Fn(f64, f64) -> (f64, f64, f64)) -> String {
+fn heightfield_obj(height: impl Fn(f64, f64) -> (f64, f64, f64)) -> String {
     use std::fmt::Write;
     let (n, step) = (300, 2.0);
     let mut s = String::from("mtllib t.mtl\nusemtl ground\n");
@@ -171,4 +170,17 @@ pub fn heightfield_obj(height: impl Fn(f64, f64) -> (f64, f64, f64)) -> String {
         }
     }
     s
+}
+
+/// [`heightfield_obj`] written with its brownish ground material into a temporary folder and
+/// loaded (the folder lives as long as the returned guard).
+#[allow(dead_code)]
+pub fn heightfield_scene(height: impl Fn(f64, f64) -> (f64, f64, f64)) -> (tempfile::TempDir, Scene) {
+    let d = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("t.mtl"), "newmtl ground\nKa 0.35 0.3 0.2\nKd 0.35 0.3 0.2\n")
+        .unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(d.path().join("t.obj"), heightfield_obj(height)).unwrap_or_else(|e| panic!("{e}"));
+    let sc = load_model(d.path(), "t.obj");
+    assert_eq!(sc.mesh.triangle_count(), 180_000);
+    (d, sc)
 }
