@@ -284,7 +284,7 @@ fn fast_vertex(c: &mut Chunk, d: &[u8], pos: usize, t: &ModelTransform) -> Optio
             return None;
         }
         let next = after_end(d, e);
-        room(&mut c.texcoords, 1, (d.len() - next) / (next - pos));
+        room(&mut c.texcoords, 1, || (d.len() - next) / (next - pos));
         c.texcoords.push([a as f32, b as f32]);
         return Some(next);
     }
@@ -295,7 +295,8 @@ fn fast_vertex(c: &mut Chunk, d: &[u8], pos: usize, t: &ModelTransform) -> Optio
         return None;
     }
     let next = after_end(d, e);
-    let more = (d.len() - next) / (next - pos);
+    // The rest of the chunk over this line's length, worked out only when a list must grow.
+    let more = || (d.len() - next) / (next - pos);
     if kind == b'n' {
         let w = t.normal([a, b, z]);
         room(&mut c.normals, 1, more);
@@ -308,14 +309,15 @@ fn fast_vertex(c: &mut Chunk, d: &[u8], pos: usize, t: &ModelTransform) -> Optio
     Some(next)
 }
 
-/// Makes room for `need` more elements in `v`, and when it must grow, for `more` beyond them
+/// Makes room for `need` more elements in `v`, and when it must grow, for `more()` beyond them
 /// (an estimate of the rest of a block of like lines: the chunk's remaining bytes over this
 /// line's length), so that a block is one allocation rather than a series of doublings, each
-/// a copy or a remap of what is already there. Unused capacity is address space only.
+/// a copy or a remap of what is already there. Unused capacity is address space only. The
+/// estimate (a division) is worked out only when the list must grow, not on every line.
 #[inline(always)]
-fn room<T>(v: &mut Vec<T>, need: usize, more: usize) {
+fn room<T>(v: &mut Vec<T>, need: usize, more: impl FnOnce() -> usize) {
     if v.capacity() - v.len() < need {
-        v.reserve(need + more);
+        v.reserve(need + more());
     }
 }
 
@@ -366,11 +368,11 @@ fn fast_face(c: &mut Chunk, d: &[u8], pos: usize, line: u32) -> Option<usize> {
     }
     c.note_face(start);
     let next = after_end(d, k);
-    let more = (d.len() - next) / (next - pos);
+    let more = || (d.len() - next) / (next - pos);
     room(&mut c.face_len, 1, more);
     room(&mut c.face_line, 1, more);
     // The next face's corners (this face's count, a guess; a longer face grows the list).
-    room(&mut c.corners, n, more * n);
+    room(&mut c.corners, n, || more() * n);
     c.face_len.push(n as u32);
     c.face_line.push(line);
     Some(next)
