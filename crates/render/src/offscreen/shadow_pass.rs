@@ -5,6 +5,7 @@
 use super::draw_list::DrawList;
 use super::{FrameSettings, FrameStats, Renderer};
 use crate::device::Gpu;
+use crate::shadow::pass::Casters;
 use crate::shadow::{self, ShadowPlan, ShadowSettings};
 use crate::RenderError;
 use glam::DVec3;
@@ -58,7 +59,8 @@ impl Renderer {
             }
             _ => {
                 self.shadow_pass.prepare(gpu, maps, plan);
-                stats.shadow = self.shadow_pass.draw(enc, maps, gs, scene, plan, culling, &list.levels);
+                let casters = Casters { culling, levels: &list.levels };
+                stats.shadow = self.shadow_pass.draw(enc, maps, gs, scene, plan, casters);
                 self.drawn_maps = Some((plan.clone(), gs.generation, culling, list.levels.clone(), stats.shadow));
             }
         }

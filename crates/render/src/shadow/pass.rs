@@ -46,6 +46,16 @@ pub struct ShadowPass {
     alpha: wgpu::RenderPipeline,
 }
 
+/// Which casters [`ShadowPass::draw`] draws, and how finely.
+#[derive(Debug, Clone, Copy)]
+pub struct Casters<'a> {
+    /// Only the casters inside each split's light volume (else all of them).
+    pub culling: bool,
+    /// Cluster `ci` at level of detail `levels[ci]` (level 0 past its end): the camera's
+    /// choice, so that the receivers are the casters' own surface.
+    pub levels: &'a [usize],
+}
+
 impl ShadowPass {
     /// Builds the pipelines; `material_layout` is the scene's group-1 layout.
     pub fn new(gpu: &Gpu, material_layout: &wgpu::BindGroupLayout) -> ShadowPass {
@@ -183,10 +193,7 @@ impl ShadowPass {
     }
 
     /// Records the shadow maps of `plan` (after [`ShadowPass::prepare`]) into `enc`: each split
-    /// cleared to the far plane and drawn with the casters inside its light volume (all casters
-    /// when `culling` is off), cluster `ci` at level of detail `levels[ci]` (the camera's
-    /// choice, so that receivers are the casters' own surface; level 0 past its end).
-    #[allow(clippy::too_many_arguments)]
+    /// cleared to the far plane and drawn with the `casters` inside its light volume.
     pub fn draw(
         &self,
         enc: &mut wgpu::CommandEncoder,
@@ -194,9 +201,9 @@ impl ShadowPass {
         gs: &GpuScene,
         scene: &Scene,
         plan: &ShadowPlan,
-        culling: bool,
-        levels: &[usize],
+        casters: Casters<'_>,
     ) -> ShadowStats {
+        let Casters { culling, levels } = casters;
         let mut stats = ShadowStats::default();
         for (k, split) in plan.splits.iter().enumerate().take(maps.layers as usize) {
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
