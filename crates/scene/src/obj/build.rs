@@ -190,7 +190,7 @@ fn shapes(
             sh.segments.push(std::mem::replace(&mut seg, next));
         }
         let n = (len & !SKIPPED) as usize;
-        let corners = &mut c.corners[start..start + n];
+        let range = start..start + n;
         start += n;
         if len & SKIPPED != 0 {
             sh.code.push(TRI_FAN);
@@ -202,25 +202,25 @@ fn shapes(
         seg.triangles += n as u64 - 2;
         seg.faces += 1;
         if flip {
-            corners.reverse();
+            c.corners.reverse(range.clone());
         }
+        let corners = &c.corners;
         if let Some((first, base)) = first_use {
-            let g = base + (start - n) as u32;
-            for (j, k) in corners.iter().enumerate() {
-                super::dedup::note_use(first, k[0], g + j as u32);
+            for i in range.clone() {
+                super::dedup::note_use(first, corners.position(i), base + i as u32);
             }
         }
         // The corners' positions, looked up once (the indices were checked): triangles and
         // quads in an array, longer faces in a list.
         let mut small = [[0.0f32; 3]; 4];
         let pts: &[[f32; 3]] = if n <= 4 {
-            for (q, k) in small.iter_mut().zip(corners.iter()) {
-                *q = pos.get(k[0] as usize).unwrap_or([0.0; 3]);
+            for (q, i) in small.iter_mut().zip(range.clone()) {
+                *q = pos.get(corners.position(i) as usize).unwrap_or([0.0; 3]);
             }
             &small[..n]
         } else {
             big_pts.clear();
-            big_pts.extend(corners.iter().map(|k| pos.get(k[0] as usize).unwrap_or([0.0; 3])));
+            big_pts.extend(range.clone().map(|i| pos.get(corners.position(i) as usize).unwrap_or([0.0; 3])));
             &big_pts
         };
         for p in pts {
@@ -255,7 +255,7 @@ fn shapes(
         };
         sh.code.push(code);
         if any_generated {
-            let needs = want_normals || corners.iter().any(|k| k[2] == MISSING);
+            let needs = want_normals || range.clone().any(|i| corners.get(i).is_some_and(|k| k[2] == MISSING));
             sh.normals.push(if needs {
                 match n {
                     3 => cross(sub(p(1), p(0)), sub(p(2), p(0))),
@@ -413,7 +413,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
         drop(shapes);
         // The corners are done: freed on both threads (23 MB on an 83 MB file).
         m.chunks.par_iter_mut().for_each(|c| {
-            c.corners = Vec::new();
+            c.corners = Default::default();
             c.face_len = Vec::new();
         });
         vertices
@@ -433,7 +433,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
             let mut big = sh.big.iter();
             for (f, &len) in c.face_len.iter().enumerate() {
                 let n = (len & !SKIPPED) as usize;
-                let corners = &c.corners[cstart..cstart + n];
+                let range = cstart..cstart + n;
                 cstart += n;
                 while run_i + 1 < r.runs.len() && r.runs[run_i + 1].0 <= face {
                     run_i += 1;
@@ -449,8 +449,8 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
                     big_ids.resize(n, 0);
                 }
                 let ids: &mut [u32] = if n > 4 { &mut big_ids } else { &mut small[..n] };
-                for (slot, k) in ids.iter_mut().zip(corners) {
-                    let (v, t, nn) = (k[0], k[1], k[2]);
+                for (slot, i) in ids.iter_mut().zip(range) {
+                    let [v, t, nn] = c.corners.get(i).unwrap_or([0, MISSING, MISSING]);
                     let file_n = use_file_normals && nn != MISSING;
                     // Flat faces (smoothing off, normals generated) share no vertices.
                     let (id, new) = if !file_n && smooth == 0 {
@@ -480,7 +480,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
                 super::dedup::write_face(out, ids, sh.code[f], &mut big);
             }
             // This chunk's corners are done: give their memory back before the next chunk.
-            c.corners = Vec::new();
+            c.corners = Default::default();
             c.face_len = Vec::new();
         }
         drop(dedup);

@@ -71,8 +71,14 @@ fn classify(chunks: &[Chunk], corner_base: &[u32], first: &[AtomicU32]) -> (Vec<
     // The corner with global number g.
     let corner_at = |g: u32| -> [u32; 3] {
         let ci = corner_base.partition_point(|&b| b <= g).saturating_sub(1);
-        chunks[ci].corners.get((g - corner_base[ci]) as usize).copied().unwrap_or([MISSING; 3])
+        chunks[ci].corners.get((g - corner_base[ci]) as usize).unwrap_or([MISSING; 3])
     };
+    // When every chunk's corners are words of one shape, a corner and its position's owner
+    // are the same triple: no corner overflows, and no owner need be looked up.
+    // (Chunks without corners, such as those of the `v` lines, have none to look up.)
+    let mut with_corners = chunks.iter().filter(|c| c.corners.len() > 0).map(|c| c.corners.shape());
+    let first_shape = with_corners.next().flatten();
+    let uniform = first_shape.is_some() && with_corners.all(|s| s == first_shape);
     let out: Vec<(Classified, bool)> = chunks
         .par_iter()
         .zip(corner_base.par_iter())
@@ -81,6 +87,7 @@ fn classify(chunks: &[Chunk], corner_base: &[u32], first: &[AtomicU32]) -> (Vec<
                 Classified { owner_bits: vec![0; c.corners.len().div_ceil(64)], owners: 0, overflow: Vec::new() };
             let mut stale = false;
             let end = base + c.corners.len() as u32;
+            let words = c.corners.shape().is_some();
             kept_corners(c, |i, k| {
                 let g = base + i as u32;
                 let o = first.get(k[0] as usize).map_or(g, |a| a.load(Relaxed));
@@ -92,7 +99,12 @@ fn classify(chunks: &[Chunk], corner_base: &[u32], first: &[AtomicU32]) -> (Vec<
                     return;
                 }
                 stale |= g < o;
-                let ok = if o >= base && o < end { c.corners[(o - base) as usize] } else { corner_at(o) };
+                let local = o >= base && o < end;
+                if words && (uniform || local) {
+                    // The owner's corner is a word of this shape too: the same triple.
+                    return;
+                }
+                let ok = if local { c.corners.get((o - base) as usize).unwrap_or([MISSING; 3]) } else { corner_at(o) };
                 if ok[1] != k[1] || ok[2] != k[2] {
                     out.overflow.push(i as u32);
                 }
@@ -106,14 +118,12 @@ fn classify(chunks: &[Chunk], corner_base: &[u32], first: &[AtomicU32]) -> (Vec<
 
 /// Calls `f(local corner number, corner)` for the corners of the kept faces of `c`, in order.
 #[inline(always)]
-fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, &[u32; 3])) {
+fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, [u32; 3])) {
     let mut start = 0usize;
     for &len in &c.face_len {
         let n = (len & !SKIPPED) as usize;
         if len & SKIPPED == 0 {
-            for (j, k) in c.corners[start..start + n].iter().enumerate() {
-                f(start + j, k);
-            }
+            c.corners.each(start..start + n, &mut f);
         }
         start += n;
     }
@@ -172,7 +182,7 @@ pub(crate) fn parallel(
         let mut fresh = 0u32;
         for &i in &cl.overflow {
             let next = map.len() as u32;
-            let id = *map.entry(c.corners[i as usize]).or_insert(next);
+            let id = *map.entry(c.corners.get(i as usize).unwrap_or([MISSING; 3])).or_insert(next);
             if id == next {
                 fresh += 1;
                 e.push(id | NEW);
@@ -221,7 +231,7 @@ pub(crate) fn parallel(
                         a.store(id_base + written as u32, Relaxed);
                     }
                     // Every corner here has a file normal (the parallel pass's condition).
-                    *slot = cur.vertex(*k, [0.0; 3]);
+                    *slot = cur.vertex(k, [0.0; 3]);
                     written += 1;
                     return Some(id_base + written as u32 - 1);
                 }
@@ -304,20 +314,19 @@ fn write_indices(
             pos_in_seg = 0;
         }
         let n = (len & !SKIPPED) as usize;
-        let corners = &c.corners[start..start + n];
-        let cstart = start;
+        let range = start..start + n;
         start += n;
         if len & SKIPPED != 0 {
             continue;
         }
         ids.clear();
-        for (j, k) in corners.iter().enumerate() {
-            let id = if p < over.len() && over[p] as usize == cstart + j {
+        for i in range {
+            let id = if p < over.len() && over[p] as usize == i {
                 let e = ent[p];
                 p += 1;
                 entry_ids.get((e & !NEW) as usize).copied().unwrap_or(0)
             } else {
-                id_of_pos.get(k[0] as usize).map_or(0, |a| a.load(Relaxed))
+                id_of_pos.get(c.corners.position(i) as usize).map_or(0, |a| a.load(Relaxed))
             };
             ids.push(id);
         }
@@ -358,15 +367,16 @@ mod tests {
     /// and worked out again; entries lowered without a race are taken as they are.
     #[test]
     fn a_lost_race_in_step_one_is_found_and_redone() {
-        let chunk =
-            |corners: Vec<[u32; 3]>| Chunk { face_len: vec![corners.len() as u32], corners, ..Default::default() };
+        let chunk = |corners: Vec<[u32; 3]>| Chunk {
+            face_len: vec![corners.len() as u32],
+            corners: corners.into(),
+            ..Default::default()
+        };
         let chunks = [chunk(vec![[0, 0, 0], [1, 1, 0], [2, 2, 0]]), chunk(vec![[0, 0, 0], [2, 2, 0], [3, 3, 0]])];
         let base = [0u32, 3];
         let first: Vec<AtomicU32> = (0..4).map(|_| AtomicU32::new(u32::MAX)).collect();
         for (c, &b) in chunks.iter().zip(&base) {
-            for (i, k) in c.corners.iter().enumerate() {
-                note_use(&first, k[0], b + i as u32);
-            }
+            c.corners.each(0..c.corners.len(), |i, k| note_use(&first, k[0], b + i as u32));
         }
         let exact = [0, 1, 2, 5];
         assert_eq!(first.iter().map(|a| a.load(Relaxed)).collect::<Vec<_>>(), exact);

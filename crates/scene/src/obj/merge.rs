@@ -113,11 +113,13 @@ pub(crate) fn resolve(
         c.as_mut().is_some_and(|c| c.get(g).is_some_and(|p| p[0].is_nan()))
     };
     let lines = face_lines(&c.face_line, c.face_len.len());
+    // Resolving changes indices kind by kind: the corners become triples.
+    let corners = c.corners.triples();
     for (len, line) in c.face_len.iter_mut().zip(lines) {
         let n = *len as usize;
         let mut bad: Option<String> = None;
         let mut lost = [false; 3];
-        for corner in &mut c.corners[start..start + n] {
+        for corner in &mut corners[start..start + n] {
             for k in 0..3 {
                 let e = corner[k];
                 if e == MISSING {

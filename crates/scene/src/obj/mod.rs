@@ -16,6 +16,7 @@
 //! is UTF-16 text.
 
 mod build;
+mod corners;
 mod dedup;
 mod fast_number;
 mod merge;

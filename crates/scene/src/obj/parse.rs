@@ -5,6 +5,7 @@
 //! ([`crate::number`]), positions and normals go through the model transform in `f64` and are
 //! stored as `f32` in the world frame.
 
+use super::corners::Corners;
 use super::fast_number::{digits8, fast_float, fast_index};
 use super::MAX_FACE_CORNERS;
 use crate::coords::ModelTransform;
@@ -53,7 +54,7 @@ pub(crate) struct Chunk {
     pub texcoords: Vec<[f32; 2]>,
     pub normals: Vec<[f32; 3]>,
     /// (v, vt, vn) per face corner, encoded as described at [`LOCAL`].
-    pub corners: Vec<[u32; 3]>,
+    pub corners: Corners,
     /// Corners per face.
     pub face_len: Vec<u32>,
     /// Chunk-local 0-based lines of the faces as runs (first face, its line): the faces of a
@@ -102,12 +103,12 @@ impl Chunk {
     fn note_face(&mut self, start: usize) {
         let mut m = self.max_index;
         let mut missing = false;
-        for k in &self.corners[start..] {
+        self.corners.each(start..self.corners.len(), |_, k| {
             for (mk, e) in m.iter_mut().zip(k) {
                 *mk = (*mk).max(e.wrapping_add(1));
             }
             missing |= k[2] == MISSING;
-        }
+        });
         self.max_index = m;
         self.normal_missing |= missing;
     }
@@ -405,7 +406,7 @@ fn fast_face(c: &mut Chunk, d: &[u8], pos: usize, line: u32) -> Option<usize> {
     c.note_line(line);
     room(&mut c.face_len, 1, more);
     // The next face's corners (this face's count, a guess; a longer face grows the list).
-    room(&mut c.corners, n, || more() * n);
+    c.corners.room(n, || more() * n);
     c.face_len.push(n as u32);
     Some(next)
 }

@@ -464,3 +464,93 @@ fn face_indices_of_every_length_name_the_right_vertices() {
     want.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
     assert_eq!(got, want);
 }
+
+/// Corners of the four shapes the chunks keep as one word each (`a`, `a/a`, `a//a`, `a/a/a`)
+/// and of two that need three (`a/b/a`, `a/a/b`), band by band over a grid whose bands share
+/// their edge positions, cut into chunks of many sizes (so that a position's first corner and
+/// its later ones sit in chunks of other shapes): the vertices must be the distinct
+/// (v, vt, vn) triples in order of first use and the triangles must name them, both worked out
+/// here from the text. With every corner naming a normal the parallel deduplication runs (also
+/// with every chunk of one shape, where no corner is compared with its position's first one);
+/// with some naming none, the sequential one.
+#[test]
+fn corners_of_every_shape_across_chunks_give_the_named_vertices() {
+    let side = 9usize;
+    let n = side * side;
+    let mut head = String::new();
+    for i in 0..n {
+        head += &format!("v {} {} 0\n", i % side, i / side);
+    }
+    for i in 0..n {
+        head += &format!("vt {} 0.5\n", i as f32 / 100.0);
+    }
+    for i in 0..n {
+        let a = i as f64 * 0.37;
+        head += &format!("vn {:.6} {:.6} 0.8\n", 0.6 * a.cos(), 0.6 * a.sin());
+    }
+    // A corner of `form` at position a (1-based): its (v, vt, vn) as the file names them.
+    let corner = |form: &str, a: usize| -> (String, [Option<usize>; 3]) {
+        let b = a % n + 1;
+        match form {
+            "a" => (format!("{a}"), [Some(a), None, None]),
+            "a/a" => (format!("{a}/{a}"), [Some(a), Some(a), None]),
+            "a//a" => (format!("{a}//{a}"), [Some(a), None, Some(a)]),
+            "a/a/a" => (format!("{a}/{a}/{a}"), [Some(a), Some(a), Some(a)]),
+            "a/b/a" => (format!("{a}/{b}/{a}"), [Some(a), Some(b), Some(a)]),
+            _ => (format!("{a}/{a}/{b}"), [Some(a), Some(a), Some(b)]),
+        }
+    };
+    let sets: [&[&str]; 4] = [
+        &["a/a/a"],
+        &["a/a/a", "a//a", "a/b/a", "a/a/a", "a/a/b"],
+        &["a/a/a", "a", "a//a", "a/a", "a/b/a"],
+        &["a", "a/a"],
+    ];
+    for forms in sets {
+        let mut text = head.clone();
+        let mut keys: Vec<[Option<usize>; 3]> = Vec::new();
+        let mut want_indices = Vec::new();
+        for y in 0..side - 1 {
+            let form = forms[y % forms.len()];
+            for x in 0..side - 1 {
+                let a = y * side + x + 1;
+                let quad = [a, a + 1, a + side + 1, a + side];
+                let mut ids = [0u32; 4];
+                let mut line = String::from("f");
+                for (id, &p) in ids.iter_mut().zip(&quad) {
+                    let (s, key) = corner(form, p);
+                    line += &format!(" {s}");
+                    *id = match keys.iter().position(|k| *k == key) {
+                        Some(i) => i as u32,
+                        None => {
+                            keys.push(key);
+                            keys.len() as u32 - 1
+                        }
+                    };
+                }
+                text += &format!("{line}\n");
+                want_indices.extend([ids[0], ids[1], ids[2], ids[0], ids[2], ids[3]]);
+            }
+        }
+        for chunk_bytes in [0, 1, 37, 200, 4096] {
+            let what = format!("{forms:?}, chunk_bytes {chunk_bytes}");
+            let (m, _) = load_with(&text, &ObjOptions { chunk_bytes, ..Default::default() });
+            let m = m.unwrap_or_else(|e| panic!("{what}: {e}"));
+            assert_eq!(m.mesh.indices, want_indices, "{what}");
+            assert_eq!(m.mesh.vertices.len(), keys.len(), "{what}");
+            for (v, key) in m.mesh.vertices.iter().zip(&keys) {
+                let p = key[0].map_or(0, |a| a - 1);
+                assert_eq!(v.position, [(p % side) as f32, (p / side) as f32, 0.0], "{what}: {key:?}");
+                let uv = key[1].map_or([0.0, 0.0], |t| [(t - 1) as f32 / 100.0, 0.5]);
+                assert_eq!(v.uv, uv, "{what}: {key:?}");
+                // A named normal is the file's, made unit (the file's is 0.6 cos, 0.6 sin, 0.8);
+                // a missing one is the grid's, +z.
+                let nrm = key[2].map_or([0.0, 0.0, 1.0], |k| {
+                    let a = (k - 1) as f64 * 0.37;
+                    [(0.6 * a.cos()) as f32, (0.6 * a.sin()) as f32, 0.8]
+                });
+                assert!(v.normal.iter().zip(nrm).all(|(g, w)| (g - w).abs() < 1e-5), "{what}: {key:?} {:?}", v.normal);
+            }
+        }
+    }
+}
