@@ -180,7 +180,7 @@ fn shapes(
         faces: 0,
         bounds: Aabb::EMPTY,
     };
-    for (f, &len) in c.face_len.iter().enumerate() {
+    for (f, len) in c.face_len.iter().enumerate() {
         let face = face_base + f;
         if run_i + 1 < runs.len() && runs[run_i + 1].0 <= face {
             while run_i + 1 < runs.len() && runs[run_i + 1].0 <= face {
@@ -414,7 +414,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
         // The corners are done: freed on both threads (23 MB on an 83 MB file).
         m.chunks.par_iter_mut().for_each(|c| {
             c.corners = Default::default();
-            c.face_len = Vec::new();
+            c.face_len = Default::default();
         });
         vertices
     } else {
@@ -431,7 +431,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
         for (c, sh) in m.chunks.iter_mut().zip(&shapes) {
             let mut cstart = 0usize;
             let mut big = sh.big.iter();
-            for (f, &len) in c.face_len.iter().enumerate() {
+            for (f, len) in c.face_len.iter().enumerate() {
                 let n = (len & !SKIPPED) as usize;
                 let range = cstart..cstart + n;
                 cstart += n;
@@ -481,7 +481,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
             }
             // This chunk's corners are done: give their memory back before the next chunk.
             c.corners = Default::default();
-            c.face_len = Vec::new();
+            c.face_len = Default::default();
         }
         drop(dedup);
         drop(shapes);

@@ -120,7 +120,7 @@ fn classify(chunks: &[Chunk], corner_base: &[u32], first: &[AtomicU32]) -> (Vec<
 #[inline(always)]
 fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, [u32; 3])) {
     let mut start = 0usize;
-    for &len in &c.face_len {
+    for len in c.face_len.iter() {
         let n = (len & !SKIPPED) as usize;
         if len & SKIPPED == 0 {
             c.corners.each(start..start + n, &mut f);
@@ -308,7 +308,7 @@ fn write_indices(
     let mut p = 0usize;
     let mut start = 0usize;
     let mut ids: Vec<u32> = Vec::new();
-    for (f, &len) in c.face_len.iter().enumerate() {
+    for (f, len) in c.face_len.iter().enumerate() {
         while si + 1 < segs.len() && segs[si + 1].first_face <= f {
             si += 1;
             pos_in_seg = 0;
@@ -368,7 +368,7 @@ mod tests {
     #[test]
     fn a_lost_race_in_step_one_is_found_and_redone() {
         let chunk = |corners: Vec<[u32; 3]>| Chunk {
-            face_len: vec![corners.len() as u32],
+            face_len: vec![corners.len() as u32].into(),
             corners: corners.into(),
             ..Default::default()
         };

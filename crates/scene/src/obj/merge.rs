@@ -115,7 +115,7 @@ pub(crate) fn resolve(
     let lines = face_lines(&c.face_line, c.face_len.len());
     // Resolving changes indices kind by kind: the corners become triples.
     let corners = c.corners.triples();
-    for (len, line) in c.face_len.iter_mut().zip(lines) {
+    for (len, line) in c.face_len.list().iter_mut().zip(lines) {
         let n = *len as usize;
         let mut bad: Option<String> = None;
         let mut lost = [false; 3];

@@ -18,6 +18,7 @@
 mod build;
 mod corners;
 mod dedup;
+mod face_lens;
 mod fast_number;
 mod merge;
 pub(crate) mod parse;

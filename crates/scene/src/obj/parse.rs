@@ -6,6 +6,7 @@
 //! stored as `f32` in the world frame.
 
 use super::corners::Corners;
+use super::face_lens::FaceLens;
 use super::fast_number::{digits8, fast_float, fast_index};
 use super::MAX_FACE_CORNERS;
 use crate::coords::ModelTransform;
@@ -56,7 +57,7 @@ pub(crate) struct Chunk {
     /// (v, vt, vn) per face corner, encoded as described at [`LOCAL`].
     pub corners: Corners,
     /// Corners per face.
-    pub face_len: Vec<u32>,
+    pub face_len: FaceLens,
     /// Chunk-local 0-based lines of the faces as runs (first face, its line): the faces of a
     /// run are on consecutive lines, as in most files, where this list has a few entries instead
     /// of one per face (see [`face_lines`]).
@@ -404,7 +405,7 @@ fn fast_face(c: &mut Chunk, d: &[u8], pos: usize, line: u32) -> Option<usize> {
     let next = after_end(d, k);
     let more = || (d.len() - next) / (next - pos);
     c.note_line(line);
-    room(&mut c.face_len, 1, more);
+    c.face_len.room(more);
     // The next face's corners (this face's count, a guess; a longer face grows the list).
     c.corners.room(n, || more() * n);
     c.face_len.push(n as u32);
