@@ -8,6 +8,7 @@
 //! group (so faces in one group share vertices and average their normals) or the face itself
 //! (flat shading for `s off`).
 
+use super::corners::{with_corners, CornerList};
 use super::merge::{events, needs_resolve, resolve, Dropped, Merged, NonFinite, SKIPPED};
 use super::parse::{Event, MISSING};
 use super::parts::{Parts, VertexSource};
@@ -36,7 +37,8 @@ impl Dedup {
     /// The vertex id for (v, t, nk), and whether it is new.
     #[inline]
     fn get(&mut self, v: u32, t: u32, nk: u32, next_id: u32) -> (u32, bool) {
-        let slot = &mut self.slots[v as usize];
+        // (Every kept corner's position was checked against the file's positions.)
+        let Some(slot) = self.slots.get_mut(v as usize) else { return (next_id, true) };
         if slot[0] == 0 {
             *slot = [next_id + 1, t, nk];
             return (next_id, true);
@@ -152,12 +154,25 @@ pub(crate) struct Shapes {
     pub segments: Vec<Segment>,
 }
 
-/// Winding, triangulation pattern, face normals and per-group counts and bounds of the faces of
-/// chunk `c`, whose first face is the file's face `face_base` (`runs` as in [`Runs::runs`]).
+/// Reverses the corners of every kept face of `c` (for a transform that mirrors).
+fn flip_faces(c: &mut super::parse::Chunk) {
+    let mut start = 0usize;
+    for len in c.face_len.iter() {
+        let n = (len & !SKIPPED) as usize;
+        if len & SKIPPED == 0 {
+            c.corners.reverse(start..start + n);
+        }
+        start += n;
+    }
+}
+
+/// Triangulation pattern, face normals and per-group counts and bounds of the faces of chunk
+/// `c` (its corners `corners`, faces already reversed where the transform mirrors), whose first
+/// face is the file's face `face_base` (`runs` as in [`Runs::runs`]).
 fn shapes(
-    c: &mut super::parse::Chunk,
+    c: &super::parse::Chunk,
+    corners: impl CornerList,
     positions: &Parts<[f32; 3]>,
-    flip: bool,
     want_normals: bool,
     runs: &[(usize, usize, u32)],
     face_base: usize,
@@ -201,10 +216,6 @@ fn shapes(
         }
         seg.triangles += n as u64 - 2;
         seg.faces += 1;
-        if flip {
-            c.corners.reverse(range.clone());
-        }
-        let corners = &c.corners;
         if let Some((first, base)) = first_use {
             for i in range.clone() {
                 super::dedup::note_use(first, corners.position(i), base + i as u32);
@@ -255,7 +266,7 @@ fn shapes(
         };
         sh.code.push(code);
         if any_generated {
-            let needs = want_normals || range.clone().any(|i| corners.get(i).is_some_and(|k| k[2] == MISSING));
+            let needs = want_normals || range.clone().any(|i| corners.corner(i)[2] == MISSING);
             sh.normals.push(if needs {
                 match n {
                     3 => cross(sub(p(1), p(0)), sub(p(2), p(0))),
@@ -353,7 +364,13 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
                 (Vec::new(), Dropped::default())
             };
             let first = try_parallel.then_some((first_use.as_slice(), corner_base));
-            (problems, dropped, shapes(c, positions, flip, !use_file_normals, runs_list, face_base, first))
+            if flip {
+                flip_faces(c);
+            }
+            let c = &*c;
+            let sh =
+                with_corners!(&c.corners, l => shapes(c, l, positions, !use_file_normals, runs_list, face_base, first));
+            (problems, dropped, sh)
         })
         .collect();
     let mut shapes = Vec::with_capacity(results.len());
@@ -429,56 +446,58 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
         let mut run_i = 0usize;
         let mut face = 0usize;
         for (c, sh) in m.chunks.iter_mut().zip(&shapes) {
-            let mut cstart = 0usize;
-            let mut big = sh.big.iter();
-            for (f, len) in c.face_len.iter().enumerate() {
-                let n = (len & !SKIPPED) as usize;
-                let range = cstart..cstart + n;
-                cstart += n;
-                while run_i + 1 < r.runs.len() && r.runs[run_i + 1].0 <= face {
-                    run_i += 1;
-                }
-                face += 1;
-                if len & SKIPPED != 0 {
-                    continue;
-                }
-                let (_, g, smooth) = r.runs[run_i];
-                let mut small = [0u32; 4];
-                if n > 4 {
-                    big_ids.clear();
-                    big_ids.resize(n, 0);
-                }
-                let ids: &mut [u32] = if n > 4 { &mut big_ids } else { &mut small[..n] };
-                for (slot, i) in ids.iter_mut().zip(range) {
-                    let [v, t, nn] = c.corners.get(i).unwrap_or([0, MISSING, MISSING]);
-                    let file_n = use_file_normals && nn != MISSING;
-                    // Flat faces (smoothing off, normals generated) share no vertices.
-                    let (id, new) = if !file_n && smooth == 0 {
-                        (keys.len() as u32, true)
-                    } else {
-                        let nk = if file_n { nn } else { NK_SMOOTH | smooth.min(0x7FFF_FFFF) };
-                        dedup.get(v, t, nk, keys.len() as u32)
-                    };
-                    if new {
-                        // keys[2] == MISSING marks a vertex whose normal is generated.
-                        keys.push([v, t, if file_n { nn } else { MISSING }]);
-                        if need_acc {
-                            normal_acc.push([0.0; 3]);
+            with_corners!(&c.corners, l => {
+                let mut cstart = 0usize;
+                let mut big = sh.big.iter();
+                for (f, len) in c.face_len.iter().enumerate() {
+                    let n = (len & !SKIPPED) as usize;
+                    let range = cstart..cstart + n;
+                    cstart += n;
+                    while run_i + 1 < r.runs.len() && r.runs[run_i + 1].0 <= face {
+                        run_i += 1;
+                    }
+                    face += 1;
+                    if len & SKIPPED != 0 {
+                        continue;
+                    }
+                    let (_, g, smooth) = r.runs[run_i];
+                    let mut small = [0u32; 4];
+                    if n > 4 {
+                        big_ids.clear();
+                        big_ids.resize(n, 0);
+                    }
+                    let ids: &mut [u32] = if n > 4 { &mut big_ids } else { &mut small[..n] };
+                    for (slot, i) in ids.iter_mut().zip(range) {
+                        let [v, t, nn] = l.corner(i);
+                        let file_n = use_file_normals && nn != MISSING;
+                        // Flat faces (smoothing off, normals generated) share no vertices.
+                        let (id, new) = if !file_n && smooth == 0 {
+                            (keys.len() as u32, true)
+                        } else {
+                            let nk = if file_n { nn } else { NK_SMOOTH | smooth.min(0x7FFF_FFFF) };
+                            dedup.get(v, t, nk, keys.len() as u32)
+                        };
+                        if new {
+                            // keys[2] == MISSING marks a vertex whose normal is generated.
+                            keys.push([v, t, if file_n { nn } else { MISSING }]);
+                            if need_acc {
+                                normal_acc.push([0.0; 3]);
+                            }
                         }
+                        if !file_n {
+                            let fnormal = sh.normals[f];
+                            let a = &mut normal_acc[id as usize];
+                            a[0] += fnormal[0];
+                            a[1] += fnormal[1];
+                            a[2] += fnormal[2];
+                        }
+                        *slot = id;
                     }
-                    if !file_n {
-                        let fnormal = sh.normals[f];
-                        let a = &mut normal_acc[id as usize];
-                        a[0] += fnormal[0];
-                        a[1] += fnormal[1];
-                        a[2] += fnormal[2];
-                    }
-                    *slot = id;
+                    let out = &mut indices[cursor[g]..cursor[g] + (n - 2) * 3];
+                    cursor[g] += (n - 2) * 3;
+                    super::dedup::write_face(out, ids, sh.code[f], &mut big);
                 }
-                let out = &mut indices[cursor[g]..cursor[g] + (n - 2) * 3];
-                cursor[g] += (n - 2) * 3;
-                super::dedup::write_face(out, ids, sh.code[f], &mut big);
-            }
+            });
             // This chunk's corners are done: give their memory back before the next chunk.
             c.corners = Default::default();
             c.face_len = Default::default();

@@ -83,16 +83,6 @@ impl Corners {
         }
     }
 
-    /// The position index of corner `i` (`u32::MAX` past the end, which no lookup finds).
-    #[inline(always)]
-    pub(crate) fn position(&self, i: usize) -> u32 {
-        match self {
-            Corners::Words { v, .. } => v.get(i).copied(),
-            Corners::Triples(t) => t.get(i).map(|k| k[0]),
-        }
-        .unwrap_or(MISSING)
-    }
-
     /// The one shape of all corners when they are words.
     pub(crate) fn shape(&self) -> Option<Shape> {
         match self {
@@ -198,9 +188,67 @@ impl Corners {
     }
 }
 
+/// Read access to one chunk's corners in either representation, for the loops that visit
+/// every corner: written once over this trait and compiled for each representation
+/// ([`with_corners!`]), they pay no match per corner (which cost 9 % more instructions on a
+/// whole `info` of a file of triples).
+pub(crate) trait CornerList: Copy {
+    /// The position index of corner `i` (`u32::MAX` past the end).
+    fn position(self, i: usize) -> u32;
+    /// Corner `i` as a triple (`[u32::MAX; 3]` past the end).
+    fn corner(self, i: usize) -> [u32; 3];
+}
+
+/// [`Corners::Words`] borrowed.
+#[derive(Clone, Copy)]
+pub(crate) struct Words<'a> {
+    pub v: &'a [u32],
+    pub shape: Shape,
+}
+
+impl CornerList for Words<'_> {
+    #[inline(always)]
+    fn position(self, i: usize) -> u32 {
+        self.v.get(i).copied().unwrap_or(MISSING)
+    }
+    #[inline(always)]
+    fn corner(self, i: usize) -> [u32; 3] {
+        self.v.get(i).map_or([MISSING; 3], |&v| self.shape.expand(v))
+    }
+}
+
+impl CornerList for &[[u32; 3]] {
+    #[inline(always)]
+    fn position(self, i: usize) -> u32 {
+        self.get(i).map_or(MISSING, |k| k[0])
+    }
+    #[inline(always)]
+    fn corner(self, i: usize) -> [u32; 3] {
+        self.get(i).copied().unwrap_or([MISSING; 3])
+    }
+}
+
+/// Evaluates `$body` with `$l` bound to the corners `$corners` (a `&Corners`) as a
+/// [`CornerList`], the body compiled once for each representation.
+macro_rules! with_corners {
+    ($corners:expr, $l:ident => $body:expr) => {
+        match $corners {
+            $crate::obj::corners::Corners::Words { v, shape } => {
+                let $l = $crate::obj::corners::Words { v, shape: *shape };
+                $body
+            }
+            $crate::obj::corners::Corners::Triples(t) => {
+                let $l: &[[u32; 3]] = t;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use with_corners;
+
 #[cfg(test)]
 mod tests {
-    use super::{Corners, Shape};
+    use super::{CornerList, Corners, Shape};
     use crate::obj::parse::MISSING;
 
     const M: u32 = MISSING;
@@ -223,8 +271,10 @@ mod tests {
             }
             assert_eq!(c.shape(), Some(Shape { texcoord, normal }));
             assert_eq!(all(&c), same);
-            assert_eq!(c.position(2), 6);
-            assert_eq!(c.position(99), MISSING);
+            assert_eq!(
+                with_corners!(&c, l => (l.position(2), l.position(99), l.corner(99))),
+                (6, MISSING, [MISSING; 3])
+            );
             for other in [[9, 8, 9], [9, 9, 8], [9, M, 8], [9, 8, M], [9, 9, 9], [9, M, M]] {
                 if Shape::of(other) == c.shape() {
                     continue;

@@ -27,6 +27,7 @@
 //! 5. in parallel, each chunk writes its triangles' indices into its ranges of each group.
 
 use super::build::{Segment, Shapes, TRI_FAN, TRI_QUAD_ALT};
+use super::corners::{with_corners, CornerList};
 use super::merge::SKIPPED;
 use super::parse::{Chunk, MISSING};
 use super::parts::VertexSource;
@@ -76,57 +77,84 @@ fn classify(chunks: &[Chunk], corner_base: &[u32], first: &[AtomicU32]) -> (Vec<
     // When every chunk's corners are words of one shape, a corner and its position's owner
     // are the same triple: no corner overflows, and no owner need be looked up.
     // (Chunks without corners, such as those of the `v` lines, have none to look up.)
-    let mut with_corners = chunks.iter().filter(|c| c.corners.len() > 0).map(|c| c.corners.shape());
-    let first_shape = with_corners.next().flatten();
-    let uniform = first_shape.is_some() && with_corners.all(|s| s == first_shape);
+    let mut seen = chunks.iter().filter(|c| c.corners.len() > 0).map(|c| c.corners.shape());
+    let first_shape = seen.next().flatten();
+    let uniform = first_shape.is_some() && seen.all(|s| s == first_shape);
     let out: Vec<(Classified, bool)> = chunks
         .par_iter()
         .zip(corner_base.par_iter())
-        .map(|(c, &base)| {
-            let mut out =
-                Classified { owner_bits: vec![0; c.corners.len().div_ceil(64)], owners: 0, overflow: Vec::new() };
-            let mut stale = false;
-            let end = base + c.corners.len() as u32;
-            let words = c.corners.shape().is_some();
-            kept_corners(c, |i, k| {
-                let g = base + i as u32;
-                let o = first.get(k[0] as usize).map_or(g, |a| a.load(Relaxed));
-                if o == g {
-                    if let Some(w) = out.owner_bits.get_mut(i / 64) {
-                        *w |= 1 << (i % 64);
-                        out.owners += 1;
-                    }
-                    return;
-                }
-                stale |= g < o;
-                let local = o >= base && o < end;
-                if words && (uniform || local) {
-                    // The owner's corner is a word of this shape too: the same triple.
-                    return;
-                }
-                let ok = if local { c.corners.get((o - base) as usize).unwrap_or([MISSING; 3]) } else { corner_at(o) };
-                if ok[1] != k[1] || ok[2] != k[2] {
-                    out.overflow.push(i as u32);
-                }
-            });
-            (out, stale)
-        })
+        .map(|(c, &base)| with_corners!(&c.corners, l => classify_chunk(c, l, base, first, uniform, &corner_at)))
         .collect();
     let stale = out.iter().any(|o| o.1);
     (out.into_iter().map(|o| o.0).collect(), stale)
 }
 
-/// Calls `f(local corner number, corner)` for the corners of the kept faces of `c`, in order.
-#[inline(always)]
-fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, [u32; 3])) {
+/// Step 2 for chunk `c` (its corners `l`, its first corner the file's corner `base`):
+/// its owners and overflow corners, and whether some corner comes before its recorded owner.
+/// `uniform`: every chunk's corners are words of one shape; `corner_at`: the corner with a
+/// global number.
+fn classify_chunk(
+    c: &Chunk,
+    l: impl CornerList,
+    base: u32,
+    first: &[AtomicU32],
+    uniform: bool,
+    corner_at: &impl Fn(u32) -> [u32; 3],
+) -> (Classified, bool) {
+    let len = c.corners.len();
+    let mut out = Classified { owner_bits: vec![0; len.div_ceil(64)], owners: 0, overflow: Vec::new() };
+    let mut stale = false;
+    let end = base + len as u32;
+    let words = c.corners.shape().is_some();
     let mut start = 0usize;
-    for len in c.face_len.iter() {
-        let n = (len & !SKIPPED) as usize;
-        if len & SKIPPED == 0 {
-            c.corners.each(start..start + n, &mut f);
+    for n in c.face_len.iter() {
+        let kept = n & SKIPPED == 0;
+        let n = (n & !SKIPPED) as usize;
+        for i in start..start + n {
+            if !kept {
+                break;
+            }
+            let k = l.corner(i);
+            let g = base + i as u32;
+            let o = first.get(k[0] as usize).map_or(g, |a| a.load(Relaxed));
+            if o == g {
+                if let Some(w) = out.owner_bits.get_mut(i / 64) {
+                    *w |= 1 << (i % 64);
+                    out.owners += 1;
+                }
+                continue;
+            }
+            stale |= g < o;
+            let local = o >= base && o < end;
+            if words && (uniform || local) {
+                // The owner's corner is a word of this shape too: the same triple.
+                continue;
+            }
+            let ok = if local { l.corner((o - base) as usize) } else { corner_at(o) };
+            if ok[1] != k[1] || ok[2] != k[2] {
+                out.overflow.push(i as u32);
+            }
         }
         start += n;
     }
+    (out, stale)
+}
+
+/// Calls `f(local corner number, corner)` for the corners of the kept faces of `c`, in order.
+#[inline(always)]
+fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, [u32; 3])) {
+    with_corners!(&c.corners, l => {
+        let mut start = 0usize;
+        for len in c.face_len.iter() {
+            let n = (len & !SKIPPED) as usize;
+            if len & SKIPPED == 0 {
+                for i in start..start + n {
+                    f(i, l.corner(i));
+                }
+            }
+            start += n;
+        }
+    })
 }
 
 /// Per chunk after step 2: its owners (new dense vertices) and overflow corners.
@@ -221,36 +249,40 @@ pub(crate) fn parallel(
             let c = &chunks[ci];
             let cl = &classified[ci];
             let (over, ent) = (&cl.overflow, &entries[ci]);
-            let mut cur = source.cursors();
-            // Owners and new overflow vertices in corner order (both lists are sorted); an
-            // overflow vertex does not take its position's slot in `id_of_pos`.
-            let mut written = 0usize;
-            let mut put = |i: u32, owner: bool| {
-                if let (Some(slot), Some(k)) = (kout.get_mut(written), c.corners.get(i as usize)) {
-                    if let Some(a) = id_of_pos.get(k[0] as usize).filter(|_| owner) {
-                        a.store(id_base + written as u32, Relaxed);
+            let count = c.corners.len();
+            with_corners!(&c.corners, l => {
+                let mut cur = source.cursors();
+                // Owners and new overflow vertices in corner order (both lists are sorted); an
+                // overflow vertex does not take its position's slot in `id_of_pos`.
+                let mut written = 0usize;
+                let mut put = |i: u32, owner: bool| {
+                    if let (Some(slot), true) = (kout.get_mut(written), (i as usize) < count) {
+                        let k = l.corner(i as usize);
+                        if let Some(a) = id_of_pos.get(k[0] as usize).filter(|_| owner) {
+                            a.store(id_base + written as u32, Relaxed);
+                        }
+                        // Every corner here has a file normal (the parallel pass's condition).
+                        *slot = cur.vertex(k, [0.0; 3]);
+                        written += 1;
+                        return Some(id_base + written as u32 - 1);
                     }
-                    // Every corner here has a file normal (the parallel pass's condition).
-                    *slot = cur.vertex(k, [0.0; 3]);
-                    written += 1;
-                    return Some(id_base + written as u32 - 1);
+                    None
+                };
+                let mut owners = cl.owners_in_order().peekable();
+                for (&i, &e) in over.iter().zip(ent) {
+                    while let Some(o) = owners.next_if(|&o| o < i) {
+                        put(o, true);
+                    }
+                    if e & NEW != 0 {
+                        if let (Some(id), Some(slot)) = (put(i, false), eout.get_mut(((e & !NEW) - entry_base) as usize)) {
+                            *slot = id;
+                        }
+                    }
                 }
-                None
-            };
-            let mut owners = cl.owners_in_order().peekable();
-            for (&i, &e) in over.iter().zip(ent) {
-                while let Some(o) = owners.next_if(|&o| o < i) {
+                for o in owners {
                     put(o, true);
                 }
-                if e & NEW != 0 {
-                    if let (Some(id), Some(slot)) = (put(i, false), eout.get_mut(((e & !NEW) - entry_base) as usize)) {
-                        *slot = id;
-                    }
-                }
-            }
-            for o in owners {
-                put(o, true);
-            }
+            });
         });
     }
     // Step 5: indices. Each (chunk, segment) has its own range of `indices`: per group, the
@@ -285,15 +317,19 @@ pub(crate) fn parallel(
         slots.into_iter().map(|s| s.into_iter().map(Option::unwrap_or_default).collect()).collect();
     let entry_ids = &entry_ids;
     chunks.par_iter().zip(shapes.par_iter()).zip(classified.par_iter().zip(&entries).zip(outs)).for_each(
-        |((c, sh), ((cl, ent), mut outs))| write_indices(c, sh, &cl.overflow, ent, entry_ids, id_of_pos, &mut outs),
+        |((c, sh), ((cl, ent), mut outs))| {
+            with_corners!(&c.corners, l => write_indices(c, l, sh, &cl.overflow, ent, entry_ids, id_of_pos, &mut outs))
+        },
     );
     vertices
 }
 
 /// Step 5 for one chunk: the vertex id of every kept corner, and its triangles into `outs`
 /// (one slice per segment of `sh`).
+#[allow(clippy::too_many_arguments)]
 fn write_indices(
     c: &Chunk,
+    corners: impl CornerList,
     sh: &Shapes,
     over: &[u32],
     ent: &[u32],
@@ -326,7 +362,7 @@ fn write_indices(
                 p += 1;
                 entry_ids.get((e & !NEW) as usize).copied().unwrap_or(0)
             } else {
-                id_of_pos.get(c.corners.position(i) as usize).map_or(0, |a| a.load(Relaxed))
+                id_of_pos.get(corners.position(i) as usize).map_or(0, |a| a.load(Relaxed))
             };
             ids.push(id);
         }
