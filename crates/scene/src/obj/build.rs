@@ -156,13 +156,8 @@ pub(crate) struct Shapes {
 
 /// Reverses the corners of every kept face of `c` (for a transform that mirrors).
 fn flip_faces(c: &mut super::parse::Chunk) {
-    let mut start = 0usize;
-    for len in c.face_len.iter() {
-        let n = (len & !SKIPPED) as usize;
-        if len & SKIPPED == 0 {
-            c.corners.reverse(start..start + n);
-        }
-        start += n;
+    for range in c.face_len.kept() {
+        c.corners.reverse(range);
     }
 }
 
@@ -428,7 +423,7 @@ pub(crate) fn build(file: &str, mut m: Merged, opts: &ObjOptions, warnings: &mut
             super::dedup::parallel(&m.chunks, &shapes, &corner_bases, &first_use, &first, &mut indices, source);
         drop(first_use);
         drop(shapes);
-        // The corners are done: freed on both threads (23 MB on an 83 MB file).
+        // The corners are done: freed on both threads (8 MB on an 83 MB file).
         m.chunks.par_iter_mut().for_each(|c| {
             c.corners = Default::default();
             c.face_len = Default::default();

@@ -106,14 +106,8 @@ fn classify_chunk(
     let mut stale = false;
     let end = base + len as u32;
     let words = c.corners.shape().is_some();
-    let mut start = 0usize;
-    for n in c.face_len.iter() {
-        let kept = n & SKIPPED == 0;
-        let n = (n & !SKIPPED) as usize;
-        for i in start..start + n {
-            if !kept {
-                break;
-            }
+    for range in c.face_len.kept() {
+        for i in range {
             let k = l.corner(i);
             let g = base + i as u32;
             let o = first.get(k[0] as usize).map_or(g, |a| a.load(Relaxed));
@@ -135,7 +129,6 @@ fn classify_chunk(
                 out.overflow.push(i as u32);
             }
         }
-        start += n;
     }
     (out, stale)
 }
@@ -144,15 +137,10 @@ fn classify_chunk(
 #[inline(always)]
 fn kept_corners(c: &Chunk, mut f: impl FnMut(usize, [u32; 3])) {
     with_corners!(&c.corners, l => {
-        let mut start = 0usize;
-        for len in c.face_len.iter() {
-            let n = (len & !SKIPPED) as usize;
-            if len & SKIPPED == 0 {
-                for i in start..start + n {
-                    f(i, l.corner(i));
-                }
+        for range in c.face_len.kept() {
+            for i in range {
+                f(i, l.corner(i));
             }
-            start += n;
         }
     })
 }

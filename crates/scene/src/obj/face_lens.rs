@@ -5,8 +5,10 @@
 //! over the faces); the first face of another length, or a face the merge marks skipped,
 //! turns it into a list.
 
+use super::merge::SKIPPED;
+
 /// The corners of each face of a chunk: the low 31 bits of an entry; the high bit is the
-/// merge's skip flag (`merge::SKIPPED`), only ever set in a list.
+/// merge's skip flag ([`SKIPPED`]), only ever set in a list.
 #[derive(Debug, Clone)]
 pub(crate) enum FaceLens {
     /// `count` faces of `n` corners each.
@@ -75,6 +77,18 @@ impl FaceLens {
             FaceLens::List(l) => l,
             FaceLens::Same { .. } => unreachable!("converted above"),
         }
+    }
+
+    /// The corner numbers of each face not marked skipped, in face order.
+    #[inline]
+    pub(crate) fn kept(&self) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
+        let mut start = 0usize;
+        self.iter().filter_map(move |len| {
+            let n = (len & !SKIPPED) as usize;
+            let range = start..start + n;
+            start += n;
+            (len & SKIPPED == 0).then_some(range)
+        })
     }
 
     /// The entries in face order.
