@@ -16,7 +16,9 @@
 //! 2. in parallel, each chunk marks its owners (one bit per corner), and each corner that is
 //!    not its position's owner is compared with the owner's (vt, vn): equal means the owner's
 //!    vertex, different means the corner goes to the overflow list (rare: positions used with
-//!    several texture coordinates or normals);
+//!    several texture coordinates or normals); a corner kept as a word
+//!    ([`super::corners::Corners::Words`]) whose owner is a word of the same shape is the same
+//!    triple and is not compared;
 //! 3. sequentially, the overflow corners, in file order, are looked up in a hash map, which
 //!    decides which of them start a vertex;
 //! 4. a prefix sum over the chunks' new vertices gives each chunk its first vertex id; in
