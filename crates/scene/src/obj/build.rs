@@ -17,6 +17,7 @@ use super::{MtlLibRef, ObjCounts, ObjModel, ObjOptions};
 use crate::aabb::Aabb;
 use crate::diag::{Diagnostic, Warnings};
 use crate::mesh::{Mesh, MeshGroup, MeshObject, Vertex};
+use rustc_hash::FxHashMap;
 use std::collections::HashMap;
 use std::sync::atomic::AtomicU32;
 
@@ -26,12 +27,12 @@ const NK_SMOOTH: u32 = 0x8000_0000;
 struct Dedup {
     /// Per position: (vertex id + 1, or 0 for none; texture coordinate; normal key).
     slots: Vec<[u32; 3]>,
-    overflow: HashMap<(u32, u32, u32), u32>,
+    overflow: FxHashMap<(u32, u32, u32), u32>,
 }
 
 impl Dedup {
     fn new(positions: usize) -> Dedup {
-        Dedup { slots: vec![[0; 3]; positions], overflow: HashMap::new() }
+        Dedup { slots: vec![[0; 3]; positions], overflow: FxHashMap::default() }
     }
 
     /// The vertex id for (v, t, nk), and whether it is new.

@@ -35,7 +35,7 @@ use super::parse::{Chunk, MISSING};
 use super::parts::VertexSource;
 use crate::mesh::Vertex;
 use rayon::prelude::*;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// Set in an overflow corner's entry number when the corner starts a new vertex.
@@ -192,26 +192,10 @@ pub(crate) fn parallel(
         classified = classify(chunks, corner_base, first).0;
     }
     // Step 3: which overflow corners start a vertex, in file order.
-    let mut map: HashMap<[u32; 3], u32> = HashMap::new();
-    let mut entries: Vec<Vec<u32>> = Vec::with_capacity(chunks.len());
-    let mut new_per_chunk: Vec<(u32, u32)> = Vec::with_capacity(chunks.len());
-    for (c, cl) in chunks.iter().zip(&classified) {
-        let mut e = Vec::with_capacity(cl.overflow.len());
-        let mut fresh = 0u32;
-        for &i in &cl.overflow {
-            let next = map.len() as u32;
-            let id = *map.entry(c.corners.get(i as usize).unwrap_or([MISSING; 3])).or_insert(next);
-            if id == next {
-                fresh += 1;
-                e.push(id | NEW);
-            } else {
-                e.push(id);
-            }
-        }
-        entries.push(e);
-        new_per_chunk.push((cl.owners + fresh, fresh));
-    }
-    drop(map);
+    let overflow: usize = classified.iter().map(|cl| cl.overflow.len()).sum();
+    let shards = if overflow < 4096 { 1 } else { rayon::current_num_threads().clamp(1, 64) };
+    let (entries, fresh) = overflow_entries(chunks, &classified, shards);
+    let new_per_chunk: Vec<(u32, u32)> = classified.iter().zip(&fresh).map(|(cl, &f)| (cl.owners + f, f)).collect();
     // Step 4: vertex ids. Each chunk writes its own range of `vertices` and of `entry_ids`.
     let total: usize = new_per_chunk.iter().map(|n| n.0 as usize).sum();
     // Zeroed pages from the allocator; each chunk's job writes (and first touches) its range.
@@ -314,6 +298,72 @@ pub(crate) fn parallel(
     vertices
 }
 
+/// Step 3: for each chunk, an entry per overflow corner (in the order of
+/// [`Classified::overflow`]): the number of the vertex it starts (with [`NEW`]) or takes,
+/// numbered over the file's overflow corners that start one, in file order; and how many start
+/// one per chunk.
+///
+/// The corners are looked up by their (v, vt, vn) in hash maps, one per shard of the positions
+/// (`v` modulo `shards`, at least 1) built in parallel: a corner and every corner equal to it fall in
+/// one shard, so a shard's first corner with a key, walking the file in order, is the file's
+/// first. A sequential pass in file order then numbers the shards' new vertices. A flat-shaded
+/// model (a normal a face) sends three of every four corners here: 1.4 million on an 83 MB
+/// file, where one map with the standard library's hasher cost 240 ns a corner.
+fn overflow_entries(chunks: &[Chunk], classified: &[Classified], shards: usize) -> (Vec<Vec<u32>>, Vec<u32>) {
+    let total: usize = classified.iter().map(|cl| cl.overflow.len()).sum();
+    let shards = shards.max(1);
+    let shard_of = |k: [u32; 3]| k[0] as usize % shards;
+    let key = |c: &Chunk, i: u32| c.corners.get(i as usize).unwrap_or([MISSING; 3]);
+    // Per shard, in file order: the shard-local vertex number of each of its corners, with NEW
+    // where the corner is the first with its key.
+    let local: Vec<Vec<u32>> = (0..shards)
+        .into_par_iter()
+        .map(|s| {
+            let mut map: FxHashMap<[u32; 3], u32> = FxHashMap::default();
+            map.reserve(total / shards);
+            let mut out = Vec::with_capacity(total / shards + total / shards / 8);
+            for (c, cl) in chunks.iter().zip(classified) {
+                for &i in &cl.overflow {
+                    let k = key(c, i);
+                    if shard_of(k) != s {
+                        continue;
+                    }
+                    let next = map.len() as u32;
+                    let id = *map.entry(k).or_insert(next);
+                    out.push(if id == next { id | NEW } else { id });
+                }
+            }
+            out
+        })
+        .collect();
+    // File order: the new vertices numbered, the others given their first corner's number.
+    let mut cursor = vec![0usize; shards];
+    let mut global: Vec<Vec<u32>> = local.iter().map(|l| Vec::with_capacity(l.len() / 2)).collect();
+    let mut next = 0u32;
+    let mut entries = Vec::with_capacity(chunks.len());
+    let mut fresh = Vec::with_capacity(chunks.len());
+    for (c, cl) in chunks.iter().zip(classified) {
+        let mut e = Vec::with_capacity(cl.overflow.len());
+        let mut f = 0u32;
+        for &i in &cl.overflow {
+            let s = shard_of(key(c, i));
+            let l = local[s].get(cursor[s]).copied().unwrap_or(0);
+            cursor[s] += 1;
+            if l & NEW != 0 {
+                global[s].push(next);
+                e.push(next | NEW);
+                next += 1;
+                f += 1;
+            } else {
+                e.push(global[s].get(l as usize).copied().unwrap_or(0));
+            }
+        }
+        entries.push(e);
+        fresh.push(f);
+    }
+    (entries, fresh)
+}
+
 /// Step 5 for one chunk: the vertex id of every kept corner, and its triangles into `outs`
 /// (one slice per segment of `sh`).
 #[allow(clippy::too_many_arguments)]
@@ -385,7 +435,7 @@ pub(crate) fn write_face<'a>(out: &mut [u32], ids: &[u32], code: u8, big: &mut i
 
 #[cfg(test)]
 mod tests {
-    use super::{classify, exact_first_use, note_use, Classified};
+    use super::{classify, exact_first_use, note_use, overflow_entries, Classified, NEW};
     use crate::obj::parse::Chunk;
     use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
@@ -419,6 +469,61 @@ mod tests {
         assert!(!stale);
         assert_eq!((cl[0].owners, cl[1].owners), (3, 1));
         assert!(cl.iter().all(|c| c.overflow.is_empty()));
+    }
+
+    /// Step 3 in any number of shards gives what one map walked in file order gives, written
+    /// out here with the standard library's map: keys repeated within and across chunks, in
+    /// chunks of several sizes (one empty), numbered in order of first appearance.
+    #[test]
+    fn overflow_numbering_is_the_same_in_any_number_of_shards() {
+        let mut x = 0x2545_F491u64;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let sizes = [700usize, 0, 1, 333, 2048];
+        let chunks: Vec<Chunk> = sizes
+            .iter()
+            .map(|&n| {
+                let corners: Vec<[u32; 3]> =
+                    (0..n).map(|_| [(next() % 97) as u32, (next() % 3) as u32, (next() % 2) as u32]).collect();
+                Chunk { face_len: vec![1; n].into(), corners: corners.into(), ..Default::default() }
+            })
+            .collect();
+        // Every other corner overflows.
+        let classified: Vec<Classified> = sizes
+            .iter()
+            .map(|&n| Classified { owner_bits: Vec::new(), owners: 0, overflow: (0..n as u32).step_by(2).collect() })
+            .collect();
+        let mut seen = std::collections::HashMap::new();
+        let mut want_entries = Vec::new();
+        let mut want_fresh = Vec::new();
+        for (c, cl) in chunks.iter().zip(&classified) {
+            let mut e = Vec::new();
+            let mut f = 0;
+            for &i in &cl.overflow {
+                let k = c.corners.get(i as usize).expect("in range");
+                let n = seen.len() as u32;
+                match seen.entry(k) {
+                    std::collections::hash_map::Entry::Occupied(o) => e.push(*o.get()),
+                    std::collections::hash_map::Entry::Vacant(v) => {
+                        v.insert(n);
+                        e.push(n | NEW);
+                        f += 1;
+                    }
+                }
+            }
+            want_entries.push(e);
+            want_fresh.push(f);
+        }
+        assert!(seen.len() > 100 && seen.len() < 582, "keys repeat: {}", seen.len());
+        for shards in [0, 1, 2, 3, 7, 64] {
+            let (entries, fresh) = overflow_entries(&chunks, &classified, shards);
+            assert_eq!(entries, want_entries, "{shards} shards");
+            assert_eq!(fresh, want_fresh, "{shards} shards");
+        }
     }
 
     #[test]

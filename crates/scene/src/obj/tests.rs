@@ -554,3 +554,47 @@ fn corners_of_every_shape_across_chunks_give_the_named_vertices() {
         }
     }
 }
+
+/// A flat-shaded grid (one normal per face, as exporters write flat shading): every corner is
+/// a vertex of its own, three of every four go through the overflow numbering (in several
+/// shards on a machine of several threads: more than 4096 here), and the vertices must come
+/// out in corner order with the face's normal, the indices each quad's fan.
+#[test]
+fn flat_shaded_faces_give_a_vertex_per_corner_in_order() {
+    let side = 48usize;
+    let mut text = String::new();
+    for i in 0..side * side {
+        text += &format!("v {} {} 0\nvt {} 0.25\n", i % side, i / side, i as f32 / 64.0);
+    }
+    let quads = (side - 1) * (side - 1);
+    for f in 0..quads {
+        let a = f as f64 * 0.01;
+        text += &format!("vn {:.6} {:.6} 0.8\n", 0.6 * a.cos(), 0.6 * a.sin());
+    }
+    let mut want = Vec::new();
+    for y in 0..side - 1 {
+        for x in 0..side - 1 {
+            let f = y * (side - 1) + x + 1;
+            let a = y * side + x + 1;
+            let quad = [a, a + 1, a + side + 1, a + side];
+            let line: Vec<String> = quad.iter().map(|p| format!("{p}/{p}/{f}")).collect();
+            text += &format!("f {}\n", line.join(" "));
+            want.extend(quad.map(|p| (p - 1, f - 1)));
+        }
+    }
+    for chunk_bytes in [0, 333] {
+        let (m, w) = load_with(&text, &ObjOptions { chunk_bytes, ..Default::default() });
+        let m = m.unwrap_or_else(|e| panic!("{e}"));
+        assert!(w.is_empty(), "{:?}", w.to_strings());
+        assert_eq!(m.mesh.vertices.len(), want.len(), "chunk_bytes {chunk_bytes}");
+        for (i, (v, &(p, f))) in m.mesh.vertices.iter().zip(&want).enumerate() {
+            assert_eq!(v.position, [(p % side) as f32, (p / side) as f32, 0.0], "vertex {i}");
+            assert_eq!(v.uv, [p as f32 / 64.0, 0.25], "vertex {i}");
+            let a = f as f64 * 0.01;
+            let n = [(0.6 * a.cos()) as f32, (0.6 * a.sin()) as f32, 0.8];
+            assert!(v.normal.iter().zip(n).all(|(g, w)| (g - w).abs() < 1e-5), "vertex {i}: {:?}", v.normal);
+        }
+        let fans: Vec<u32> = (0..quads as u32).flat_map(|q| [0, 1, 2, 0, 2, 3].map(|k| 4 * q + k)).collect();
+        assert_eq!(m.mesh.indices, fans, "chunk_bytes {chunk_bytes}");
+    }
+}
