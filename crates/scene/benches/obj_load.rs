@@ -1,10 +1,11 @@
 //! OBJ loading benchmark: our loader against `tobj` 4 (and rapidobj) on the same generated file,
 //! in one run.
 //!
-//! `cargo bench -p scenery3d-scene --bench obj_load [-- --mb 80 --rounds 5]`
+//! `cargo bench -p scenery3d-scene --bench obj_load [-- --mb 80 --rounds 5 --flat]`
 //!
 //! Writes a textured OBJ of at least the given size (a terrain grid cut into 16 objects with
-//! their own materials: `v`, `vt`, `vn`, quads `f v/t/n`) to the system's temporary folder,
+//! their own materials: `v`, `vt`, `vn`, quads `f v/t/n`; with `--flat` a normal a face, as
+//! exporters write flat shading) to the system's temporary folder,
 //! then loads it alternately with both loaders, each in a fresh child process so that peak
 //! memory (VmHWM, resident set high-water mark) is measured per loader. Both produce a
 //! deduplicated, triangulated, single-index mesh (tobj with `GPU_LOAD_OPTIONS`). Reports
@@ -30,24 +31,28 @@ fn side_for(min_bytes: u64) -> usize {
 }
 
 /// The first line [`generate`] writes for a grid of `side` points a side.
-fn header(side: usize) -> String {
-    format!("# scenery3d benchmark terrain, {side}x{side} vertices")
+fn header(side: usize, flat: bool) -> String {
+    let shading = if flat { ", flat-shaded" } else { "" };
+    format!("# scenery3d benchmark terrain, {side}x{side} vertices{shading}")
 }
 
 /// Whether `path` is the terrain [`generate`] writes for `min_bytes` (by its first line), so
 /// that it is not written again on every run.
-fn is_generated(path: &Path, min_bytes: u64) -> bool {
+fn is_generated(path: &Path, min_bytes: u64, flat: bool) -> bool {
     use std::io::BufRead;
     let Ok(f) = std::fs::File::open(path) else { return false };
     let mut first = String::new();
-    std::io::BufReader::new(f).read_line(&mut first).is_ok() && first.trim_end() == header(side_for(min_bytes))
+    std::io::BufReader::new(f).read_line(&mut first).is_ok() && first.trim_end() == header(side_for(min_bytes), flat)
 }
 
-fn generate(path: &Path, min_bytes: u64) -> std::io::Result<u64> {
+/// Writes the terrain: smooth (a normal a vertex, `f a/a/a`), or with `flat` a normal a face
+/// (`f a/a/n`, as exporters write flat shading: every corner of a position but its first then
+/// has another normal, the deduplication's hardest common case).
+fn generate(path: &Path, min_bytes: u64, flat: bool) -> std::io::Result<u64> {
     let side = side_for(min_bytes);
     let f = std::fs::File::create(path)?;
     let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
-    writeln!(w, "{}\nmtllib bench.mtl", header(side))?;
+    writeln!(w, "{}\nmtllib bench.mtl", header(side, flat))?;
     let h = |x: usize, y: usize| {
         let (fx, fy) = (x as f64 * 0.5, y as f64 * 0.5);
         3.0 * (fx * 0.013).sin() * (fy * 0.017).cos() + 0.7 * (fx * 0.11 + fy * 0.07).sin()
@@ -62,10 +67,15 @@ fn generate(path: &Path, min_bytes: u64) -> std::io::Result<u64> {
             writeln!(w, "vt {:.6} {:.6}", x as f64 / 16.0, y as f64 / 16.0)?;
         }
     }
-    for y in 0..side {
-        for x in 0..side {
-            let dx = h(x + 1, y) - h(x.saturating_sub(1), y);
-            let dy = h(x, y + 1) - h(x, y.saturating_sub(1));
+    // A normal a grid point (the heights' central differences), or a face (its own slope).
+    let normals = if flat { side - 1 } else { side };
+    for y in 0..normals {
+        for x in 0..normals {
+            let (dx, dy) = if flat {
+                (h(x + 1, y) - h(x, y), h(x, y + 1) - h(x, y))
+            } else {
+                (h(x + 1, y) - h(x.saturating_sub(1), y), h(x, y + 1) - h(x, y.saturating_sub(1)))
+            };
             let l = (dx * dx + dy * dy + 1.0).sqrt();
             writeln!(w, "vn {:.6} {:.6} {:.6}", -dx / l, -dy / l, 1.0 / l)?;
         }
@@ -79,7 +89,12 @@ fn generate(path: &Path, min_bytes: u64) -> std::io::Result<u64> {
         for x in 0..side - 1 {
             let a = y * side + x + 1;
             let (b, c, d) = (a + 1, a + side + 1, a + side);
-            writeln!(w, "f {a}/{a}/{a} {b}/{b}/{b} {c}/{c}/{c} {d}/{d}/{d}")?;
+            if flat {
+                let n = y * (side - 1) + x + 1;
+                writeln!(w, "f {a}/{a}/{n} {b}/{b}/{n} {c}/{c}/{n} {d}/{d}/{n}")?;
+            } else {
+                writeln!(w, "f {a}/{a}/{a} {b}/{b}/{b} {c}/{c}/{c} {d}/{d}/{d}")?;
+            }
         }
     }
     w.flush()?;
@@ -322,10 +337,11 @@ fn main() {
     let rounds = get("--rounds", 5) as usize;
     let dir = std::env::temp_dir().join("scenery3d-bench");
     let _ = std::fs::create_dir_all(&dir);
-    let path: PathBuf = dir.join(format!("terrain_{mb}mb.obj"));
+    let flat = args.iter().any(|a| a == "--flat");
+    let path: PathBuf = dir.join(format!("terrain_{mb}mb{}.obj", if flat { "_flat" } else { "" }));
     let size = match std::fs::metadata(&path) {
-        Ok(m) if is_generated(&path, mb << 20) && path.with_file_name("bench.mtl").is_file() => m.len(),
-        _ => generate(&path, mb << 20).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display())),
+        Ok(m) if is_generated(&path, mb << 20, flat) && path.with_file_name("bench.mtl").is_file() => m.len(),
+        _ => generate(&path, mb << 20, flat).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display())),
     };
     let exe = std::env::current_exe().unwrap_or_else(|e| panic!("current_exe: {e}"));
     let run = |which: &str| -> (f64, f64, usize, usize) {
