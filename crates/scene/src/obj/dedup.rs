@@ -19,8 +19,9 @@
 //!    several texture coordinates or normals); a corner kept as a word
 //!    ([`super::corners::Corners::Words`]) whose owner is a word of the same shape is the same
 //!    triple and is not compared;
-//! 3. sequentially, the overflow corners, in file order, are looked up in a hash map, which
-//!    decides which of them start a vertex;
+//! 3. the overflow corners, in shards of the positions worked on in parallel, are grouped by
+//!    position (a counting sort) and compared within their group, which decides which of them
+//!    start a vertex; a sequential pass in file order numbers those ([`overflow_entries`]);
 //! 4. a prefix sum over the chunks' new vertices gives each chunk its first vertex id; in
 //!    parallel, each chunk numbers its owners and new overflow vertices in corner order (a merge
 //!    of the owner bits and the overflow list, not another walk over the corners) and writes
@@ -303,42 +304,32 @@ pub(crate) fn parallel(
 /// numbered over the file's overflow corners that start one, in file order; and how many start
 /// one per chunk.
 ///
-/// The corners are looked up by their (v, vt, vn) in hash maps, one per shard of the positions
-/// (`v` modulo `shards`, at least 1) built in parallel: a corner and every corner equal to it fall in
-/// one shard, so a shard's first corner with a key, walking the file in order, is the file's
-/// first. A sequential pass in file order then numbers the shards' new vertices. A flat-shaded
-/// model (a normal a face) sends three of every four corners here: 1.4 million on an 83 MB
-/// file, where one map with the standard library's hasher cost 240 ns a corner.
+/// The corners are split into shards of the positions (`v` modulo `shards`, at least 1),
+/// worked on in parallel ([`first_of_each`]): a corner and every corner equal to it fall in one
+/// shard, so a shard's first corner with a key, walking the file in order, is the file's first.
+/// A sequential pass in file order then numbers the shards' new vertices. A flat-shaded model
+/// (a normal a face) sends three of every four corners here: 1.4 million on an 83 MB file,
+/// where one hash map with the standard library's hasher cost 240 ns a corner.
 fn overflow_entries(chunks: &[Chunk], classified: &[Classified], shards: usize) -> (Vec<Vec<u32>>, Vec<u32>) {
     let total: usize = classified.iter().map(|cl| cl.overflow.len()).sum();
     let shards = shards.max(1);
     let shard_of = |k: [u32; 3]| k[0] as usize % shards;
     let key = |c: &Chunk, i: u32| c.corners.get(i as usize).unwrap_or([MISSING; 3]);
-    // Per shard, in file order: the shard-local vertex number of each of its corners, with NEW
-    // where the corner is the first with its key.
+    // Per shard, in file order: for each of its corners the index (in the shard's list) of the
+    // first corner with its key, with NEW where that is the corner itself.
     let local: Vec<Vec<u32>> = (0..shards)
         .into_par_iter()
         .map(|s| {
-            let mut map: FxHashMap<[u32; 3], u32> = FxHashMap::default();
-            map.reserve(total / shards);
-            let mut out = Vec::with_capacity(total / shards + total / shards / 8);
+            let mut keys = Vec::with_capacity(total / shards + total / shards / 8);
             for (c, cl) in chunks.iter().zip(classified) {
-                for &i in &cl.overflow {
-                    let k = key(c, i);
-                    if shard_of(k) != s {
-                        continue;
-                    }
-                    let next = map.len() as u32;
-                    let id = *map.entry(k).or_insert(next);
-                    out.push(if id == next { id | NEW } else { id });
-                }
+                keys.extend(cl.overflow.iter().map(|&i| key(c, i)).filter(|&k| shard_of(k) == s));
             }
-            out
+            first_of_each(&keys, shards)
         })
         .collect();
     // File order: the new vertices numbered, the others given their first corner's number.
     let mut cursor = vec![0usize; shards];
-    let mut global: Vec<Vec<u32>> = local.iter().map(|l| Vec::with_capacity(l.len() / 2)).collect();
+    let mut global: Vec<Vec<u32>> = local.iter().map(|l| vec![0; l.len()]).collect();
     let mut next = 0u32;
     let mut entries = Vec::with_capacity(chunks.len());
     let mut fresh = Vec::with_capacity(chunks.len());
@@ -347,10 +338,13 @@ fn overflow_entries(chunks: &[Chunk], classified: &[Classified], shards: usize) 
         let mut f = 0u32;
         for &i in &cl.overflow {
             let s = shard_of(key(c, i));
-            let l = local[s].get(cursor[s]).copied().unwrap_or(0);
+            let j = cursor[s];
             cursor[s] += 1;
+            let l = local[s].get(j).copied().unwrap_or(NEW);
             if l & NEW != 0 {
-                global[s].push(next);
+                if let Some(g) = global[s].get_mut(j) {
+                    *g = next;
+                }
                 e.push(next | NEW);
                 next += 1;
                 f += 1;
@@ -363,6 +357,64 @@ fn overflow_entries(chunks: &[Chunk], classified: &[Classified], shards: usize) 
     }
     (entries, fresh)
 }
+
+/// For each of `keys` (one shard's overflow corners in file order, positions `v` with one
+/// remainder modulo `shards`): the index of the first key equal to it, with [`NEW`] where that
+/// is the key itself. The keys are grouped by position with a stable counting sort (so each
+/// group is in file order and the groups follow the positions), and each group is searched
+/// linearly, or through a hash map when it has more than [`LINEAR_GROUP`] keys (a position
+/// shared by many faces with their own normals: a cone's apex), so the work stays linear. One
+/// hash map over all keys cost twice as much: a cache miss a key in a table of 17 MB.
+fn first_of_each(keys: &[[u32; 3]], shards: usize) -> Vec<u32> {
+    let bucket = |k: &[u32; 3]| k[0] as usize / shards.max(1);
+    let buckets = keys.iter().map(|k| bucket(k) + 1).max().unwrap_or(0);
+    // start[b]..start[b + 1]: group b's place in `order`.
+    let mut start = vec![0u32; buckets + 1];
+    for k in keys {
+        start[bucket(k) + 1] += 1;
+    }
+    for b in 0..buckets {
+        start[b + 1] += start[b];
+    }
+    let mut fill = start.clone();
+    let mut order = vec![0u32; keys.len()];
+    for (j, k) in keys.iter().enumerate() {
+        let b = bucket(k);
+        order[fill[b] as usize] = j as u32;
+        fill[b] += 1;
+    }
+    drop(fill);
+    let mut out = vec![0u32; keys.len()];
+    let mut seen: Vec<(u32, u32, u32)> = Vec::with_capacity(LINEAR_GROUP);
+    let mut many: FxHashMap<(u32, u32), u32> = FxHashMap::default();
+    for b in 0..buckets {
+        let group = &order[start[b] as usize..start[b + 1] as usize];
+        if group.len() <= LINEAR_GROUP {
+            seen.clear();
+            for &j in group {
+                let k = keys[j as usize];
+                out[j as usize] = match seen.iter().find(|s| s.0 == k[1] && s.1 == k[2]) {
+                    Some(s) => s.2,
+                    None => {
+                        seen.push((k[1], k[2], j));
+                        j | NEW
+                    }
+                };
+            }
+        } else {
+            many.clear();
+            for &j in group {
+                let k = keys[j as usize];
+                let first = *many.entry((k[1], k[2])).or_insert(j);
+                out[j as usize] = if first == j { j | NEW } else { first };
+            }
+        }
+    }
+    out
+}
+
+/// The most keys of one position [`first_of_each`] compares one by one.
+const LINEAR_GROUP: usize = 16;
 
 /// Step 5 for one chunk: the vertex id of every kept corner, and its triangles into `outs`
 /// (one slice per segment of `sh`).
