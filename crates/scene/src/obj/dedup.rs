@@ -21,7 +21,7 @@
 //!    triple and is not compared;
 //! 3. the overflow corners, in shards of the positions worked on in parallel, are grouped by
 //!    position (a counting sort) and compared within their group, which decides which of them
-//!    start a vertex; a sequential pass in file order numbers those ([`overflow_entries`]);
+//!    start a vertex; a prefix sum over the chunks numbers those ([`overflow_entries`]);
 //! 4. a prefix sum over the chunks' new vertices gives each chunk its first vertex id; in
 //!    parallel, each chunk numbers its owners and new overflow vertices in corner order (a merge
 //!    of the owner bits and the overflow list, not another walk over the corners) and writes
@@ -304,58 +304,125 @@ pub(crate) fn parallel(
 /// numbered over the file's overflow corners that start one, in file order; and how many start
 /// one per chunk.
 ///
-/// The corners are split into shards of the positions (`v` modulo `shards`, at least 1),
-/// worked on in parallel ([`first_of_each`]): a corner and every corner equal to it fall in one
-/// shard, so a shard's first corner with a key, walking the file in order, is the file's first.
-/// A sequential pass in file order then numbers the shards' new vertices. A flat-shaded model
+/// The corners are split into shards of the positions (`v` modulo `shards`, 1 to 256), worked
+/// on in parallel ([`first_of_each`]): a corner and every corner equal to it fall in one shard,
+/// so a shard's first corner with a key, walking the file in order, is the file's first. The
+/// new vertices are then numbered per chunk from a prefix sum of their counts, and the other
+/// corners take their first corner's number, both on all cores. A flat-shaded model
 /// (a normal a face) sends three of every four corners here: 1.4 million on an 83 MB file,
 /// where one hash map with the standard library's hasher cost 240 ns a corner.
 fn overflow_entries(chunks: &[Chunk], classified: &[Classified], shards: usize) -> (Vec<Vec<u32>>, Vec<u32>) {
-    let total: usize = classified.iter().map(|cl| cl.overflow.len()).sum();
-    let shards = shards.max(1);
+    let shards = shards.clamp(1, 256);
     let shard_of = |k: [u32; 3]| k[0] as usize % shards;
     let key = |c: &Chunk, i: u32| c.corners.get(i as usize).unwrap_or([MISSING; 3]);
-    // Per shard, in file order: for each of its corners the index (in the shard's list) of the
-    // first corner with its key, with NEW where that is the corner itself.
-    let local: Vec<Vec<u32>> = (0..shards)
-        .into_par_iter()
-        .map(|s| {
-            let mut keys = Vec::with_capacity(total / shards + total / shards / 8);
-            for (c, cl) in chunks.iter().zip(classified) {
-                keys.extend(cl.overflow.iter().map(|&i| key(c, i)).filter(|&k| shard_of(k) == s));
-            }
-            first_of_each(&keys, shards)
+    // Per chunk, in parallel: each overflow corner's shard, and how many each shard has.
+    let which: Vec<(Vec<u8>, Vec<u32>)> = chunks
+        .par_iter()
+        .zip(classified.par_iter())
+        .map(|(c, cl)| {
+            let mut count = vec![0u32; shards];
+            let w = cl
+                .overflow
+                .iter()
+                .map(|&i| {
+                    let s = shard_of(key(c, i));
+                    count[s] += 1;
+                    s as u8
+                })
+                .collect();
+            (w, count)
         })
         .collect();
-    // File order: the new vertices numbered, the others given their first corner's number.
-    let mut cursor = vec![0usize; shards];
-    let mut global: Vec<Vec<u32>> = local.iter().map(|l| vec![0; l.len()]).collect();
-    let mut next = 0u32;
-    let mut entries = Vec::with_capacity(chunks.len());
-    let mut fresh = Vec::with_capacity(chunks.len());
-    for (c, cl) in chunks.iter().zip(classified) {
-        let mut e = Vec::with_capacity(cl.overflow.len());
-        let mut f = 0u32;
-        for &i in &cl.overflow {
-            let s = shard_of(key(c, i));
-            let j = cursor[s];
-            cursor[s] += 1;
-            let l = local[s].get(j).copied().unwrap_or(NEW);
-            if l & NEW != 0 {
-                if let Some(g) = global[s].get_mut(j) {
-                    *g = next;
-                }
-                e.push(next | NEW);
-                next += 1;
-                f += 1;
-            } else {
-                e.push(global[s].get(l as usize).copied().unwrap_or(0));
-            }
+    // offset[ci][s]: where chunk ci's corners start in shard s's list.
+    let mut offset = Vec::with_capacity(chunks.len());
+    let mut acc = vec![0u32; shards];
+    for (_, count) in &which {
+        offset.push(acc.clone());
+        for (a, n) in acc.iter_mut().zip(count) {
+            *a += n;
         }
-        entries.push(e);
-        fresh.push(f);
     }
+    // Per shard, in parallel: its keys in file order; for each the index (in the shard's list)
+    // of the first corner with its key, with NEW where that is the corner itself; and how many
+    // start a vertex in each chunk.
+    let local: Vec<(Vec<u32>, Vec<u32>)> = (0..shards)
+        .into_par_iter()
+        .map(|s| {
+            let mut keys = Vec::with_capacity(acc[s] as usize);
+            for ((c, cl), (w, _)) in chunks.iter().zip(classified).zip(&which) {
+                keys.extend(cl.overflow.iter().zip(w).filter(|(_, &ws)| ws as usize == s).map(|(&i, _)| key(c, i)));
+            }
+            let first = first_of_each(&keys, shards);
+            let fresh: Vec<u32> = offset
+                .iter()
+                .zip(&which)
+                .map(|(off, (_, count))| {
+                    let range = off[s] as usize..(off[s] + count[s]) as usize;
+                    first.get(range).map_or(0, |r| r.iter().filter(|&&l| l & NEW != 0).count() as u32)
+                })
+                .collect();
+            (first, fresh)
+        })
+        .collect();
+    let fresh: Vec<u32> = (0..chunks.len()).map(|ci| local.iter().map(|(_, f)| f[ci]).sum()).collect();
+    // The new vertices numbered in file order: chunk ci's from new_base[ci] on.
+    let mut new_base = Vec::with_capacity(chunks.len());
+    let mut next = 0u32;
+    for f in &fresh {
+        new_base.push(next);
+        next += f;
+    }
+    // Each shard's corners' numbers, written by the corner that starts the vertex and read by
+    // the later ones (after all are written).
+    let global: Vec<Vec<AtomicU32>> =
+        local.iter().map(|(l, _)| (0..l.len()).map(|_| AtomicU32::new(0)).collect()).collect();
+    let mut entries: Vec<Vec<u32>> = (0..chunks.len())
+        .into_par_iter()
+        .map(|ci| {
+            let mut e = Vec::with_capacity(which[ci].0.len());
+            let mut n = new_base[ci];
+            walk_overflow(&which[ci].0, &offset[ci], &local, |s, j, l| {
+                if l & NEW != 0 {
+                    if let Some(g) = global[s].get(j) {
+                        g.store(n, Relaxed);
+                    }
+                    e.push(n | NEW);
+                    n += 1;
+                } else {
+                    e.push(0);
+                }
+            });
+            e
+        })
+        .collect();
+    entries.par_iter_mut().enumerate().for_each(|(ci, e)| {
+        let mut k = 0usize;
+        walk_overflow(&which[ci].0, &offset[ci], &local, |s, _, l| {
+            if l & NEW == 0 {
+                if let Some(slot) = e.get_mut(k) {
+                    *slot = global[s].get(l as usize).map_or(0, |g| g.load(Relaxed));
+                }
+            }
+            k += 1;
+        });
+    });
     (entries, fresh)
+}
+
+/// Calls `f(shard, index in the shard's list, first_of_each's entry)` for one chunk's overflow
+/// corners in order, given their shards (`which`) and where the chunk starts in each shard's
+/// list (`offset`).
+#[inline(always)]
+fn walk_overflow(which: &[u8], offset: &[u32], local: &[(Vec<u32>, Vec<u32>)], mut f: impl FnMut(usize, usize, u32)) {
+    let mut at = offset.to_vec();
+    for &s in which {
+        let s = s as usize;
+        let j = at.get(s).copied().unwrap_or(0) as usize;
+        if let Some(a) = at.get_mut(s) {
+            *a += 1;
+        }
+        f(s, j, local.get(s).and_then(|l| l.0.get(j)).copied().unwrap_or(NEW));
+    }
 }
 
 /// For each of `keys` (one shard's overflow corners in file order, positions `v` with one
