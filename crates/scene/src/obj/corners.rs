@@ -9,7 +9,7 @@
 //! fresh pages for the kernel to clear and charge (a fifth of a whole `info` is page faults),
 //! and a third of the bytes for every later pass over the corners to read.
 
-use super::parse::MISSING;
+use super::parse::{room, MISSING};
 
 /// Which kinds a one-word corner names besides its position: the texture coordinate and the
 /// normal are either missing or the position's index.
@@ -148,15 +148,12 @@ impl Corners {
     }
 
     /// Room for `need` more corners, and when the list must grow, for `more()` beyond them
-    /// (see `parse::room`).
+    /// ([`room`]).
     #[inline(always)]
     pub(crate) fn room(&mut self, need: usize, more: impl FnOnce() -> usize) {
-        let (len, cap) = match self {
-            Corners::Words { v, .. } => (v.len(), v.capacity()),
-            Corners::Triples(t) => (t.len(), t.capacity()),
-        };
-        if cap - len < need {
-            self.reserve(need + more());
+        match self {
+            Corners::Words { v, .. } => room(v, need, more),
+            Corners::Triples(t) => room(t, need, more),
         }
     }
 

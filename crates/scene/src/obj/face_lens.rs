@@ -6,6 +6,7 @@
 //! turns it into a list.
 
 use super::merge::SKIPPED;
+use super::parse::room;
 
 /// The corners of each face of a chunk: the low 31 bits of an entry; the high bit is the
 /// merge's skip flag ([`SKIPPED`]), only ever set in a list.
@@ -57,14 +58,12 @@ impl FaceLens {
         }
     }
 
-    /// Room for one more face, and when the list must grow, for `more()` beyond it (see
-    /// `parse::room`); nothing to do while the faces have one length.
+    /// Room for one more face, and when the list must grow, for `more()` beyond it
+    /// ([`room`]); nothing to do while the faces have one length.
     #[inline(always)]
     pub(crate) fn room(&mut self, more: impl FnOnce() -> usize) {
         if let FaceLens::List(l) = self {
-            if l.capacity() == l.len() {
-                l.reserve(1 + more());
-            }
+            room(l, 1, more);
         }
     }
 

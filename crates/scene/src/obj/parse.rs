@@ -345,7 +345,7 @@ fn fast_vertex(c: &mut Chunk, d: &[u8], pos: usize, t: &ModelTransform) -> Optio
 /// a copy or a remap of what is already there. Unused capacity is address space only. The
 /// estimate (a division) is worked out only when the list must grow, not on every line.
 #[inline(always)]
-fn room<T>(v: &mut Vec<T>, need: usize, more: impl FnOnce() -> usize) {
+pub(super) fn room<T>(v: &mut Vec<T>, need: usize, more: impl FnOnce() -> usize) {
     if v.capacity() - v.len() < need {
         v.reserve(need + more());
     }
