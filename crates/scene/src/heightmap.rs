@@ -442,11 +442,9 @@ mod tests {
         let h = Heightmap::new(pos.clone(), &idx, -1.0);
         assert_eq!(h.triangle_count(), idx.len() / 3);
         assert!(h.cell_entries() <= 4 * h.triangle_count(), "{} entries", h.cell_entries());
-        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = crate::test_rng::xorshift64(0x9E37_79B9_7F4A_7C15);
         for _ in 0..300 {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = next();
             let px = (x & 0xFFFF) as f32 / 65535.0 * 120.0 - 10.0;
             let py = ((x >> 16) & 0xFFFF) as f32 / 65535.0 * 120.0 - 10.0;
             if let Some(want) = brute(&pos, &idx, px, py) {

@@ -39,6 +39,8 @@ pub mod scene;
 pub mod scene_info;
 pub mod source;
 pub mod tangents;
+#[cfg(test)]
+mod test_rng;
 pub mod text;
 pub mod texture;
 pub mod viewpoints;

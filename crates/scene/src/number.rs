@@ -281,11 +281,9 @@ mod tests {
 
     #[test]
     fn pseudo_random_decimals_round_exactly() {
-        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = crate::test_rng::xorshift64(0x9E37_79B9_7F4A_7C15);
         for _ in 0..20_000 {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = next();
             let int = (x % 2_000_000) as i64 - 1_000_000;
             let frac = (x >> 24) % 1_000_000;
             let s = format!("{int}.{frac:06}");

@@ -595,13 +595,7 @@ mod tests {
     /// chunks of several sizes (one empty), numbered in order of first appearance.
     #[test]
     fn overflow_numbering_is_the_same_in_any_number_of_shards() {
-        let mut x = 0x2545_F491u64;
-        let mut next = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut next = crate::test_rng::xorshift64(0x2545_F491);
         let sizes = [700usize, 0, 1, 333, 2048];
         let chunks: Vec<Chunk> = sizes
             .iter()

@@ -155,13 +155,7 @@ mod tests {
     /// and fraction part around the eight-byte words, signs, exponents and the end of the data.
     #[test]
     fn decimals_read_as_the_standard_parser_reads_them() {
-        let mut state = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = crate::test_rng::xorshift64(0x9E37_79B9_7F4A_7C15);
         let mut checked = 0;
         for int_len in 0..=12usize {
             for frac_len in 0..=12usize {

@@ -283,13 +283,11 @@ fn fast_number_path_rounds_like_std() {
     // Decimals of 0 to 8 digits before the point and 0 to 9 after it (the fast path reads four
     // digits at a time), checked against Rust's correctly rounded parser: each coordinate is
     // the f64 of its text, then f32.
-    let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+    let mut next = crate::test_rng::xorshift64(0x2545_F491_4F6C_DD1D);
     let mut text = String::new();
     let mut want = Vec::new();
     for k in 0..3000u32 {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
+        let x = next();
         let (int_digits, frac_digits) = (k % 9, (k / 9) % 10);
         let frac = format!("{:0w$}", (x >> 20) % 10u64.pow(frac_digits), w = frac_digits as usize);
         let s = match (int_digits, frac_digits) {
@@ -434,14 +432,12 @@ fn face_indices_of_every_length_name_the_right_vertices() {
     }
     text += "vn 0 0 1\n";
     let mut want = Vec::new();
-    let mut x = 0x9E37_79B9u64;
+    let mut next = crate::test_rng::xorshift64(0x9E37_79B9);
     for f in 0..600usize {
         let mut idx = [0usize; 3];
         let mut corners = Vec::new();
         for (j, slot) in idx.iter_mut().enumerate() {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = next();
             *slot = (x % n as u64) as usize + 1;
             let w = (f + j) % 12 + 1;
             let s = format!("{:0w$}", *slot);
